@@ -1,0 +1,31 @@
+# Two commands on a fresh machine: `make demo` and `make test`.
+PYTHON ?= python3.11
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed-stamp
+# Headless rendering through EGL (Mesa); override with MUJOCO_GL=osmesa or glfw.
+export MUJOCO_GL ?= egl
+
+.PHONY: demo test lint clean
+
+$(STAMP): pyproject.toml Makefile
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install -q --upgrade pip
+	# CPU wheel first: a plain `torch` would pull a multi-GB CUDA build.
+	$(BIN)/python -m pip install -q torch==2.13.0
+	$(BIN)/python -m pip install -q -e ".[franka,dev]"
+	touch $(STAMP)
+
+demo: $(STAMP)
+	$(BIN)/bisail robot info aloha
+	$(BIN)/bisail robot render aloha --out out/aloha.png
+	$(BIN)/bisail robot render dual_panda --out out/dual_panda.png
+
+test: $(STAMP)
+	$(BIN)/python -m pytest -q
+
+lint: $(STAMP)
+	$(BIN)/ruff check .
+
+clean:
+	rm -rf $(VENV) out

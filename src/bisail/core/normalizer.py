@@ -1,0 +1,105 @@
+"""``MotionNormalizer``: min-max to [-1, 1] for positions and grippers, rot6d passed through.
+
+One per embodiment, fitted on the prior's dataset and saved with every checkpoint trained for it
+(DESIGN.md, "Normaliser"): composed scores of the prior and the task policy must live in one space.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+from typing import Any
+
+import torch
+
+from bisail.core.errors import ConfigError, ShapeError
+from bisail.core.motion import MOTION_DIM, SCALED_CHANNELS
+
+SCHEMA_VERSION = 1
+# A channel whose range is below this (e.g. step 0 of relative positions) is only centred, not scaled.
+_MIN_RANGE = 1e-6
+
+
+class MotionNormalizer:
+    """Per-channel affine map ``x -> (x - low) / (high - low) * 2 - 1`` on ``SCALED_CHANNELS``."""
+
+    def __init__(self, low: torch.Tensor, high: torch.Tensor) -> None:
+        """``low``, ``high``: ``(20,)`` per-channel bounds; only ``SCALED_CHANNELS`` are used."""
+        low = torch.as_tensor(low, dtype=torch.float64)
+        high = torch.as_tensor(high, dtype=torch.float64)
+        if low.shape != (MOTION_DIM,) or high.shape != (MOTION_DIM,):
+            raise ShapeError(f"normaliser bounds: expected shape ({MOTION_DIM},), got {tuple(low.shape)}")
+        if not (torch.isfinite(low).all() and torch.isfinite(high).all()) or (high < low).any():
+            raise ConfigError("normaliser bounds: expected finite values with high >= low")
+        self.low, self.high = low, high
+        mask = torch.zeros(MOTION_DIM, dtype=torch.bool)
+        mask[list(SCALED_CHANNELS)] = True
+        span = torch.where(high - low < _MIN_RANGE, torch.full_like(low, 2.0), high - low)
+        # x_norm = x * scale + offset on scaled channels, identity elsewhere.
+        self._scale = torch.where(mask, 2.0 / span, torch.ones_like(low))
+        self._offset = torch.where(mask, -1.0 - low * self._scale, torch.zeros_like(low))
+        degenerate = mask & (high - low < _MIN_RANGE)
+        self._offset = torch.where(degenerate, -(low + high) / 2 * self._scale, self._offset)
+
+    @classmethod
+    def fit(cls, motions: torch.Tensor) -> MotionNormalizer:
+        """Fit on a dataset of motions ``(M, N, 20)`` (any float dtype)."""
+        if motions.ndim != 3 or motions.shape[-1] != MOTION_DIM or motions.shape[0] == 0:
+            raise ShapeError(f"motions: expected a non-empty (M, N, {MOTION_DIM}), got {tuple(motions.shape)}")
+        flat = motions.reshape(-1, MOTION_DIM).to(torch.float64)
+        return cls(flat.min(dim=0).values, flat.max(dim=0).values)
+
+    def _affine(self, x: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        if x.shape[-1] != MOTION_DIM:
+            raise ShapeError(f"motion: expected last dimension {MOTION_DIM}, got {tuple(x.shape)}")
+        return self._scale.to(x), self._offset.to(x)
+
+    def transform(self, x: torch.Tensor) -> torch.Tensor:
+        """Motions ``(..., 20)`` -> normalised motions, same shape and dtype."""
+        scale, offset = self._affine(x)
+        return x * scale + offset
+
+    def inverse(self, x: torch.Tensor) -> torch.Tensor:
+        """Normalised motions ``(..., 20)`` -> motions, same shape and dtype."""
+        scale, offset = self._affine(x)
+        return (x - offset) / scale
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "schema_version": SCHEMA_VERSION,
+            "kind": "minmax",
+            "scaled_channels": list(SCALED_CHANNELS),
+            "low": self.low.tolist(),
+            "high": self.high.tolist(),
+        }
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any]) -> MotionNormalizer:
+        try:
+            if data.get("schema_version") != SCHEMA_VERSION or data.get("kind") != "minmax":
+                raise ConfigError(
+                    f"normaliser: expected schema_version {SCHEMA_VERSION} and kind 'minmax', got "
+                    f"{data.get('schema_version')!r} and {data.get('kind')!r}"
+                )
+            return cls(torch.tensor(data["low"]), torch.tensor(data["high"]))
+        except (KeyError, TypeError, ValueError) as exc:
+            raise ConfigError(f"normaliser: malformed data ({exc})") from None
+
+    def save(self, path: str | Path) -> None:
+        """Write JSON atomically (a temporary file renamed over ``path``)."""
+        path = Path(path)
+        tmp = path.with_name(path.name + ".tmp")
+        tmp.write_text(json.dumps(self.to_dict(), indent=2))
+        os.replace(tmp, path)
+
+    @classmethod
+    def load(cls, path: str | Path) -> MotionNormalizer:
+        path = Path(path)
+        try:
+            data = json.loads(path.read_text())
+        except FileNotFoundError:
+            raise ConfigError(f"{path}: normaliser file not found") from None
+        except json.JSONDecodeError as exc:
+            raise ConfigError(f"{path}: expected normaliser JSON ({exc.msg} at line {exc.lineno})") from None
+        return cls.from_dict(data)

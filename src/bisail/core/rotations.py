@@ -1,0 +1,131 @@
+"""SO(3) and SE(3) maths in torch, batched over any leading dimensions.
+
+Conventions (DESIGN.md):
+- rot6d is the first two *columns* of a rotation matrix, concatenated: ``[R[:, 0], R[:, 1]]``;
+  the identity is ``[1, 0, 0, 0, 1, 0]``. Decoding is Gram-Schmidt (Zhou et al. 2019).
+- Quaternions are scalar-first ``(w, x, y, z)``, as in MuJoCo. roma (used underneath) is
+  scalar-last; this module is the only place that reorders.
+- A twist ``xi`` is ``[v (3) | w (3)]``: translational part first, rotation vector second.
+- A pose is a homogeneous matrix ``(..., 4, 4)``.
+
+SO(3) exp/log come from roma (Rodrigues; log through a quaternion, stable near 0 and near pi).
+SE(3) exp/log are written here, with Taylor expansions near angle 0.
+"""
+
+from __future__ import annotations
+
+import roma
+import torch
+
+# Below this angle (rad) the closed forms of the SE(3) V-matrix coefficients lose precision in
+# float32, so their Taylor series (three terms, error < 1e-13) are used instead.
+_SMALL_ANGLE = 0.05
+
+
+def matrix_to_rot6d(rot: torch.Tensor) -> torch.Tensor:
+    """Rotation matrices ``(..., 3, 3)`` -> rot6d ``(..., 6)``: first two columns, concatenated."""
+    return torch.cat([rot[..., :, 0], rot[..., :, 1]], dim=-1)
+
+
+def rot6d_to_matrix(d6: torch.Tensor) -> torch.Tensor:
+    """rot6d ``(..., 6)`` -> rotation matrices ``(..., 3, 3)`` by Gram-Schmidt on the two columns."""
+    columns = torch.stack([d6[..., 0:3], d6[..., 3:6]], dim=-1)  # (..., 3, 2)
+    return roma.special_gramschmidt(columns)
+
+
+def quaternion_to_matrix(quat: torch.Tensor) -> torch.Tensor:
+    """Quaternions ``(..., 4)`` (w, x, y, z; normalised here) -> rotation matrices ``(..., 3, 3)``."""
+    xyzw = torch.cat([quat[..., 1:4], quat[..., 0:1]], dim=-1)
+    return roma.unitquat_to_rotmat(xyzw / xyzw.norm(dim=-1, keepdim=True))
+
+
+def matrix_to_quaternion(rot: torch.Tensor) -> torch.Tensor:
+    """Rotation matrices ``(..., 3, 3)`` -> unit quaternions ``(..., 4)`` (w, x, y, z) with w >= 0."""
+    xyzw = roma.rotmat_to_unitquat(rot)
+    wxyz = torch.cat([xyzw[..., 3:4], xyzw[..., 0:3]], dim=-1)
+    sign = torch.where(wxyz[..., :1] < 0, -1.0, 1.0).to(wxyz.dtype)
+    return wxyz * sign
+
+
+def hat(w: torch.Tensor) -> torch.Tensor:
+    """Vectors ``(..., 3)`` -> skew-symmetric matrices ``(..., 3, 3)`` with ``hat(w) @ v == w x v``."""
+    zero = torch.zeros_like(w[..., 0])
+    wx, wy, wz = w.unbind(-1)
+    rows = [
+        torch.stack([zero, -wz, wy], dim=-1),
+        torch.stack([wz, zero, -wx], dim=-1),
+        torch.stack([-wy, wx, zero], dim=-1),
+    ]
+    return torch.stack(rows, dim=-2)
+
+
+def so3_exp(w: torch.Tensor) -> torch.Tensor:
+    """Rotation vectors ``(..., 3)`` -> rotation matrices ``(..., 3, 3)``."""
+    return roma.rotvec_to_rotmat(w)
+
+
+def so3_log(rot: torch.Tensor) -> torch.Tensor:
+    """Rotation matrices ``(..., 3, 3)`` -> rotation vectors ``(..., 3)`` with norm in ``[0, pi]``."""
+    return roma.rotmat_to_rotvec(rot)
+
+
+def _angle_and_masks(w: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+    """Angle ``|w|`` safe to differentiate at 0, its square, and the small-angle mask, all ``(...,)``."""
+    theta2 = (w * w).sum(-1)
+    small = theta2 < _SMALL_ANGLE**2
+    # Evaluate the closed forms at a harmless angle where the Taylor branch is used (keeps grads finite).
+    theta = torch.sqrt(torch.where(small, torch.ones_like(theta2), theta2))
+    return theta, theta2, small
+
+
+def _v_coefficients(w: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    """Coefficients ``b, c`` of the SE(3) left Jacobian ``V = I + b W + c W^2``, each ``(...,)``."""
+    theta, theta2, small = _angle_and_masks(w)
+    b_exact = (1 - torch.cos(theta)) / theta**2
+    c_exact = (theta - torch.sin(theta)) / theta**3
+    b_taylor = 0.5 - theta2 / 24 + theta2**2 / 720
+    c_taylor = 1 / 6 - theta2 / 120 + theta2**2 / 5040
+    return torch.where(small, b_taylor, b_exact), torch.where(small, c_taylor, c_exact)
+
+
+def _v_inverse_coefficient(w: torch.Tensor) -> torch.Tensor:
+    """Coefficient ``d`` of ``V^-1 = I - W / 2 + d W^2``, ``(...,)``."""
+    theta, theta2, small = _angle_and_masks(w)
+    d_exact = (1 - theta * torch.sin(theta) / (2 * (1 - torch.cos(theta)))) / theta**2
+    d_taylor = 1 / 12 + theta2 / 720 + theta2**2 / 30240
+    return torch.where(small, d_taylor, d_exact)
+
+
+def make_pose(pos: torch.Tensor, rot: torch.Tensor) -> torch.Tensor:
+    """Positions ``(..., 3)`` and rotations ``(..., 3, 3)`` -> homogeneous poses ``(..., 4, 4)``."""
+    top = torch.cat([rot, pos[..., :, None]], dim=-1)
+    bottom = torch.zeros_like(top[..., :1, :])
+    bottom[..., 0, 3] = 1
+    return torch.cat([top, bottom], dim=-2)
+
+
+def pose_inverse(pose: torch.Tensor) -> torch.Tensor:
+    """Inverse of homogeneous poses ``(..., 4, 4)``."""
+    rot_t = pose[..., :3, :3].transpose(-1, -2)
+    return make_pose(-(rot_t @ pose[..., :3, 3:4])[..., 0], rot_t)
+
+
+def se3_exp(xi: torch.Tensor) -> torch.Tensor:
+    """Twists ``(..., 6)`` ``[v | w]`` -> poses ``(..., 4, 4)``."""
+    v, w = xi[..., :3], xi[..., 3:]
+    big_w = hat(w)
+    b, c = _v_coefficients(w)
+    eye = torch.eye(3, dtype=xi.dtype, device=xi.device).expand(big_w.shape)
+    v_mat = eye + b[..., None, None] * big_w + c[..., None, None] * (big_w @ big_w)
+    return make_pose((v_mat @ v[..., :, None])[..., 0], so3_exp(w))
+
+
+def se3_log(pose: torch.Tensor) -> torch.Tensor:
+    """Poses ``(..., 4, 4)`` -> twists ``(..., 6)`` ``[v | w]`` with ``|w|`` in ``[0, pi]``."""
+    w = so3_log(pose[..., :3, :3])
+    big_w = hat(w)
+    d = _v_inverse_coefficient(w)
+    eye = torch.eye(3, dtype=pose.dtype, device=pose.device).expand(big_w.shape)
+    v_inv = eye - 0.5 * big_w + d[..., None, None] * (big_w @ big_w)
+    v = (v_inv @ pose[..., :3, 3:4])[..., 0]
+    return torch.cat([v, w], dim=-1)

@@ -1,0 +1,347 @@
+"""``DualArm``: a dual-arm robot in MuJoCo, in bisail's world frame.
+
+World frame (DESIGN.md): x forward, y left, z up, origin midway between the two arm bases on the
+table top. A joint vector ``q`` is ``(nq,)`` or ``(B, nq)``: the left arm's joints then the right
+arm's (grippers excluded). End-effector poses are ``pos (B, 2, 3)`` and ``rot (B, 2, 3, 3)``, arm 0
+left. A gripper value is in ``[0, 1]``: 0 closed, 1 open. Everything here is numpy, float64.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import cached_property
+from pathlib import Path
+from typing import Literal
+
+import mujoco
+import numpy as np
+
+from bisail.core.errors import ShapeError
+from bisail.embodiment.build import SIDES, build_model, ee_site_name, joint_id, prefix
+from bisail.embodiment.ik import IKResult, IKSettings, solve_ik
+from bisail.embodiment.spec import RobotSpec, load_spec
+
+CollisionKind = Literal["self", "inter_arm", "environment"]
+
+
+@dataclass(frozen=True)
+class Contact:
+    """One penetrating contact: its class, the two bodies, and the penetration depth (m, > 0)."""
+
+    kind: CollisionKind
+    body1: str
+    body2: str
+    depth: float
+
+
+@dataclass(frozen=True)
+class Collisions:
+    """The contacts of one state, by class."""
+
+    contacts: list[Contact] = field(default_factory=list)
+
+    def of(self, kind: CollisionKind) -> list[Contact]:
+        return [c for c in self.contacts if c.kind == kind]
+
+    @property
+    def self_collision(self) -> bool:
+        return bool(self.of("self"))
+
+    @property
+    def inter_arm(self) -> bool:
+        return bool(self.of("inter_arm"))
+
+    @property
+    def environment(self) -> bool:
+        return bool(self.of("environment"))
+
+    @property
+    def any(self) -> bool:
+        return bool(self.contacts)
+
+
+@dataclass(frozen=True)
+class Arm:
+    """Indices of one arm in the assembled model."""
+
+    side: str
+    joint_names: list[str]
+    qpos_idx: np.ndarray  # (n,) into data.qpos
+    dof_idx: np.ndarray  # (n,) into Jacobian columns
+    lower: np.ndarray  # (n,)
+    upper: np.ndarray  # (n,)
+    site_id: int
+    root_body: int
+    gripper_qpos_idx: np.ndarray  # (g,)
+    gripper_open: np.ndarray  # (g,)
+    gripper_closed: np.ndarray  # (g,)
+
+
+class DualArm:
+    """A dual-arm robot: kinematics, Jacobians, manipulability, IK and classified collisions."""
+
+    def __init__(self, spec: RobotSpec) -> None:
+        self.spec = spec
+        self.name = spec.name
+        self.model, self.excluded_pairs = build_model(spec, self._default_qpos)
+        self.data = mujoco.MjData(self.model)
+        self.arms = tuple(self._arm(side) for side in SIDES)
+        self.nq = sum(len(a.joint_names) for a in self.arms)
+        self._split = len(self.arms[0].joint_names)
+        self._side_of_root = {a.root_body: i for i, a in enumerate(self.arms)}
+        self.data.qpos[:] = self._default_qpos(self.model)[0]
+
+    @classmethod
+    def load(cls, name_or_path: str | Path) -> DualArm:
+        """A built-in embodiment by name (``aloha``, ``dual_panda``) or a robot description file."""
+        return cls(load_spec(name_or_path))
+
+    # -- construction -------------------------------------------------------------------------
+
+    def _joint(self, model: mujoco.MjModel, side: str, name: str) -> int:
+        return joint_id(model, self.spec, side, name)
+
+    def _default_qpos(self, model: mujoco.MjModel) -> list[np.ndarray]:
+        """Home pose with grippers open and closed (the model's own qpos0 elsewhere)."""
+        poses = []
+        for grip in ("open", "closed"):
+            qpos = model.qpos0.copy()
+            for side in SIDES:
+                arm = self.spec.arms[side]
+                ids = [self._joint(model, side, j) for j in arm.joints]
+                home = arm.home if arm.home is not None else [_mid(model, j) for j in ids]
+                qpos[[model.jnt_qposadr[j] for j in ids]] = home
+                if arm.gripper is not None:
+                    gids = [self._joint(model, side, j) for j in arm.gripper.joints]
+                    qpos[[model.jnt_qposadr[j] for j in gids]] = getattr(arm.gripper, grip)
+            poses.append(qpos)
+        return poses
+
+    def _arm(self, side: str) -> Arm:
+        m, arm = self.model, self.spec.arms[side]
+        ids = [self._joint(m, side, j) for j in arm.joints]
+        ranges = np.array([_range(m, j) for j in ids])
+        gids = [self._joint(m, side, j) for j in arm.gripper.joints] if arm.gripper else []
+        return Arm(
+            side=side,
+            joint_names=[prefix(self.spec, side) + j for j in arm.joints],
+            qpos_idx=np.array([m.jnt_qposadr[j] for j in ids]),
+            dof_idx=np.array([m.jnt_dofadr[j] for j in ids]),
+            lower=ranges[:, 0],
+            upper=ranges[:, 1],
+            site_id=mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SITE, ee_site_name(side)),
+            root_body=int(m.body_rootid[m.jnt_bodyid[ids[0]]]),
+            gripper_qpos_idx=np.array([m.jnt_qposadr[j] for j in gids], dtype=int),
+            gripper_open=np.array(arm.gripper.open if arm.gripper else []),
+            gripper_closed=np.array(arm.gripper.closed if arm.gripper else []),
+        )
+
+    # -- joint space --------------------------------------------------------------------------
+
+    @property
+    def joint_names(self) -> list[str]:
+        return self.arms[0].joint_names + self.arms[1].joint_names
+
+    @property
+    def lower(self) -> np.ndarray:
+        """Lower joint limits ``(nq,)``."""
+        return np.concatenate([a.lower for a in self.arms])
+
+    @property
+    def upper(self) -> np.ndarray:
+        """Upper joint limits ``(nq,)``."""
+        return np.concatenate([a.upper for a in self.arms])
+
+    @cached_property
+    def home(self) -> np.ndarray:
+        """Home configuration ``(nq,)``."""
+        qpos = self._default_qpos(self.model)[0]
+        return np.concatenate([qpos[a.qpos_idx] for a in self.arms])
+
+    def split(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``(..., nq)`` -> left ``(..., nL)``, right ``(..., nR)``."""
+        return q[..., : self._split], q[..., self._split :]
+
+    def random_q(self, n: int, rng: np.random.Generator) -> np.ndarray:
+        """Uniform joint configurations within limits, ``(n, nq)``."""
+        return rng.uniform(self.lower, self.upper, size=(n, self.nq))
+
+    def within_limits(self, q: np.ndarray, tol: float = 1e-9) -> np.ndarray:
+        """``(B, nq)`` -> ``(B,)`` bool."""
+        q = self._batch(q)
+        return ((q >= self.lower - tol) & (q <= self.upper + tol)).all(axis=-1)
+
+    def _batch(self, q: np.ndarray) -> np.ndarray:
+        q = np.asarray(q, dtype=np.float64)
+        q = q[None] if q.ndim == 1 else q
+        if q.ndim != 2 or q.shape[1] != self.nq:
+            raise ShapeError(f"q: expected shape ({self.nq},) or (B, {self.nq}) for {self.name}, got {q.shape}")
+        if not np.isfinite(q).all():
+            raise ShapeError("q: contains NaN or infinite values")
+        return q
+
+    # -- grippers -----------------------------------------------------------------------------
+
+    def gripper_to_joints(self, side: int, g: float) -> np.ndarray:
+        """Gripper value in [0, 1] (0 closed, 1 open) -> finger joint positions of arm ``side``."""
+        arm = self.arms[side]
+        return arm.gripper_closed + np.clip(g, 0.0, 1.0) * (arm.gripper_open - arm.gripper_closed)
+
+    def joints_to_gripper(self, side: int, fingers: np.ndarray) -> float:
+        """Finger joint positions -> gripper value in [0, 1] (least squares over the fingers)."""
+        arm = self.arms[side]
+        span = arm.gripper_open - arm.gripper_closed
+        if span.size == 0:
+            return 1.0
+        return float(np.clip(np.dot(fingers - arm.gripper_closed, span) / np.dot(span, span), 0.0, 1.0))
+
+    def set_state(self, q: np.ndarray, grip: np.ndarray | None = None) -> None:
+        """Write one configuration ``(nq,)`` and optional grippers ``(2,)`` into ``self.data``."""
+        for i, (arm, qa) in enumerate(zip(self.arms, self.split(np.asarray(q)), strict=True)):
+            self.data.qpos[arm.qpos_idx] = qa
+            if grip is not None and arm.gripper_qpos_idx.size:
+                self.data.qpos[arm.gripper_qpos_idx] = self.gripper_to_joints(i, grip[i])
+        mujoco.mj_kinematics(self.model, self.data)
+
+    # -- kinematics ---------------------------------------------------------------------------
+
+    def ee_pose(self) -> tuple[np.ndarray, np.ndarray]:
+        """End-effector poses in the current ``self.data``: ``pos (2, 3)``, ``rot (2, 3, 3)``."""
+        pos = np.stack([self.data.site_xpos[a.site_id] for a in self.arms])
+        rot = np.stack([self.data.site_xmat[a.site_id].reshape(3, 3) for a in self.arms])
+        return pos.copy(), rot.copy()
+
+    def fk(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Joint configurations ``(B, nq)`` -> end-effector ``pos (B, 2, 3)``, ``rot (B, 2, 3, 3)``."""
+        q = self._batch(q)
+        pos, rot = np.empty((len(q), 2, 3)), np.empty((len(q), 2, 3, 3))
+        for b, qb in enumerate(q):
+            self.set_state(qb)
+            pos[b], rot[b] = self.ee_pose()
+        return pos, rot
+
+    def arm_jacobian(self, side: int) -> np.ndarray:
+        """Jacobian ``(6, n)`` of arm ``side``'s end-effector in the current state: rows
+        ``[linear velocity of the site point; angular velocity]``, both in the world frame."""
+        mujoco.mj_comPos(self.model, self.data)
+        jacp, jacr = np.zeros((3, self.model.nv)), np.zeros((3, self.model.nv))
+        arm = self.arms[side]
+        mujoco.mj_jacSite(self.model, self.data, jacp, jacr, arm.site_id)
+        return np.vstack([jacp[:, arm.dof_idx], jacr[:, arm.dof_idx]])
+
+    def jacobian(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``(B, nq)`` -> per-arm Jacobians ``(B, 6, nL)``, ``(B, 6, nR)`` (see ``arm_jacobian``)."""
+        q = self._batch(q)
+        out = [np.empty((len(q), 6, len(a.joint_names))) for a in self.arms]
+        for b, qb in enumerate(q):
+            self.set_state(qb)
+            for side in range(2):
+                out[side][b] = self.arm_jacobian(side)
+        return out[0], out[1]
+
+    def manipulability(self, q: np.ndarray) -> np.ndarray:
+        """Yoshikawa's measure ``sqrt(det(J J^T))`` per arm, ``(B, nq)`` -> ``(B, 2)``."""
+        jacs = self.jacobian(q)
+        return np.stack([np.sqrt(np.clip(np.linalg.det(j @ j.swapaxes(-1, -2)), 0, None)) for j in jacs], -1)
+
+    def ik(
+        self,
+        target_pos: np.ndarray,
+        target_rot: np.ndarray,
+        q0: np.ndarray | None = None,
+        settings: IKSettings | None = None,
+        seed: int = 0,
+    ) -> IKResult:
+        """Joint configurations reaching end-effector targets ``pos (B, 2, 3)``, ``rot (B, 2, 3, 3)``.
+
+        Damped least squares on MuJoCo Jacobians, joints clamped to their limits, random restarts
+        when a start fails (see ``bisail.embodiment.ik``). ``q0 (B, nq)`` defaults to ``home``.
+        """
+        target_pos = np.asarray(target_pos, dtype=np.float64)
+        target_rot = np.asarray(target_rot, dtype=np.float64)
+        if target_pos.ndim == 2:
+            target_pos, target_rot = target_pos[None], target_rot[None]
+        batch = len(target_pos)
+        if target_pos.shape != (batch, 2, 3) or target_rot.shape != (batch, 2, 3, 3):
+            raise ShapeError(
+                f"IK targets: expected (B, 2, 3) and (B, 2, 3, 3), got {target_pos.shape}, {target_rot.shape}"
+            )
+        q0 = np.broadcast_to(self.home, (batch, self.nq)) if q0 is None else self._batch(q0)
+        return solve_ik(self, target_pos, target_rot, q0, settings or IKSettings(), seed)
+
+    # -- collisions ---------------------------------------------------------------------------
+
+    def _classify(self, body1: int, body2: int) -> tuple[CollisionKind, int | None, int | None]:
+        s1 = self._side_of_root.get(int(self.model.body_rootid[body1]))
+        s2 = self._side_of_root.get(int(self.model.body_rootid[body2]))
+        if s1 is not None and s1 == s2:
+            return "self", s1, s2
+        if s1 is not None and s2 is not None:
+            return "inter_arm", s1, s2
+        return "environment", s1, s2
+
+    def _contacts_now(self, first_only: bool = False) -> list[Contact]:
+        mujoco.mj_collision(self.model, self.data)
+        found = []
+        for contact in self.data.contact[: self.data.ncon]:
+            if contact.dist >= 0:
+                continue
+            b1, b2 = int(self.model.geom_bodyid[contact.geom1]), int(self.model.geom_bodyid[contact.geom2])
+            kind, s1, s2 = self._classify(b1, b2)
+            if kind == "environment" and s1 is None and s2 is None:
+                continue  # two scene objects touching is not the robot's collision
+            found.append(Contact(kind, self.model.body(b1).name, self.model.body(b2).name, -float(contact.dist)))
+            if first_only:
+                break
+        return found
+
+    def collisions(self, q: np.ndarray, grip: np.ndarray | None = None) -> list[Collisions]:
+        """Classified penetrating contacts per state, ``q (B, nq)``, ``grip (B, 2)`` (default open)."""
+        q = self._batch(q)
+        grips = np.ones((len(q), 2)) if grip is None else np.broadcast_to(grip, (len(q), 2))
+        out = []
+        for qb, gb in zip(q, grips, strict=True):
+            self.set_state(qb, gb)
+            out.append(Collisions(self._contacts_now()))
+        return out
+
+    def in_collision(self, q: np.ndarray, grip: np.ndarray | None = None) -> np.ndarray:
+        """``(B, nq)`` -> ``(B,)`` bool: any self, inter-arm or environment penetration."""
+        q = self._batch(q)
+        grips = np.ones((len(q), 2)) if grip is None else np.broadcast_to(grip, (len(q), 2))
+        hits = np.zeros(len(q), dtype=bool)
+        for b, (qb, gb) in enumerate(zip(q, grips, strict=True)):
+            self.set_state(qb, gb)
+            hits[b] = bool(self._contacts_now(first_only=True))
+        return hits
+
+    # -- description --------------------------------------------------------------------------
+
+    def base_poses(self) -> np.ndarray:
+        """World poses of the two arm bases (the bodies their chains hang from), ``(2, 4, 4)``."""
+        mujoco.mj_kinematics(self.model, self.data)
+        poses = np.tile(np.eye(4), (2, 1, 1))
+        for i, arm in enumerate(self.arms):
+            poses[i, :3, :3] = self.data.xmat[arm.root_body].reshape(3, 3)
+            poses[i, :3, 3] = self.data.xpos[arm.root_body]
+        return poses
+
+    def workspace(self, samples: int = 2000, seed: int = 0) -> np.ndarray:
+        """Bounding box ``(2, 2, 3)`` [arm, min/max, xyz] of end-effector positions over random
+        collision-free configurations (an estimate; more samples, a tighter one)."""
+        rng = np.random.default_rng(seed)
+        q = self.random_q(samples, rng)
+        free = q[~self.in_collision(q)]
+        pos, _ = self.fk(free if len(free) else q)
+        return np.stack([pos.min(axis=0), pos.max(axis=0)], axis=1)
+
+
+def _range(model: mujoco.MjModel, jid: int) -> tuple[float, float]:
+    if model.jnt_limited[jid]:
+        return float(model.jnt_range[jid, 0]), float(model.jnt_range[jid, 1])
+    return -np.pi, np.pi
+
+
+def _mid(model: mujoco.MjModel, jid: int) -> float:
+    lo, hi = _range(model, jid)
+    return (lo + hi) / 2

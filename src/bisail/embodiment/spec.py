@@ -1,0 +1,160 @@
+"""The robot description file: which model, which joints make each arm, where the end effectors are.
+
+Built-in embodiments are such files (``robots/*.yaml`` in this package); a user's own robot is one
+more (README, "Your own robot"). Paths may be absolute, relative to the file, or ``pkg://module/path``
+inside an installed Python package (so the ALOHA and Panda models are read from their wheels).
+"""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+from pathlib import Path
+from typing import Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+from bisail.core.errors import EmbodimentError, MissingDependencyError
+
+BUILTIN_DIR = Path(__file__).parent / "robots"
+# Which pip extra provides a module that a built-in description reads from.
+_EXTRA_FOR_MODULE = {"pybullet_data": "franka", "gym_aloha": "core install"}
+
+Vec3 = tuple[float, float, float]
+Quat = tuple[float, float, float, float]
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class Pose(_Strict):
+    """A rigid transform: position (m) and scalar-first unit quaternion (w, x, y, z)."""
+
+    pos: Vec3 = (0.0, 0.0, 0.0)
+    quat: Quat = (1.0, 0.0, 0.0, 0.0)
+
+
+class EndEffector(_Strict):
+    """The tool frame, fixed on ``body``: z along the approach direction, y along the finger opening."""
+
+    body: str
+    pos: Vec3 = (0.0, 0.0, 0.0)
+    quat: Quat = (1.0, 0.0, 0.0, 0.0)
+
+
+class Gripper(_Strict):
+    """Finger joints and their values when fully open (gripper 1) and closed (gripper 0)."""
+
+    joints: list[str]
+    open: list[float]
+    closed: list[float]
+
+    @model_validator(mode="after")
+    def _same_lengths(self) -> Gripper:
+        if not (len(self.joints) == len(self.open) == len(self.closed)):
+            raise ValueError("gripper joints, open and closed must have the same length")
+        return self
+
+
+class ArmSpec(_Strict):
+    """One arm. ``model``/``base`` only when each arm is its own file (e.g. one URDF used twice)."""
+
+    joints: list[str] = Field(min_length=1)
+    ee: EndEffector
+    gripper: Gripper | None = None
+    home: list[float] | None = None
+    model: str | None = None
+    base: Pose | None = None
+
+    @model_validator(mode="after")
+    def _home_length(self) -> ArmSpec:
+        if self.home is not None and len(self.home) != len(self.joints):
+            raise ValueError(f"home has {len(self.home)} values for {len(self.joints)} joints")
+        return self
+
+
+class Table(_Strict):
+    """A box table whose top face is at z = 0 (the world frame's origin is on the table top)."""
+
+    center: tuple[float, float] = (0.0, 0.0)
+    size: tuple[float, float] = (1.0, 1.2)
+    thickness: float = 0.04
+
+
+class RobotSpec(_Strict):
+    """A dual-arm robot: either one ``model`` holding both arms, or one ``model`` per arm."""
+
+    name: str
+    model: str | None = None
+    transform: Pose = Pose()
+    remove_bodies: list[str] = []
+    arms: dict[Literal["left", "right"], ArmSpec]
+    table: Table | None = None
+    source: Path | None = None  # the file this was read from; relative paths resolve against it
+
+    @model_validator(mode="after")
+    def _one_model_per_layout(self) -> RobotSpec:
+        if set(self.arms) != {"left", "right"}:
+            raise ValueError("arms must name exactly 'left' and 'right'")
+        per_arm = [arm.model is not None for arm in self.arms.values()]
+        if self.model is None and not all(per_arm):
+            raise ValueError("give either a top-level 'model' or a 'model' for each arm")
+        if self.model is not None and any(per_arm):
+            raise ValueError("give a top-level 'model' or per-arm models, not both")
+        return self
+
+    def resolve(self, path: str) -> Path:
+        """Resolve a model path (absolute, relative to the description, or ``pkg://module/rest``)."""
+        if path.startswith("pkg://"):
+            module, _, rest = path[len("pkg://") :].partition("/")
+            found = importlib.util.find_spec(module)
+            if found is None or not found.submodule_search_locations:
+                extra = _EXTRA_FOR_MODULE.get(module)
+                hint = f" (pip install 'bisail[{extra}]')" if extra and extra != "core install" else ""
+                raise MissingDependencyError(
+                    f"robot '{self.name}': needs the Python package '{module}', which is not installed{hint}"
+                )
+            resolved = Path(next(iter(found.submodule_search_locations))) / rest
+        else:
+            resolved = Path(path).expanduser()
+            if not resolved.is_absolute() and self.source is not None:
+                resolved = self.source.parent / resolved
+        if not resolved.is_file():
+            raise EmbodimentError(f"robot '{self.name}': model file {resolved} not found")
+        return resolved
+
+
+def builtin_names() -> list[str]:
+    return sorted(p.stem for p in BUILTIN_DIR.glob("*.yaml"))
+
+
+def load_spec(name_or_path: str | Path) -> RobotSpec:
+    """Read a built-in embodiment by name, or a user's description file (YAML or JSON)."""
+    text_name = str(name_or_path)
+    path = BUILTIN_DIR / f"{text_name}.yaml" if text_name in builtin_names() else Path(text_name).expanduser()
+    if not path.is_file():
+        looks_like_file = path.suffix in {".yaml", ".yml", ".json"} or "/" in text_name
+        if looks_like_file:
+            raise EmbodimentError(f"{path}: robot description file not found")
+        raise EmbodimentError(
+            f"unknown embodiment '{text_name}': expected one of {', '.join(builtin_names())} "
+            "or a path to a robot description (.yaml/.json)"
+        )
+    if path.suffix in {".urdf", ".xml"}:
+        raise EmbodimentError(
+            f"{path}: expected a robot description (.yaml/.json) that names this model and its arms' joints"
+        )
+    try:
+        raw = json.loads(path.read_text()) if path.suffix == ".json" else yaml.safe_load(path.read_text())
+    except (json.JSONDecodeError, yaml.YAMLError) as exc:
+        raise EmbodimentError(f"{path}: not valid {path.suffix[1:].upper()} ({str(exc).splitlines()[0]})") from None
+    if not isinstance(raw, dict):
+        raise EmbodimentError(f"{path}: expected a mapping with 'name' and 'arms' at the top level")
+    try:
+        return RobotSpec(**raw, source=path.resolve())
+    except ValidationError as exc:
+        first = exc.errors()[0]
+        where = ".".join(str(p) for p in first["loc"]) or "(top level)"
+        raise EmbodimentError(f"{path}: invalid robot description at '{where}': {first['msg']}") from None

@@ -1,0 +1,115 @@
+"""Kinematics of our MuJoCo path against pinocchio (Panda URDF), finite differences (ALOHA MJCF),
+and the frame conventions of DESIGN.md."""
+
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+import pybullet_data
+import pytest
+from scipy.spatial.transform import Rotation
+
+PANDA_URDF = Path(pybullet_data.getDataPath()) / "franka_panda" / "panda.urdf"
+
+
+@pytest.fixture(scope="module")
+def panda_pin():
+    model = pin.buildModelFromUrdf(str(PANDA_URDF))
+    return model, model.createData(), model.getFrameId("panda_grasptarget")
+
+
+def test_panda_fk_and_jacobian_match_pinocchio(dual_panda, panda_pin):
+    model, data, frame = panda_pin
+    rng = np.random.default_rng(0)
+    qs = dual_panda.random_q(120, rng)
+    pos, rot = dual_panda.fk(qs)
+    jac_left, jac_right = dual_panda.jacobian(qs)
+    bases = dual_panda.base_poses()
+    for b, q in enumerate(qs):
+        for side, (q_arm, jac) in enumerate(zip(dual_panda.split(q), (jac_left, jac_right), strict=True)):
+            q_pin = np.zeros(model.nq)
+            q_pin[:7] = q_arm
+            pin.forwardKinematics(model, data, q_pin)
+            pin.updateFramePlacements(model, data)
+            placement = data.oMf[frame]
+            base_r, base_p = bases[side, :3, :3], bases[side, :3, 3]
+            np.testing.assert_allclose(pos[b, side], base_p + base_r @ placement.translation, atol=1e-6)
+            np.testing.assert_allclose(rot[b, side], base_r @ placement.rotation, atol=1e-6)
+            j_pin = pin.computeFrameJacobian(model, data, q_pin, frame, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED)
+            expected = np.vstack([base_r @ j_pin[:3, :7], base_r @ j_pin[3:, :7]])
+            np.testing.assert_allclose(jac[b], expected, atol=1e-6)
+
+
+def test_aloha_jacobian_matches_finite_differences(aloha):
+    rng = np.random.default_rng(1)
+    eps = 1e-6
+    for q in aloha.random_q(20, rng):
+        jl, jr = aloha.jacobian(q)
+        pos0, rot0 = aloha.fk(q)
+        for side, jac in enumerate((jl, jr)):
+            offset = 6 * side
+            for k in range(6):
+                dq = np.zeros(aloha.nq)
+                dq[offset + k] = eps
+                pos1, rot1 = aloha.fk(q + dq)
+                lin = (pos1[0, side] - pos0[0, side]) / eps
+                ang = Rotation.from_matrix(rot1[0, side] @ rot0[0, side].T).as_rotvec() / eps
+                np.testing.assert_allclose(jac[0, :3, k], lin, atol=2e-5)
+                np.testing.assert_allclose(jac[0, 3:, k], ang, atol=2e-5)
+
+
+def test_manipulability_is_sqrt_det_jjt(robot):
+    rng = np.random.default_rng(2)
+    qs = robot.random_q(10, rng)
+    jl, jr = robot.jacobian(qs)
+    w = robot.manipulability(qs)
+    for side, jac in enumerate((jl, jr)):
+        singular = np.linalg.svd(jac, compute_uv=False)  # sqrt(det(J J^T)) = product of singular values
+        np.testing.assert_allclose(w[:, side], singular.prod(axis=1), rtol=1e-6)
+
+
+def test_aloha_stretched_arm_is_singular(aloha):
+    # Elbow and wrist straight (all zero): shoulder, elbow and wrist pitch axes are parallel, and the
+    # roll axes align: a classic singular configuration.
+    q = np.zeros(aloha.nq)
+    q[2] = -np.arctan2(0.05955, 0.3)  # cancel the upper arm's offset so the arm is a straight line
+    assert aloha.manipulability(q)[0, 0] < 1e-3 * aloha.manipulability(aloha.home)[0, 0]
+
+
+def test_world_frame_convention(robot):
+    bases = robot.base_poses()[:, :3, 3]
+    np.testing.assert_allclose(bases.mean(axis=0), 0.0, atol=1e-9)  # origin midway between the bases
+    assert bases[0, 1] > 0 > bases[1, 1]  # left arm on +y
+    np.testing.assert_allclose(bases[:, 2], 0.0, atol=1e-9)  # bases on the table top, z = 0
+    pos, _ = robot.fk(robot.home)
+    assert (pos[0, :, 2] > 0.1).all()  # home end effectors above the table
+    assert pos[0, 0, 1] > pos[0, 1, 1]
+
+
+def test_table_top_is_at_zero(robot):
+    import mujoco
+
+    m, d = robot.model, robot.data
+    mujoco.mj_kinematics(m, d)
+    table = [i for i in range(m.ngeom) if m.geom(i).name == "table"]
+    assert table, "expected a geom named 'table'"
+    top = max(d.geom_xpos[i][2] + _half_height(m, d, i) for i in table)
+    assert abs(top) < 1e-6
+
+
+def _half_height(m, d, i):
+    import mujoco
+
+    if m.geom_type[i] == mujoco.mjtGeom.mjGEOM_BOX:
+        return float(np.abs(d.geom_xmat[i].reshape(3, 3)) @ m.geom_size[i] @ [0, 0, 1])
+    mesh = m.geom_dataid[i]
+    verts = m.mesh_vert[m.mesh_vertadr[mesh] : m.mesh_vertadr[mesh] + m.mesh_vertnum[mesh]]
+    return float((verts @ d.geom_xmat[i].reshape(3, 3).T)[:, 2].max())
+
+
+def test_gripper_mapping(robot):
+    for side, arm in enumerate(robot.arms):
+        np.testing.assert_allclose(robot.gripper_to_joints(side, 0.0), arm.gripper_closed)
+        np.testing.assert_allclose(robot.gripper_to_joints(side, 1.0), arm.gripper_open)
+        for g in (0.0, 0.3, 1.0):
+            assert robot.joints_to_gripper(side, robot.gripper_to_joints(side, g)) == pytest.approx(g)
