@@ -113,3 +113,16 @@ def test_gripper_mapping(robot):
         np.testing.assert_allclose(robot.gripper_to_joints(side, 1.0), arm.gripper_open)
         for g in (0.0, 0.3, 1.0):
             assert robot.joints_to_gripper(side, robot.gripper_to_joints(side, g)) == pytest.approx(g)
+
+
+def test_batched_chain_matches_mujoco(robot):
+    """The numpy ArmChain (used by IK and data generation) against MuJoCo's own kinematics."""
+    rng = np.random.default_rng(7)
+    qs = robot.random_q(300, rng)
+    pos, rot = robot.fk(qs)
+    jacs = robot.jacobian(qs)
+    for side, chain in enumerate(robot.chains):
+        c_pos, c_rot, c_jac = chain.fk_jacobian(robot.split(qs)[side])
+        np.testing.assert_allclose(c_pos, pos[:, side], atol=1e-12)
+        np.testing.assert_allclose(c_rot, rot[:, side], atol=1e-12)
+        np.testing.assert_allclose(c_jac, jacs[side], atol=1e-12)

@@ -18,7 +18,8 @@ import numpy as np
 
 from bisail.core.errors import ShapeError
 from bisail.embodiment.build import SIDES, build_model, ee_site_name, joint_id, prefix
-from bisail.embodiment.ik import IKResult, IKSettings, solve_ik
+from bisail.embodiment.chain import ArmChain
+from bisail.embodiment.ik import IKResult, IKSettings, solve_arm
 from bisail.embodiment.spec import RobotSpec, load_spec
 
 CollisionKind = Literal["self", "inter_arm", "environment"]
@@ -254,8 +255,8 @@ class DualArm:
     ) -> IKResult:
         """Joint configurations reaching end-effector targets ``pos (B, 2, 3)``, ``rot (B, 2, 3, 3)``.
 
-        Damped least squares on MuJoCo Jacobians, joints clamped to their limits, random restarts
-        when a start fails (see ``bisail.embodiment.ik``). ``q0 (B, nq)`` defaults to ``home``.
+        Damped least squares with joint limits and seeded restarts, all targets at once (see
+        ``bisail.embodiment.ik``). ``q0 (B, nq)`` defaults to ``home``.
         """
         target_pos = np.asarray(target_pos, dtype=np.float64)
         target_rot = np.asarray(target_rot, dtype=np.float64)
@@ -267,7 +268,31 @@ class DualArm:
                 f"IK targets: expected (B, 2, 3) and (B, 2, 3, 3), got {target_pos.shape}, {target_rot.shape}"
             )
         q0 = np.broadcast_to(self.home, (batch, self.nq)) if q0 is None else self._batch(q0)
-        return solve_ik(self, target_pos, target_rot, q0, settings or IKSettings(), seed)
+        settings = settings or IKSettings()
+        rng = np.random.default_rng(seed)
+        arms = [
+            solve_arm(self.chains[i], arm.lower, arm.upper, target_pos[:, i], target_rot[:, i], q0_arm, settings, rng)
+            for i, (arm, q0_arm) in enumerate(zip(self.arms, self.split(q0), strict=True))
+        ]
+        return IKResult(
+            q=np.concatenate([a.q for a in arms], axis=1),
+            success=np.stack([a.success for a in arms], axis=1),
+            pos_error=np.stack([a.pos_error for a in arms], axis=1),
+            rot_error=np.stack([a.rot_error for a in arms], axis=1),
+            iterations=arms[0].iterations + arms[1].iterations,
+        )
+
+    @cached_property
+    def chains(self) -> tuple[ArmChain, ArmChain]:
+        """Batched numpy kinematics of each arm (``ArmChain``), for many states at once."""
+        return tuple(
+            ArmChain(
+                self.model,
+                [mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_JOINT, n) for n in a.joint_names],
+                a.site_id,
+            )
+            for a in self.arms
+        )
 
     # -- collisions ---------------------------------------------------------------------------
 
@@ -280,20 +305,38 @@ class DualArm:
             return "inter_arm", s1, s2
         return "environment", s1, s2
 
-    def _contacts_now(self, first_only: bool = False) -> list[Contact]:
+    @cached_property
+    def _counts(self) -> np.ndarray:
+        """``(nbody, nbody)`` bool: a contact between these bodies is the robot's collision (not two
+        scene objects touching)."""
+        on_robot = np.isin(self.model.body_rootid, [a.root_body for a in self.arms])
+        return on_robot[:, None] | on_robot[None, :]
+
+    def _contacts_now(self) -> list[Contact]:
         mujoco.mj_collision(self.model, self.data)
         found = []
         for contact in self.data.contact[: self.data.ncon]:
             if contact.dist >= 0:
                 continue
             b1, b2 = int(self.model.geom_bodyid[contact.geom1]), int(self.model.geom_bodyid[contact.geom2])
-            kind, s1, s2 = self._classify(b1, b2)
-            if kind == "environment" and s1 is None and s2 is None:
-                continue  # two scene objects touching is not the robot's collision
+            if not self._counts[b1, b2]:
+                continue
+            kind, _, _ = self._classify(b1, b2)
             found.append(Contact(kind, self.model.body(b1).name, self.model.body(b2).name, -float(contact.dist)))
-            if first_only:
-                break
         return found
+
+    def _colliding_now(self) -> bool:
+        """Fast path of ``_contacts_now``: is there any penetrating contact that counts?"""
+        mujoco.mj_collision(self.model, self.data)
+        ncon = self.data.ncon
+        if ncon == 0:
+            return False
+        contact = self.data.contact
+        hits = contact.dist[:ncon] < 0
+        if not hits.any():
+            return False
+        bodies = self.model.geom_bodyid[contact.geom[:ncon][hits]]
+        return bool(self._counts[bodies[:, 0], bodies[:, 1]].any())
 
     def collisions(self, q: np.ndarray, grip: np.ndarray | None = None) -> list[Collisions]:
         """Classified penetrating contacts per state, ``q (B, nq)``, ``grip (B, 2)`` (default open)."""
@@ -306,14 +349,31 @@ class DualArm:
         return out
 
     def in_collision(self, q: np.ndarray, grip: np.ndarray | None = None) -> np.ndarray:
-        """``(B, nq)`` -> ``(B,)`` bool: any self, inter-arm or environment penetration."""
+        """``(B, nq)`` -> ``(B,)`` bool: any self, inter-arm or environment penetration.
+        ``grip (B, 2)`` or ``(2,)``, default open."""
         q = self._batch(q)
         grips = np.ones((len(q), 2)) if grip is None else np.broadcast_to(grip, (len(q), 2))
-        hits = np.zeros(len(q), dtype=bool)
-        for b, (qb, gb) in enumerate(zip(q, grips, strict=True)):
-            self.set_state(qb, gb)
-            hits[b] = bool(self._contacts_now(first_only=True))
+        qpos = np.broadcast_to(self.data.qpos, (len(q), self.model.nq)).copy()
+        qpos[:, self._arm_qpos_idx] = q
+        for side, arm in enumerate(self.arms):
+            if arm.gripper_qpos_idx.size:
+                span = arm.gripper_open - arm.gripper_closed
+                qpos[:, arm.gripper_qpos_idx] = arm.gripper_closed + np.clip(grips[:, side : side + 1], 0, 1) * span
+        return self.in_collision_qpos(qpos)
+
+    def in_collision_qpos(self, qpos: np.ndarray) -> np.ndarray:
+        """Full MuJoCo ``qpos (B, model.nq)`` -> ``(B,)`` bool; the hot loop of data generation."""
+        m, d = self.model, self.data
+        hits = np.zeros(len(qpos), dtype=bool)
+        for b in range(len(qpos)):
+            d.qpos[:] = qpos[b]
+            mujoco.mj_kinematics(m, d)
+            hits[b] = self._colliding_now()
         return hits
+
+    @cached_property
+    def _arm_qpos_idx(self) -> np.ndarray:
+        return np.concatenate([a.qpos_idx for a in self.arms])
 
     # -- description --------------------------------------------------------------------------
 

@@ -1,22 +1,22 @@
-"""Batched damped-least-squares inverse kinematics on MuJoCo Jacobians, with joint limits.
+"""Batched damped-least-squares inverse kinematics with joint limits, on ``ArmChain`` kinematics.
 
-Each arm is its own kinematic chain, so the two arms are solved independently. One solve iterates
-``dq = J^T (J J^T + lambda^2 I)^-1 e`` (Levenberg-Marquardt damping ``lambda^2 = l0 + l1 |e|^2``),
-clamps the step and then the joints to their limits, and stops when the position and rotation
-errors are within tolerance. A start that stalls is replaced by a random configuration within
-limits, up to ``restarts`` times, from a seeded generator (same seed, same answer).
+Each arm is its own kinematic chain, so the two arms are solved independently, every target of a
+batch at once. One iteration takes ``dq = J^T (J J^T + lambda^2 I)^-1 e`` (Levenberg-Marquardt damping
+``lambda^2 = l0 + l1 |e|^2``); joints that push against a limit they sit on are left out of the step
+(an active set) so the others take up the motion; the step is clamped, then the joints. A problem
+whose error falls by less than 10% over a window restarts, alternately from a random configuration
+within limits and from a kick around its best point so far, up to ``restarts`` times; the generator
+is seeded, so the same inputs give the same answer.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
 
-import mujoco
 import numpy as np
+from scipy.spatial.transform import Rotation
 
-if TYPE_CHECKING:
-    from bisail.embodiment.dualarm import DualArm
+from bisail.embodiment.chain import ArmChain
 
 
 @dataclass(frozen=True)
@@ -25,7 +25,7 @@ class IKSettings:
 
     pos_tol: float = 1e-4  # m
     rot_tol: float = 1e-3  # rad
-    max_iters: int = 150
+    max_iters: int = 150  # per attempt
     restarts: int = 40
     stall_window: int = 15  # restart when the error fell by less than 10% over this many iterations
     kick: float = 0.5  # std (rad) of the perturbation of the best point on alternate restarts
@@ -38,7 +38,7 @@ class IKSettings:
 @dataclass(frozen=True)
 class IKResult:
     """Joint solution ``q (B, nq)``, per-arm ``success (B, 2)``, residuals ``pos_error``, ``rot_error``
-    (B, 2) in m and rad, and the total iterations spent per target ``(B,)``."""
+    (B, 2) in m and rad, and the iterations spent per target over both arms ``(B,)``."""
 
     q: np.ndarray
     success: np.ndarray
@@ -52,100 +52,93 @@ class IKResult:
         return self.success.all(axis=1)
 
 
-def rotation_error(target_rot: np.ndarray, rot: np.ndarray) -> np.ndarray:
-    """World-frame rotation vector ``(3,)`` taking ``rot`` to ``target_rot`` (angle in [0, pi])."""
-    q_t, q_c, q_inv, q_err, w = np.empty(4), np.empty(4), np.empty(4), np.empty(4), np.empty(3)
-    mujoco.mju_mat2Quat(q_t, target_rot.reshape(9))
-    mujoco.mju_mat2Quat(q_c, rot.reshape(9))
-    mujoco.mju_negQuat(q_inv, q_c)
-    mujoco.mju_mulQuat(q_err, q_t, q_inv)
-    mujoco.mju_quat2Vel(w, q_err, 1.0)
-    return w
+@dataclass(frozen=True)
+class ArmIKResult:
+    """One arm's solutions: ``q (B, n)``, ``success (B,)``, ``pos_error``, ``rot_error``, ``iterations``."""
+
+    q: np.ndarray
+    success: np.ndarray
+    pos_error: np.ndarray
+    rot_error: np.ndarray
+    iterations: np.ndarray
 
 
 def _limited_step(
-    jac: np.ndarray, err: np.ndarray, q: np.ndarray, lower: np.ndarray, upper: np.ndarray, lam2: float
+    jac: np.ndarray, err: np.ndarray, q: np.ndarray, lower: np.ndarray, upper: np.ndarray, lam2: np.ndarray
 ) -> np.ndarray:
-    """Damped least-squares step ``(n,)`` that leaves out joints pushing against a limit they sit on
-    (an active set), so the other joints take up the motion instead of the step being clipped away."""
-    free = np.ones(len(q), dtype=bool)
-    dq = np.zeros(len(q))
-    for _ in range(len(q)):
-        j = jac[:, free]
-        dq[:] = 0.0
-        dq[free] = j.T @ np.linalg.solve(j @ j.T + lam2 * np.eye(len(err)), err)
+    """Damped least-squares steps ``(b, n)`` for ``jac (b, 6, n)``, ``err (b, 6)``, leaving out joints
+    that push against a limit they sit on."""
+    free = np.ones(q.shape, dtype=bool)
+    eye = np.eye(jac.shape[1])
+    for _ in range(q.shape[1]):
+        j = jac * free[:, None, :]
+        y = np.linalg.solve(j @ j.swapaxes(1, 2) + lam2[:, None, None] * eye, err[..., None])
+        dq = (j.swapaxes(1, 2) @ y)[..., 0]
         blocked = free & (((q <= lower + 1e-9) & (dq < 0)) | ((q >= upper - 1e-9) & (dq > 0)))
         if not blocked.any():
             break
         free &= ~blocked
-        if not free.any():
-            break
     return dq
 
 
-def _solve_arm(
-    robot: DualArm,
-    side: int,
-    p_t: np.ndarray,
-    r_t: np.ndarray,
-    q_start: np.ndarray,
+def solve_arm(
+    chain: ArmChain,
+    lower: np.ndarray,
+    upper: np.ndarray,
+    target_pos: np.ndarray,
+    target_rot: np.ndarray,
+    q0: np.ndarray,
     s: IKSettings,
     rng: np.random.Generator,
-) -> tuple[np.ndarray, bool, float, float, int]:
-    arm, data = robot.arms[side], robot.data
-    best: tuple[float, np.ndarray, float, float] | None = None
-    spent = 0
-    q = np.clip(q_start, arm.lower, arm.upper)
-    for attempt in range(s.restarts + 1):
-        if attempt:
-            # Alternate between a fresh random start and a kick from the best point so far.
-            q = rng.uniform(arm.lower, arm.upper)
-            if attempt % 2 == 0 and best is not None:
-                q = np.clip(best[1] + rng.normal(0.0, s.kick, len(q)), arm.lower, arm.upper)
-        window_start = np.inf
-        for it in range(s.max_iters):
-            spent += 1
-            data.qpos[arm.qpos_idx] = q
-            mujoco.mj_kinematics(robot.model, data)
-            e_pos = p_t - data.site_xpos[arm.site_id]
-            e_rot = rotation_error(r_t, data.site_xmat[arm.site_id])
-            pos_err, rot_err = float(np.linalg.norm(e_pos)), float(np.linalg.norm(e_rot))
-            score = pos_err + s.rot_weight * rot_err
-            if best is None or score < best[0]:
-                best = (score, q.copy(), pos_err, rot_err)
-            if pos_err <= s.pos_tol and rot_err <= s.rot_tol:
-                return q, True, pos_err, rot_err, spent
-            if it % s.stall_window == 0:
-                if score > 0.9 * window_start:
-                    break  # stalled in a local minimum: restart
-                window_start = score
-            jac = robot.arm_jacobian(side)
-            jac[3:] *= s.rot_weight
-            err = np.concatenate([e_pos, s.rot_weight * e_rot])
-            dq = _limited_step(jac, err, q, arm.lower, arm.upper, s.damping + s.damping_scale * float(err @ err))
-            dq *= min(1.0, s.max_step / max(float(np.abs(dq).max()), 1e-12))
-            q = np.clip(q + dq, arm.lower, arm.upper)
-    assert best is not None
-    return best[1], False, best[2], best[3], spent
-
-
-def solve_ik(
-    robot: DualArm, target_pos: np.ndarray, target_rot: np.ndarray, q0: np.ndarray, s: IKSettings, seed: int
-) -> IKResult:
-    """Solve a batch: ``target_pos (B, 2, 3)``, ``target_rot (B, 2, 3, 3)``, ``q0 (B, nq)``."""
-    batch = len(target_pos)
-    q = np.array(q0, dtype=np.float64, copy=True)
-    success = np.zeros((batch, 2), dtype=bool)
-    pos_error, rot_error = np.zeros((batch, 2)), np.zeros((batch, 2))
+) -> ArmIKResult:
+    """Solve ``B`` targets of one arm: ``target_pos (B, 3)``, ``target_rot (B, 3, 3)``, ``q0 (B, n)``."""
+    batch, n = q0.shape
+    q = np.clip(np.asarray(q0, dtype=np.float64), lower, upper)
+    best_q, best_score = q.copy(), np.full(batch, np.inf)
+    best_pos, best_rot = np.full(batch, np.inf), np.full(batch, np.inf)
+    success = np.zeros(batch, dtype=bool)
+    active = np.ones(batch, dtype=bool)
+    attempts = np.zeros(batch, dtype=int)
+    in_attempt = np.zeros(batch, dtype=int)
+    window_start = np.full(batch, np.inf)
     iterations = np.zeros(batch, dtype=int)
-    rng = np.random.default_rng(seed)
-    for b in range(batch):
-        robot.set_state(q[b])
-        halves = list(robot.split(q[b]))
-        for side in range(2):
-            halves[side], success[b, side], pos_error[b, side], rot_error[b, side], n = _solve_arm(
-                robot, side, target_pos[b, side], target_rot[b, side], halves[side], s, rng
-            )
-            iterations[b] += n
-        q[b] = np.concatenate(halves)
-    return IKResult(q, success, pos_error, rot_error, iterations)
+    while active.any():
+        idx = np.flatnonzero(active)
+        pos, rot, jac = chain.fk_jacobian(q[idx])
+        e_pos = target_pos[idx] - pos
+        e_rot = Rotation.from_matrix(target_rot[idx] @ rot.swapaxes(1, 2)).as_rotvec()
+        pos_err, rot_err = np.linalg.norm(e_pos, axis=1), np.linalg.norm(e_rot, axis=1)
+        score = pos_err + s.rot_weight * rot_err
+        better = score < best_score[idx]
+        best_score[idx[better]], best_q[idx[better]] = score[better], q[idx[better]]
+        best_pos[idx[better]], best_rot[idx[better]] = pos_err[better], rot_err[better]
+        iterations[idx] += 1
+        in_attempt[idx] += 1
+        done = (pos_err <= s.pos_tol) & (rot_err <= s.rot_tol)
+        success[idx[done]] = True
+        at_window = in_attempt[idx] % s.stall_window == 0
+        stalled = at_window & (score > 0.9 * window_start[idx])
+        window_start[idx[at_window]] = score[at_window]
+        restart = ~done & (stalled | (in_attempt[idx] >= s.max_iters))
+        active[idx[done]] = False
+        for i in idx[restart]:
+            attempts[i] += 1
+            if attempts[i] > s.restarts:
+                active[i] = False
+                continue
+            q[i] = rng.uniform(lower, upper)
+            if attempts[i] % 2 == 0:
+                q[i] = np.clip(best_q[i] + rng.normal(0.0, s.kick, n), lower, upper)
+            in_attempt[i], window_start[i] = 0, np.inf
+        step = ~done & ~restart
+        if step.any():
+            rows = idx[step]
+            j = jac[step].copy()
+            j[:, 3:] *= s.rot_weight
+            err = np.concatenate([e_pos[step], s.rot_weight * e_rot[step]], axis=1)
+            lam2 = s.damping + s.damping_scale * (err * err).sum(axis=1)
+            dq = _limited_step(j, err, q[rows], lower, upper, lam2)
+            dq *= np.minimum(1.0, s.max_step / np.maximum(np.abs(dq).max(axis=1), 1e-12))[:, None]
+            q[rows] = np.clip(q[rows] + dq, lower, upper)
+    q_out = np.where(success[:, None], q, best_q)
+    return ArmIKResult(q_out, success, best_pos, best_rot, iterations)

@@ -1,0 +1,125 @@
+"""Batched forward kinematics and Jacobians of one arm, in numpy, read off the compiled MuJoCo model.
+
+MuJoCo evaluates one state per call; data generation and IK need thousands at once. An ``ArmChain``
+walks the bodies from the arm's root to its end-effector site once, keeps their fixed transforms and
+joint axes, and then evaluates any batch ``q (B, n)`` with vectorised numpy, following MuJoCo's own
+``mj_kinematics`` (hinges rotate about their anchor by ``q - qpos0``; slides translate). Tested
+against MuJoCo on random configurations.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from bisail.core.errors import EmbodimentError
+
+
+def _quat_to_mat(quat: np.ndarray) -> np.ndarray:
+    mat = np.empty(9)
+    mujoco.mju_quat2Mat(mat, np.asarray(quat, dtype=np.float64))
+    return mat.reshape(3, 3)
+
+
+@dataclass(frozen=True)
+class _Link:
+    """One body on the chain: fixed offset from its parent, then its joints (indices into q, or -1)."""
+
+    pos: np.ndarray  # (3,)
+    rot: np.ndarray  # (3, 3)
+    joints: tuple[tuple[int, int, np.ndarray, np.ndarray, float], ...]  # (q index, type, axis, anchor, qpos0)
+
+
+class ArmChain:
+    """Kinematics of the chain world -> arm root -> ... -> end-effector site."""
+
+    def __init__(self, model: mujoco.MjModel, joint_ids: list[int], site_id: int) -> None:
+        self.n = len(joint_ids)
+        q_index = {int(j): k for k, j in enumerate(joint_ids)}
+        path = []
+        body = int(model.site_bodyid[site_id])
+        while body != 0:
+            path.append(body)
+            body = int(model.body_parentid[body])
+        links = []
+        seen = set()
+        for body in reversed(path):
+            joints = []
+            for j in range(model.body_jntadr[body], model.body_jntadr[body] + model.body_jntnum[body]):
+                jtype = int(model.jnt_type[j])
+                if j not in q_index:
+                    raise EmbodimentError(
+                        f"joint '{model.joint(j).name}' moves the end effector but is not listed among the arm's joints"
+                    )
+                if jtype not in (mujoco.mjtJoint.mjJNT_HINGE, mujoco.mjtJoint.mjJNT_SLIDE):
+                    raise EmbodimentError(f"joint '{model.joint(j).name}': only hinge and slide joints are supported")
+                seen.add(j)
+                joints.append(
+                    (
+                        q_index[j],
+                        jtype,
+                        model.jnt_axis[j].copy(),
+                        model.jnt_pos[j].copy(),
+                        float(model.qpos0[model.jnt_qposadr[j]]),
+                    )
+                )
+            links.append(_Link(model.body_pos[body].copy(), _quat_to_mat(model.body_quat[body]), tuple(joints)))
+        missing = set(q_index) - seen
+        if missing:
+            names = ", ".join(model.joint(j).name for j in sorted(missing))
+            raise EmbodimentError(f"arm joints {names} do not move the end-effector site")
+        self._links = tuple(links)
+        self._site_pos = model.site_pos[site_id].copy()
+        self._site_rot = _quat_to_mat(model.site_quat[site_id])
+
+    def _walk(self, q: np.ndarray, jacobian: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
+        batch = len(q)
+        pos = np.zeros((batch, 3))
+        rot = np.broadcast_to(np.eye(3), (batch, 3, 3)).copy()
+        axes, anchors, kinds = [None] * self.n, [None] * self.n, [0] * self.n
+        for link in self._links:
+            pos = pos + rot @ link.pos
+            rot = rot @ link.rot
+            for k, jtype, axis, anchor, ref in link.joints:
+                angle = q[:, k] - ref
+                world_axis = rot @ axis  # (B, 3)
+                if jtype == mujoco.mjtJoint.mjJNT_HINGE:
+                    world_anchor = pos + rot @ anchor
+                    rot = rot @ _axis_angle(axis, angle)
+                    pos = world_anchor - rot @ anchor
+                else:
+                    world_anchor = pos
+                    pos = pos + world_axis * angle[:, None]
+                axes[k], anchors[k], kinds[k] = world_axis, world_anchor, jtype
+        site_pos = pos + rot @ self._site_pos
+        site_rot = rot @ self._site_rot
+        if not jacobian:
+            return site_pos, site_rot, None
+        jac = np.zeros((batch, 6, self.n))
+        for k in range(self.n):
+            if kinds[k] == mujoco.mjtJoint.mjJNT_HINGE:
+                jac[:, :3, k] = np.cross(axes[k], site_pos - anchors[k])
+                jac[:, 3:, k] = axes[k]
+            else:
+                jac[:, :3, k] = axes[k]
+        return site_pos, site_rot, jac
+
+    def fk(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``q (B, n)`` -> end-effector ``pos (B, 3)``, ``rot (B, 3, 3)`` in the world frame."""
+        pos, rot, _ = self._walk(np.atleast_2d(q), jacobian=False)
+        return pos, rot
+
+    def fk_jacobian(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """``q (B, n)`` -> ``pos (B, 3)``, ``rot (B, 3, 3)``, Jacobian ``(B, 6, n)`` [linear; angular]."""
+        pos, rot, jac = self._walk(np.atleast_2d(q), jacobian=True)
+        assert jac is not None
+        return pos, rot, jac
+
+
+def _axis_angle(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
+    """Rotations ``(B, 3, 3)`` about a fixed unit ``axis (3,)`` by ``angle (B,)`` (Rodrigues)."""
+    k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    s, c = np.sin(angle)[:, None, None], np.cos(angle)[:, None, None]
+    return np.eye(3) + s * k + (1 - c) * (k @ k)
