@@ -13,7 +13,7 @@ $(STAMP): pyproject.toml Makefile
 	$(BIN)/python -m pip install -q --upgrade pip
 	# CPU wheel first: a plain `torch` would pull a multi-GB CUDA build.
 	$(BIN)/python -m pip install -q torch==2.13.0
-	$(BIN)/python -m pip install -q -e ".[franka,dev]"
+	$(BIN)/python -m pip install -q -e ".[franka,ray,dev]"
 	touch $(STAMP)
 
 demo: $(STAMP)

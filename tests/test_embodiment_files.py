@@ -1,9 +1,6 @@
 """A user's own robot description, and one-line errors (exit code 2) for bad inputs."""
 
 import json
-import os
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -12,6 +9,7 @@ import pytest
 
 from bisail.core import EmbodimentError
 from bisail.embodiment import DualArm, load_spec
+from clitools import assert_one_line_error, run_cli
 
 PANDA_URDF = Path(pybullet_data.getDataPath()) / "franka_panda" / "panda.urdf"
 
@@ -80,28 +78,12 @@ def test_spec_validation_errors(tmp_path):
         DualArm.load(tmp_path / "bad_joint.json")
 
 
-def _cli(*args: str) -> subprocess.CompletedProcess:
-    env = {**os.environ, "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl")}
-    return subprocess.run(
-        [sys.executable, "-m", "bisail.cli", *args], capture_output=True, text=True, env=env, timeout=300
-    )
-
-
-def _assert_one_line_error(proc: subprocess.CompletedProcess, *needles: str) -> None:
-    assert proc.returncode == 2, proc.stderr
-    lines = [line for line in proc.stderr.splitlines() if line.strip()]
-    assert len(lines) == 1, proc.stderr
-    assert "Traceback" not in proc.stderr
-    for needle in needles:
-        assert needle in lines[0]
-
-
 def test_cli_unknown_embodiment():
-    _assert_one_line_error(_cli("robot", "info", "r2d2"), "unknown embodiment 'r2d2'", "aloha", "dual_panda")
+    assert_one_line_error(run_cli("robot", "info", "r2d2"), "unknown embodiment 'r2d2'", "aloha", "dual_panda")
 
 
 def test_cli_missing_file(tmp_path):
-    _assert_one_line_error(_cli("robot", "info", str(tmp_path / "nope.yaml")), "nope.yaml", "not found")
+    assert_one_line_error(run_cli("robot", "info", str(tmp_path / "nope.yaml")), "nope.yaml", "not found")
 
 
 def test_cli_urdf_with_broken_joint(tmp_path):
@@ -111,22 +93,26 @@ def test_cli_urdf_with_broken_joint(tmp_path):
     broken.write_text(text.replace("package://", str(PANDA_URDF.parent) + "/"))
     desc = _panda_description(broken)
     (tmp_path / "broken.json").write_text(json.dumps(desc))
-    _assert_one_line_error(_cli("robot", "info", str(tmp_path / "broken.json")), "broken.urdf", "MuJoCo could not load")
+    assert_one_line_error(
+        run_cli("robot", "info", str(tmp_path / "broken.json")), "broken.urdf", "MuJoCo could not load"
+    )
 
 
 def test_cli_malformed_yaml(tmp_path):
     (tmp_path / "bad.yaml").write_text("name: [unclosed\n")
-    _assert_one_line_error(_cli("robot", "info", str(tmp_path / "bad.yaml")), "bad.yaml", "not valid YAML")
+    assert_one_line_error(run_cli("robot", "info", str(tmp_path / "bad.yaml")), "bad.yaml", "not valid YAML")
 
 
 def test_cli_info_json_and_render(tmp_path):
-    proc = _cli("robot", "info", "aloha", "--samples", "300", "--json", str(tmp_path / "info.json"))
+    proc = run_cli("robot", "info", "aloha", "--samples", "300", "--json", str(tmp_path / "info.json"))
     assert proc.returncode == 0, proc.stderr
     assert "vx300s_left/waist" in proc.stdout
     info = json.loads((tmp_path / "info.json").read_text())
     assert [a["dof"] for a in info["arms"]] == [6, 6]
     assert info["bases_distance_m"] == pytest.approx(0.938)
-    proc = _cli("robot", "render", "dual_panda", "--out", str(tmp_path / "p.png"), "--width", "160", "--height", "120")
+    proc = run_cli(
+        "robot", "render", "dual_panda", "--out", str(tmp_path / "p.png"), "--width", "160", "--height", "120"
+    )
     assert proc.returncode == 0, proc.stderr
     from PIL import Image
 

@@ -21,7 +21,11 @@ app = typer.Typer(
     help="Correct a dual-arm robot's learned skill by talking to it.",
 )
 robot_app = typer.Typer(no_args_is_help=True, help="Inspect and render dual-arm embodiments.")
+datagen_app = typer.Typer(no_args_is_help=True, help="Generate the motion-prior dataset from a robot description.")
+bench_app = typer.Typer(no_args_is_help=True, help="Benchmarks: print a table, optionally write --json.")
 app.add_typer(robot_app, name="robot")
+app.add_typer(datagen_app, name="datagen")
+app.add_typer(bench_app, name="bench")
 console = Console()
 
 RobotArg = Annotated[str, typer.Argument(help="A built-in embodiment (aloha, dual_panda) or a robot YAML/JSON file.")]
@@ -93,6 +97,180 @@ def robot_render(
 
     image = render(DualArm.load(robot), width=width, height=height, azimuth=azimuth, elevation=elevation)
     console.print(f"wrote {save_png(image, out)} ({width}x{height})")
+
+
+JsonOpt = Annotated[Path | None, typer.Option("--json", help="Also write the figures as JSON.")]
+
+
+@datagen_app.command("map")
+def datagen_map(
+    robot: Annotated[str, typer.Option("--robot", help="Embodiment name or robot description file.")] = "aloha",
+    out: Annotated[Path, typer.Option("--out", help="Where to write the map (.npz).")] = Path("data/dexterity.npz"),
+    plot: Annotated[Path | None, typer.Option("--plot", help="Also plot the map to this PNG.")] = None,
+    voxel: Annotated[float, typer.Option(help="Voxel size (m).")] = 0.05,
+    directions: Annotated[int, typer.Option(help="Fibonacci approach directions per voxel.")] = 16,
+    rolls: Annotated[int, typer.Option(help="Roll angles per direction.")] = 3,
+) -> None:
+    """Compute (or, if OUT exists, read) the dexterity map; optionally plot it."""
+    from rich.progress import Progress
+
+    from bisail.datagen import DexterityConfig, DexterityMap, build_dexterity_map
+    from bisail.datagen.stats import plot_dexterity
+    from bisail.embodiment import DualArm
+
+    if out.is_file():
+        dex = DexterityMap.load(out)
+        console.print(f"read {out}")
+    else:
+        arm = DualArm.load(robot)
+        cfg = DexterityConfig(voxel=voxel, directions=directions, rolls=rolls)
+        with Progress(console=console) as bar:
+            tasks = {side: bar.add_task(f"{side} arm IK", total=None) for side in ("left", "right")}
+            dex = build_dexterity_map(
+                arm, cfg, lambda side, done, total: bar.update(tasks[side], completed=done, total=total)
+            )
+        console.print(f"wrote {dex.save(out)}")
+    table = Table(title=f"dexterity map of {dex.embodiment}")
+    for col in ("arm", "voxels", "reachable", "mean ratio", "max ω", "mean ω"):
+        table.add_column(col)
+    for side, a in zip(("left", "right"), dex.arms, strict=True):
+        reach = a.ratio > 0
+        table.add_row(
+            side,
+            str(len(reach)),
+            str(int(reach.sum())),
+            f"{a.ratio[reach].mean():.3f}",
+            f"{a.max_omega.max():.4f}",
+            f"{a.mean_omega[reach].mean():.4f}",
+        )
+    console.print(table)
+    if plot is not None:
+        console.print(f"wrote {plot_dexterity(dex, plot)}")
+
+
+@datagen_app.command("run")
+def datagen_run(
+    robot: Annotated[str, typer.Option("--robot", help="Embodiment name or robot description file.")] = "aloha",
+    motions: Annotated[int, typer.Option("--motions", help="Valid motions to generate.")] = 1_000_000,
+    out: Annotated[Path, typer.Option("--out", help="The dataset (a zarr directory).")] = Path("data/aloha.zarr"),
+    workers: Annotated[int, typer.Option(help="Worker processes (local) or Ray CPUs.")] = 2,
+    executor: Annotated[str, typer.Option(help="local (process pool) or ray.")] = "local",
+    resume: Annotated[bool, typer.Option(help="Finish an interrupted run at OUT.")] = False,
+    ray_address: Annotated[str | None, typer.Option(help="Ray cluster address (default: a local instance).")] = None,
+    dexterity: Annotated[Path | None, typer.Option("--map", help="A dexterity map from 'datagen map'.")] = None,
+    seed: Annotated[int, typer.Option(help="Seed of the whole dataset.")] = 0,
+    chunk_size: Annotated[int, typer.Option(help="Motions per chunk (unit of work and of resume).")] = 1000,
+    voxel: Annotated[float, typer.Option(help="Dexterity map voxel size (m).")] = 0.05,
+) -> None:
+    """Generate the motion-prior dataset: dexterity map, initial and goal poses, quintics, filter."""
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
+    from bisail.datagen import DatagenConfig, DexterityConfig, run_datagen
+
+    cfg = DatagenConfig(seed=seed, chunk_size=chunk_size, dexterity=DexterityConfig(voxel=voxel))
+    columns = (
+        TextColumn("[bold]valid motions"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TextColumn("rejected {task.fields[rejected]:.1%}  {task.fields[rate]:.0f} motions/s"),
+        TimeRemainingColumn(),
+    )
+    with Progress(*columns, console=console) as bar:
+        task = bar.add_task("datagen", total=motions, rejected=0.0, rate=0.0)
+        summary = run_datagen(
+            robot,
+            out,
+            motions,
+            cfg,
+            workers=workers,
+            executor=executor,
+            resume=resume,
+            ray_address=ray_address,
+            map_path=dexterity,
+            log=console.print,
+            on_progress=lambda p: bar.update(task, completed=p.valid, rejected=p.rejection_rate, rate=p.rate),
+        )
+    console.print(
+        f"{summary['valid_written']} motions in {out} ({summary['new_motions']} new, "
+        f"{summary['valid_per_s']:.0f} valid motions/s, rejection rate {summary['rejection_rate']:.1%})"
+    )
+
+
+@datagen_app.command("stats")
+def datagen_stats(
+    dataset: Annotated[Path, typer.Argument(help="A dataset written by 'datagen run'.")],
+    plot: Annotated[Path | None, typer.Option("--plot", help="PNG of starts, goals and motion lengths.")] = None,
+    json_path: JsonOpt = None,
+) -> None:
+    """Counts, rejection reasons, coverage and motion lengths of a dataset."""
+    from bisail.datagen.stats import dataset_stats, plot_dataset
+    from bisail.datagen.store import MotionStore
+
+    store = MotionStore.open(dataset)
+    stats, samples = dataset_stats(store)
+    table = Table(title=f"{dataset}: {stats['embodiment']}")
+    table.add_column("figure")
+    table.add_column("value")
+    table.add_row("motions written / planned", f"{stats['valid_written']} / {stats['n_motions']}")
+    table.add_row("chunks done", f"{stats['chunks_done']} / {stats['chunks']}")
+    table.add_row("candidates drawn", str(stats["attempts"]))
+    table.add_row("rejection rate", f"{stats['rejection_rate']:.1%}")
+    for reason, count in stats["rejections"].items():
+        share = count / stats["attempts"] if stats["attempts"] else 0.0
+        table.add_row(f"  rejected: {reason}", f"{count} ({share:.1%})")
+    for key in ("pairing", "gripper_patterns"):
+        for name, count in stats.get(key, {}).items():
+            table.add_row(f"{key.replace('_', ' ')}: {name}", str(count))
+    for side, box in stats.get("coverage", {}).items():
+        table.add_row(f"{side} coverage min (m)", _vec(box["min"], 2))
+        table.add_row(f"{side} coverage max (m)", _vec(box["max"], 2))
+    for key in ("path_length_m", "goal_distance_m"):
+        if key in stats:
+            fig = stats[key]
+            table.add_row(
+                key.replace("_m", " (m)").replace("_", " "),
+                f"mean {fig['mean']:.3f}  p50 {fig['p50']:.3f}  p95 {fig['p95']:.3f}  max {fig['max']:.3f}",
+            )
+    console.print(table)
+    if plot is not None and samples:
+        title = f"{dataset.name}: {stats['embodiment']}, {stats['valid_written']} motions"
+        console.print(f"wrote {plot_dataset(samples, title, plot)}")
+    if json_path is not None:
+        _write_json(json_path, stats)
+        console.print(f"wrote {json_path}")
+
+
+@bench_app.command("datagen")
+def bench_datagen_cmd(
+    robot: Annotated[str, typer.Option("--robot")] = "aloha",
+    motions: Annotated[int, typer.Option("--motions")] = 20_000,
+    workers: Annotated[int, typer.Option(help="Workers of the measured run (1 worker is the baseline).")] = 2,
+    repeats: Annotated[int, typer.Option(help="Runs per setting; the median is reported.")] = 1,
+    dexterity: Annotated[Path | None, typer.Option("--map", help="Reuse a dexterity map.")] = None,
+    json_path: JsonOpt = None,
+) -> None:
+    """Valid motions/s, per-stage time split and rejection rate of data generation."""
+    from bisail.eval.bench_datagen import bench_datagen
+
+    result = bench_datagen(robot, motions, workers, repeats, dexterity, log=console.print)
+    rows = result["rows"]
+    table = Table(title=f"datagen on {robot}: {motions} motions, median of {repeats}")
+    table.add_column("setting")
+    metrics = list(next(iter(rows.values())))
+    for m in metrics:
+        table.add_column(m.replace("share_", "% "))
+    for name, row in rows.items():
+        table.add_row(
+            name,
+            *(
+                f"{100 * v:.1f}" if k.startswith("share_") or k == "rejection_rate" else f"{v:.1f}"
+                for k, v in row.items()
+            ),
+        )
+    console.print(table)
+    if json_path is not None:
+        _write_json(json_path, result)
+        console.print(f"wrote {json_path}")
 
 
 def _vec(values: list[float], digits: int = 3) -> str:

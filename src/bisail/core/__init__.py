@@ -1,6 +1,13 @@
 """The shared vocabulary: motion layout, SE(3)/rot6d maths, the normaliser, errors."""
 
-from bisail.core.errors import BisailError, ConfigError, EmbodimentError, MissingDependencyError, ShapeError
+from bisail.core.errors import (
+    BisailError,
+    ConfigError,
+    DatasetError,
+    EmbodimentError,
+    MissingDependencyError,
+    ShapeError,
+)
 from bisail.core.motion import (
     ARM_DIM,
     HORIZON,
@@ -33,6 +40,7 @@ __all__ = [
     "BimanualPoses",
     "BisailError",
     "ConfigError",
+    "DatasetError",
     "EmbodimentError",
     "MissingDependencyError",
     "MotionNormalizer",

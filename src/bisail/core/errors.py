@@ -17,5 +17,9 @@ class EmbodimentError(BisailError):
     """A robot description cannot be found, parsed or used (unknown name, broken URDF, bad joint names)."""
 
 
+class DatasetError(BisailError):
+    """A dataset store cannot be created, resumed or read (exists, another embodiment, unwritable)."""
+
+
 class MissingDependencyError(BisailError):
     """An optional dependency needed for this feature is not installed."""

@@ -312,6 +312,16 @@ class DualArm:
         on_robot = np.isin(self.model.body_rootid, [a.root_body for a in self.arms])
         return on_robot[:, None] | on_robot[None, :]
 
+    @cached_property
+    def _counts_single_arm(self) -> np.ndarray:
+        """``_counts`` without inter-arm pairs: self and environment collisions only."""
+        roots = self.model.body_rootid
+        sides = np.full(self.model.nbody, -1)
+        for i, arm in enumerate(self.arms):
+            sides[roots == arm.root_body] = i
+        inter = (sides[:, None] >= 0) & (sides[None, :] >= 0) & (sides[:, None] != sides[None, :])
+        return self._counts & ~inter
+
     def _contacts_now(self) -> list[Contact]:
         mujoco.mj_collision(self.model, self.data)
         found = []
@@ -325,8 +335,8 @@ class DualArm:
             found.append(Contact(kind, self.model.body(b1).name, self.model.body(b2).name, -float(contact.dist)))
         return found
 
-    def _colliding_now(self) -> bool:
-        """Fast path of ``_contacts_now``: is there any penetrating contact that counts?"""
+    def _colliding_now(self, counts: np.ndarray) -> bool:
+        """Fast path of ``_contacts_now``: is there a penetrating contact between bodies ``counts`` marks?"""
         mujoco.mj_collision(self.model, self.data)
         ncon = self.data.ncon
         if ncon == 0:
@@ -336,7 +346,7 @@ class DualArm:
         if not hits.any():
             return False
         bodies = self.model.geom_bodyid[contact.geom[:ncon][hits]]
-        return bool(self._counts[bodies[:, 0], bodies[:, 1]].any())
+        return bool(counts[bodies[:, 0], bodies[:, 1]].any())
 
     def collisions(self, q: np.ndarray, grip: np.ndarray | None = None) -> list[Collisions]:
         """Classified penetrating contacts per state, ``q (B, nq)``, ``grip (B, 2)`` (default open)."""
@@ -348,28 +358,47 @@ class DualArm:
             out.append(Collisions(self._contacts_now()))
         return out
 
-    def in_collision(self, q: np.ndarray, grip: np.ndarray | None = None) -> np.ndarray:
-        """``(B, nq)`` -> ``(B,)`` bool: any self, inter-arm or environment penetration.
-        ``grip (B, 2)`` or ``(2,)``, default open."""
+    def in_collision(self, q: np.ndarray, grip: np.ndarray | None = None, inter_arm: bool = True) -> np.ndarray:
+        """``(B, nq)`` -> ``(B,)`` bool: any self, inter-arm or environment penetration (inter-arm
+        left out when ``inter_arm`` is False). ``grip (B, 2)`` or ``(2,)``, default open."""
         q = self._batch(q)
         grips = np.ones((len(q), 2)) if grip is None else np.broadcast_to(grip, (len(q), 2))
+        qpos = self.full_qpos(q, grips)
+        return self.in_collision_qpos(qpos, inter_arm)
+
+    def full_qpos(self, q: np.ndarray, grip: np.ndarray) -> np.ndarray:
+        """Arm joints ``(B, nq)`` and grippers ``(B, 2)`` -> full MuJoCo ``qpos (B, model.nq)``."""
         qpos = np.broadcast_to(self.data.qpos, (len(q), self.model.nq)).copy()
         qpos[:, self._arm_qpos_idx] = q
         for side, arm in enumerate(self.arms):
             if arm.gripper_qpos_idx.size:
                 span = arm.gripper_open - arm.gripper_closed
-                qpos[:, arm.gripper_qpos_idx] = arm.gripper_closed + np.clip(grips[:, side : side + 1], 0, 1) * span
-        return self.in_collision_qpos(qpos)
+                qpos[:, arm.gripper_qpos_idx] = arm.gripper_closed + np.clip(grip[:, side : side + 1], 0, 1) * span
+        return qpos
 
-    def in_collision_qpos(self, qpos: np.ndarray) -> np.ndarray:
-        """Full MuJoCo ``qpos (B, model.nq)`` -> ``(B,)`` bool; the hot loop of data generation."""
+    def in_collision_qpos(self, qpos: np.ndarray, inter_arm: bool = True, first: bool = False) -> np.ndarray:
+        """Full MuJoCo ``qpos (B, model.nq)`` -> ``(B,)`` bool; the hot loop of data generation.
+        With ``first``, stop at the first colliding state (later states are reported False)."""
         m, d = self.model, self.data
+        counts = self._counts if inter_arm else self._counts_single_arm
         hits = np.zeros(len(qpos), dtype=bool)
         for b in range(len(qpos)):
             d.qpos[:] = qpos[b]
             mujoco.mj_kinematics(m, d)
-            hits[b] = self._colliding_now()
+            hits[b] = self._colliding_now(counts)
+            if first and hits[b]:
+                break
         return hits
+
+    def with_arm(self, side: int, q_arm: np.ndarray, other: np.ndarray | None = None) -> np.ndarray:
+        """Full joint vectors ``(B, nq)``: arm ``side`` at ``q_arm (B, n)``, the other arm at ``other``
+        (its ``(n',)`` joints; default its home)."""
+        halves = list(self.split(self.home))
+        if other is not None:
+            halves[1 - side] = np.asarray(other)
+        halves[side] = q_arm
+        batch = len(q_arm)
+        return np.concatenate([np.broadcast_to(h, (batch, h.shape[-1])) for h in halves], axis=1)
 
     @cached_property
     def _arm_qpos_idx(self) -> np.ndarray:
@@ -385,6 +414,27 @@ class DualArm:
             poses[i, :3, :3] = self.data.xmat[arm.root_body].reshape(3, 3)
             poses[i, :3, 3] = self.data.xpos[arm.root_body]
         return poses
+
+    def table_box(self) -> np.ndarray | None:
+        """World-frame bounding box ``(2, 3)`` [min, max] of the geoms named ``table``, or None."""
+        m, d = self.model, self.data
+        mujoco.mj_kinematics(m, d)
+        boxes = []
+        for i in range(m.ngeom):
+            if m.geom(i).name != "table":
+                continue
+            rot = d.geom_xmat[i].reshape(3, 3)
+            if m.geom_type[i] == mujoco.mjtGeom.mjGEOM_MESH:
+                mesh = m.geom_dataid[i]
+                local = m.mesh_vert[m.mesh_vertadr[mesh] : m.mesh_vertadr[mesh] + m.mesh_vertnum[mesh]]
+            else:  # boxes (and, conservatively, other primitives) by their size as half-extents
+                local = np.array(np.meshgrid(*[[-s, s] for s in m.geom_size[i]])).reshape(3, -1).T
+            world = d.geom_xpos[i] + local @ rot.T
+            boxes.append(np.stack([world.min(axis=0), world.max(axis=0)]))
+        if not boxes:
+            return None
+        stacked = np.stack(boxes)
+        return np.stack([stacked[:, 0].min(axis=0), stacked[:, 1].max(axis=0)])
 
     def workspace(self, samples: int = 2000, seed: int = 0) -> np.ndarray:
         """Bounding box ``(2, 2, 3)`` [arm, min/max, xyz] of end-effector positions over random

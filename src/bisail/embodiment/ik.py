@@ -70,14 +70,19 @@ def _limited_step(
     that push against a limit they sit on."""
     free = np.ones(q.shape, dtype=bool)
     eye = np.eye(jac.shape[1])
+    dq = np.zeros(q.shape)
+    rows = np.arange(len(q))  # rows whose step is still being (re)computed
     for _ in range(q.shape[1]):
-        j = jac * free[:, None, :]
-        y = np.linalg.solve(j @ j.swapaxes(1, 2) + lam2[:, None, None] * eye, err[..., None])
-        dq = (j.swapaxes(1, 2) @ y)[..., 0]
-        blocked = free & (((q <= lower + 1e-9) & (dq < 0)) | ((q >= upper - 1e-9) & (dq > 0)))
-        if not blocked.any():
+        j = jac[rows] * free[rows, None, :]
+        y = np.linalg.solve(j @ j.swapaxes(1, 2) + lam2[rows, None, None] * eye, err[rows, :, None])
+        dq[rows] = (j.swapaxes(1, 2) @ y)[..., 0]
+        qr, dr = q[rows], dq[rows]
+        blocked = free[rows] & (((qr <= lower + 1e-9) & (dr < 0)) | ((qr >= upper - 1e-9) & (dr > 0)))
+        again = blocked.any(axis=1)
+        if not again.any():
             break
-        free &= ~blocked
+        free[rows[again]] &= ~blocked[again]
+        rows = rows[again]
     return dq
 
 

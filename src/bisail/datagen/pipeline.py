@@ -1,0 +1,239 @@
+"""One chunk of the motion-prior dataset: initial poses, goals, IK, quintics, filter, encoding.
+
+A chunk is the unit of work: ``ChunkGenerator.generate(index, size)`` draws everything from a
+generator seeded by ``(seed, index)`` and returns exactly ``size`` valid motions, so a dataset is the
+same whatever the number of workers or the order the chunks finish in.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+import torch
+
+from bisail.core.motion import BimanualPoses, encode
+from bisail.datagen.config import DatagenConfig
+from bisail.datagen.dexterity import DexterityMap
+from bisail.datagen.sampling import fibonacci_sphere, quintic_trajectory, random_rotations
+from bisail.embodiment import DualArm, IKSettings
+from bisail.embodiment.ik import solve_arm
+
+REASONS = ("start_collision", "unreachable_map", "goal_ik", "joint_limits", "self", "inter_arm", "environment")
+PAIRINGS = ("symmetric", "mirrored", "independent")
+GRIPPER_PATTERNS = ("open", "closed", "open_close", "close_open")
+STAGES = ("initial", "goals", "ik", "interpolation", "collision", "encode")
+_MIRROR = np.diag([1.0, -1.0, 1.0])  # reflection through the x-z plane (left <-> right)
+
+
+@dataclass
+class ChunkResult:
+    """``size`` valid motions and how they were found."""
+
+    index: int
+    motion: np.ndarray  # (C, N, 20) float32, relative Motion layout
+    start_pose: np.ndarray  # (C, 2, 4, 4) float32, absolute start poses (world frame)
+    q: np.ndarray  # (C, N, nq) float32, joint trajectory
+    pairing: np.ndarray  # (C,) int8 into PAIRINGS
+    gripper: np.ndarray  # (C,) int8 into GRIPPER_PATTERNS
+    rejections: np.ndarray  # (len(REASONS),) int64
+    attempts: int
+    timings: dict[str, float] = field(default_factory=dict)  # seconds per stage
+
+
+class ChunkGenerator:
+    """Generates chunks for one robot, dexterity map and config."""
+
+    def __init__(self, robot: DualArm, dexterity: DexterityMap, cfg: DatagenConfig) -> None:
+        self.robot, self.dex, self.cfg = robot, dexterity, cfg.validate()
+        self.n_arm = [len(a.joint_names) for a in robot.arms]
+        self.top = []
+        for arm_map in dexterity.arms:
+            reachable = np.flatnonzero(arm_map.ratio > 0)
+            order = reachable[np.argsort(-arm_map.max_omega[reachable], kind="stable")]
+            self.top.append(order[: max(1, int(np.ceil(cfg.top_fraction * len(order))))])
+        self.lattice = fibonacci_sphere(cfg.sphere_points)
+        # Sphere radii: the centres of `radii` equal bands over [radius_min, radius_max].
+        self.band = (cfg.radius_max - cfg.radius_min) / cfg.radii
+        self.radii = cfg.radius_min + (np.arange(cfg.radii) + 0.5) * self.band
+        self.times = np.linspace(0.0, 1.0, (cfg.steps - 1) * cfg.substeps + 1)
+        # The stored motion is FK of the joint trajectory, so goals need not be met exactly: 1 mm, 0.01 rad.
+        self.ik = IKSettings(pos_tol=1e-3, rot_tol=1e-2, max_iters=cfg.goal_ik_iters, restarts=0, stall_window=10)
+
+    # -- stages -------------------------------------------------------------------------------
+
+    def _initial(self, k: int, rng: np.random.Generator) -> np.ndarray:
+        """``k`` initial joint configurations ``(k, nq)`` at high-dexterity voxels of each arm."""
+        halves = []
+        for side, arm_map in enumerate(self.dex.arms):
+            vox = self.top[side][rng.integers(0, len(self.top[side]), k)]
+            other = rng.random(k) >= self.cfg.best_orientation_prob
+            # A random reachable orientation of that voxel: the argmax of random scores over reachable ones.
+            random_reachable = (rng.random((k, arm_map.reach.shape[1])) * arm_map.reach[vox]).argmax(axis=1)
+            ori = np.where(other, random_reachable, arm_map.best[vox])
+            arm = self.robot.arms[side]  # float32 storage may round a limit value outwards
+            halves.append(np.clip(arm_map.q[vox, ori].astype(np.float64), arm.lower, arm.upper))
+        return np.concatenate(halves, axis=1)
+
+    def _displacements(self, k: int, rng: np.random.Generator, lattice: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Goal offsets ``(k, 3)`` on Fibonacci spheres and orientation perturbations ``(k, 3, 3)``."""
+        radius = self.radii[rng.integers(0, len(self.radii), k)]
+        if self.cfg.radius_jitter:
+            radius = radius + rng.uniform(-self.band / 2, self.band / 2, k)
+        offsets = radius[:, None] * lattice[rng.integers(0, len(lattice), k)]
+        return offsets, random_rotations(k, np.deg2rad(self.cfg.max_rotation_deg), rng)
+
+    def _gripper(self, patterns: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+        """Gripper values at the collision-check times ``(k, T, 2)`` for each pattern ``(k,)``."""
+        k, steps = len(patterns), self.cfg.steps
+        switch = rng.integers(1, steps, size=(k, 2))  # first step of the new state, per arm
+        step_of_time = np.floor(self.times * (steps - 1) + 1e-9)[None, :, None]
+        after = step_of_time >= switch[:, None, :]
+        grip = np.ones((k, len(self.times), 2))
+        grip[patterns == 1] = 0.0
+        grip[patterns == 2] = np.where(after[patterns == 2], 0.0, 1.0)
+        grip[patterns == 3] = np.where(after[patterns == 3], 1.0, 0.0)
+        return grip
+
+    def _reject_kind(self, grip: np.ndarray, q: np.ndarray) -> str:
+        """The class of the first contact of a colliding state ``q (nq,)``, ``grip (2,)``."""
+        kinds = [c.kind for c in self.robot.collisions(q[None], grip[None])[0].contacts]
+        return kinds[0] if kinds else "self"
+
+    # -- one chunk ----------------------------------------------------------------------------
+
+    def generate(self, index: int, size: int | None = None) -> ChunkResult:
+        """Exactly ``size`` (default ``chunk_size``) valid motions, deterministic in ``(seed, index)``."""
+        cfg, robot = self.cfg, self.robot
+        size = cfg.chunk_size if size is None else size
+        rng = np.random.default_rng([cfg.seed, index])
+        lattice = fibonacci_sphere(cfg.sphere_points) @ random_rotations(1, np.pi, rng)[0].T  # lattice turned per chunk
+        timings = dict.fromkeys(STAGES, 0.0)
+        rejections = dict.fromkeys(REASONS, 0)
+        kept: list[dict[str, np.ndarray]] = []
+        n_kept, attempts = 0, 0
+        while n_kept < size:
+            k = max(64, int(1.5 * (size - n_kept)))
+            reason = np.full(k, -1)  # per candidate: index into REASONS, -1 while valid
+
+            def reject(mask: np.ndarray, name: str, reason: np.ndarray = reason) -> None:
+                reason[mask & (reason < 0)] = REASONS.index(name)
+
+            t0 = time.perf_counter()
+            q0 = self._initial(k, rng)
+            patterns = rng.choice(len(GRIPPER_PATTERNS), size=k, p=np.array(cfg.gripper) / sum(cfg.gripper))
+            grip = self._gripper(patterns, rng)
+            t1 = time.perf_counter()
+            timings["initial"] += t1 - t0
+
+            pairing = rng.choice(len(PAIRINGS), size=k, p=np.array(cfg.pairing) / sum(cfg.pairing))
+            d_left, r_left = self._displacements(k, rng, lattice)
+            d_right, r_right = self._displacements(k, rng, lattice)
+            sym, mir = pairing == 0, pairing == 1
+            d_right[sym], r_right[sym] = d_left[sym], r_left[sym]
+            d_right[mir], r_right[mir] = d_left[mir] @ _MIRROR, _MIRROR @ r_left[mir] @ _MIRROR
+            starts = [self.robot.chains[s].fk(half) for s, half in enumerate(robot.split(q0))]
+            goal_pos = [starts[0][0] + d_left, starts[1][0] + d_right]
+            goal_rot = [r_left @ starts[0][1], r_right @ starts[1][1]]
+            for side in range(2):
+                reject(~self.dex.arms[side].reachable(goal_pos[side], goal_rot[side]), "unreachable_map")
+            t2 = time.perf_counter()
+            timings["goals"] += t2 - t1
+
+            idx = np.flatnonzero(reason < 0)  # the start pair must not collide (self, inter-arm, table)
+            hit = np.zeros(k, dtype=bool)
+            hit[idx] = robot.in_collision_qpos(robot.full_qpos(q0[idx], grip[idx, 0]))
+            reject(hit, "start_collision")
+            t3 = time.perf_counter()
+            timings["initial"] += t3 - t2
+
+            idx = np.flatnonzero(reason < 0)
+            q1 = q0.copy()
+            failed = np.zeros(k, dtype=bool)
+            for side, arm in enumerate(robot.arms):
+                cols = slice(0, self.n_arm[0]) if side == 0 else slice(self.n_arm[0], robot.nq)
+                res = solve_arm(
+                    robot.chains[side],
+                    arm.lower,
+                    arm.upper,
+                    goal_pos[side][idx],
+                    goal_rot[side][idx],
+                    q0[idx, cols],
+                    self.ik,
+                    rng,
+                )
+                q1[idx, cols] = res.q
+                failed[idx[~res.success]] = True
+            reject(failed, "goal_ik")
+            t4 = time.perf_counter()
+            timings["ik"] += t4 - t3
+
+            idx = np.flatnonzero(reason < 0)
+            traj = np.zeros((k, len(self.times), robot.nq))
+            traj[idx] = quintic_trajectory(q0[idx], q1[idx], self.times)
+            outside = np.zeros(k, dtype=bool)
+            outside[idx] = ~robot.within_limits(traj[idx].reshape(-1, robot.nq)).reshape(len(idx), -1).all(axis=1)
+            reject(outside, "joint_limits")
+            t5 = time.perf_counter()
+            timings["interpolation"] += t5 - t4
+
+            for i in np.flatnonzero(reason < 0):
+                qpos = robot.full_qpos(traj[i], grip[i])
+                hits = robot.in_collision_qpos(qpos, first=True)
+                if hits.any():
+                    first = int(np.argmax(hits))
+                    reason[i] = REASONS.index(self._reject_kind(grip[i, first], traj[i, first]))
+            t6 = time.perf_counter()
+            timings["collision"] += t6 - t5
+
+            # Keep the first valid candidates in draw order; count attempts and rejections up to the
+            # last one kept, as a one-at-a-time generator would have.
+            valid = np.flatnonzero(reason < 0)
+            good = valid[: size - n_kept]
+            considered = good[-1] + 1 if len(good) == size - n_kept else k
+            attempts += int(considered)
+            for r, count in enumerate(
+                np.bincount(reason[:considered][reason[:considered] >= 0], minlength=len(REASONS))
+            ):
+                rejections[REASONS[r]] += int(count)
+            step_times = slice(None, None, cfg.substeps)
+            kept.append(
+                {
+                    "q": traj[good][:, step_times],
+                    "grip": grip[good][:, step_times],
+                    "pairing": pairing[good].astype(np.int8),
+                    "gripper": patterns[good].astype(np.int8),
+                }
+            )
+            n_kept += len(good)
+        t7 = time.perf_counter()
+        q_all = np.concatenate([b["q"] for b in kept])
+        grip_all = np.concatenate([b["grip"] for b in kept])
+        motion, start_pose = self.encode(q_all, grip_all)
+        timings["encode"] += time.perf_counter() - t7
+        return ChunkResult(
+            index=index,
+            motion=motion,
+            start_pose=start_pose,
+            q=q_all.astype(np.float32),
+            pairing=np.concatenate([b["pairing"] for b in kept]),
+            gripper=np.concatenate([b["gripper"] for b in kept]),
+            rejections=np.array([rejections[r] for r in REASONS], dtype=np.int64),
+            attempts=attempts,
+            timings=timings,
+        )
+
+    def encode(self, q: np.ndarray, grip: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Joint trajectories ``(C, N, nq)`` and grippers ``(C, N, 2)`` -> relative motions ``(C, N, 20)``
+        float32 and absolute start poses ``(C, 2, 4, 4)`` float32."""
+        c, n = q.shape[:2]
+        pos = np.empty((c, n, 2, 3))
+        rot = np.empty((c, n, 2, 3, 3))
+        for side, half in enumerate(self.robot.split(q.reshape(c * n, -1))):
+            p, r = self.robot.chains[side].fk(half)
+            pos[:, :, side], rot[:, :, side] = p.reshape(c, n, 3), r.reshape(c, n, 3, 3)
+        motion = encode(BimanualPoses(torch.from_numpy(pos), torch.from_numpy(rot), torch.from_numpy(grip)))
+        start = np.tile(np.eye(4), (c, 2, 1, 1))
+        start[:, :, :3, :3], start[:, :, :3, 3] = rot[:, 0], pos[:, 0]
+        return motion.numpy().astype(np.float32), start.astype(np.float32)

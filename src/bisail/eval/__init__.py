@@ -1,0 +1,1 @@
+"""Metrics, benchmark runners, tables and plots."""

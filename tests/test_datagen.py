@@ -1,0 +1,186 @@
+"""Data generation: sampling primitives, the dexterity map, stored motions re-checked independently,
+determinism across workers and executors, kill-and-resume, and bad input."""
+
+import numpy as np
+import pytest
+import torch
+from scipy.spatial import cKDTree
+
+from bisail.core import decode
+from bisail.datagen import DatagenConfig, DexterityConfig, MotionStore, build_dexterity_map, run_datagen
+from bisail.datagen.dexterity import DexterityMap
+from bisail.datagen.sampling import fibonacci_sphere, quintic, quintic_trajectory
+
+SMALL_MAP = DexterityConfig(voxel=0.1, directions=6, rolls=2, forward_samples=4000)
+SMALL = DatagenConfig(seed=3, chunk_size=40, dexterity=SMALL_MAP)
+
+
+def test_quintic_matches_the_polynomial_solved_from_its_boundary_conditions():
+    # Independent derivation: solve for the quintic with s(0)=0, s(1)=1 and zero velocity and
+    # acceleration at both ends, from the 6x6 linear system of its coefficients.
+    rows = []
+    for t in (0.0, 1.0):
+        rows.append([t**k for k in range(6)])
+        rows.append([k * t ** (k - 1) if k >= 1 else 0.0 for k in range(6)])
+        rows.append([k * (k - 1) * t ** (k - 2) if k >= 2 else 0.0 for k in range(6)])
+    coeffs = np.linalg.solve(np.array(rows), np.array([0, 0, 0, 1, 0, 0.0]))
+    s = np.linspace(0, 1, 101)
+    np.testing.assert_allclose(quintic(s), np.polynomial.polynomial.polyval(s, coeffs), atol=1e-12)
+    q0, q1 = np.array([[0.1, -2.0]]), np.array([[1.3, 0.5]])
+    traj = quintic_trajectory(q0, q1, np.array([0.0, 1.0]))
+    np.testing.assert_array_equal(traj[0, 0], q0[0])
+    np.testing.assert_array_equal(traj[0, 1], q1[0])
+    h = 1e-4  # one-sided differences at the ends: velocity and acceleration vanish
+    for end, sign in ((0.0, 1), (1.0, -1)):
+        v = (quintic(np.array(end + sign * h)) - quintic(np.array(end))) / h
+        a = (
+            quintic(np.array(end + 2 * sign * h)) - 2 * quintic(np.array(end + sign * h)) + quintic(np.array(end))
+        ) / h**2
+        assert abs(v) < 1e-6 and abs(a) < 1e-2
+
+
+def test_fibonacci_points_are_evenly_spread():
+    points = fibonacci_sphere(500)
+    np.testing.assert_allclose(np.linalg.norm(points, axis=1), 1.0, atol=1e-12)
+    np.testing.assert_allclose(points.mean(axis=0), 0.0, atol=5e-3)
+    nearest = cKDTree(points).query(points, k=2)[0][:, 1]
+    random = np.random.default_rng(0).normal(size=(500, 3))
+    random /= np.linalg.norm(random, axis=1, keepdims=True)
+    nearest_random = cKDTree(random).query(random, k=2)[0][:, 1]
+    assert nearest.std() / nearest.mean() < 0.1  # spacing nearly uniform
+    assert nearest_random.std() / nearest_random.mean() > 3 * nearest.std() / nearest.mean()
+
+
+@pytest.fixture(scope="module")
+def aloha_map(aloha, tmp_path_factory):
+    dex = build_dexterity_map(aloha, SMALL_MAP)
+    path = dex.save(tmp_path_factory.mktemp("map") / "aloha.npz")
+    return path
+
+
+def test_dexterity_map_entries_are_true(aloha, aloha_map):
+    dex = DexterityMap.load(aloha_map)
+    rng = np.random.default_rng(0)
+    for side, arm_map in enumerate(dex.arms):
+        assert arm_map.reach.any() and not arm_map.reach.all()
+        vox, ori = np.nonzero(arm_map.reach)
+        pick = rng.choice(len(vox), 40, replace=False)
+        q_arm = arm_map.q[vox[pick], ori[pick]].astype(np.float64)
+        q = aloha.with_arm(side, q_arm)
+        # The stored solution reaches the voxel centre at that orientation (MuJoCo FK, not the solver's).
+        pos, rot = aloha.fk(q)
+        np.testing.assert_allclose(pos[:, side], arm_map.centers[vox[pick]], atol=2e-4)
+        np.testing.assert_allclose(rot[:, side], arm_map.orientations[ori[pick]], atol=3e-3)
+        # omega equals sqrt(det(J J^T)) from MuJoCo's Jacobian.
+        np.testing.assert_allclose(arm_map.omega[vox[pick], ori[pick]], aloha.manipulability(q)[:, side], rtol=2e-4)
+        assert not aloha.in_collision(q, inter_arm=False).any()
+        # Per-voxel summaries are consistent with the entries.
+        np.testing.assert_allclose(arm_map.max_omega, arm_map.omega.max(axis=1))
+        assert (arm_map.reachability(arm_map.centers) == arm_map.ratio).all()
+
+
+@pytest.fixture(scope="module")
+def small_dataset(aloha_map, tmp_path_factory):
+    out = tmp_path_factory.mktemp("ds") / "aloha.zarr"
+    run_datagen("aloha", out, 120, SMALL, workers=1, map_path=aloha_map)
+    return out
+
+
+def test_every_stored_motion_is_valid(aloha, small_dataset):
+    store = MotionStore.open(small_dataset)
+    assert store.done().all() and store.embodiment == "aloha"
+    motion = np.asarray(store.array("data/motion")[:])
+    start = np.asarray(store.array("data/start_pose")[:])
+    q = np.asarray(store.array("data/q")[:]).astype(np.float64)
+    assert motion.shape == (120, 16, 20) and motion.dtype == np.float32 and q.shape == (120, 16, aloha.nq)
+    # Decode the relative motion and compare with MuJoCo FK of the stored joint trajectory.
+    poses = decode(
+        torch.from_numpy(motion).double(),
+        torch.from_numpy(start[:, :, :3, 3]).double(),
+        torch.from_numpy(start[:, :, :3, :3]).double(),
+    )
+    pos, rot = aloha.fk(q.reshape(-1, aloha.nq))
+    np.testing.assert_allclose(poses.pos.numpy().reshape(-1, 2, 3), pos, atol=1e-5)
+    np.testing.assert_allclose(poses.rot.numpy().reshape(-1, 2, 3, 3), rot, atol=1e-5)
+    grip = poses.grip.numpy()
+    assert set(np.unique(grip)) <= {0.0, 1.0}
+    # The stored trajectory is the quintic between its ends; re-check it at steps and midpoints.
+    times = np.linspace(0, 1, 31)
+    dense = quintic_trajectory(q[:, 0], q[:, -1], times)
+    np.testing.assert_allclose(dense[:, ::2], q, atol=1e-5)
+    assert aloha.within_limits(dense.reshape(-1, aloha.nq), tol=1e-6).all()
+    for b in range(len(q)):
+        g = np.repeat(grip[b], 2, axis=0)[: len(times)]  # gripper held through each interval
+        reports = aloha.collisions(dense[b], g)
+        assert not any(r.any for r in reports), f"motion {b} collides"
+
+
+def test_resume_after_a_failure_gives_the_uninterrupted_dataset(aloha_map, small_dataset, tmp_path):
+    out = tmp_path / "interrupted.zarr"
+    with pytest.raises(RuntimeError, match="injected failure"):
+        run_datagen("aloha", out, 120, SMALL, workers=1, map_path=aloha_map, fail_after=1)
+    store = MotionStore.open(out)
+    assert store.done().sum() == 1  # the second chunk's data was written but not marked done
+    summary = run_datagen("aloha", out, 120, SMALL, workers=1, resume=True)
+    assert summary["new_motions"] == 80
+    a, b = MotionStore.open(out), MotionStore.open(small_dataset)
+    for name in ("data/motion", "data/start_pose", "data/q", "data/pairing", "data/gripper", "meta/rejections"):
+        np.testing.assert_array_equal(np.asarray(a.array(name)[:]), np.asarray(b.array(name)[:]), err_msg=name)
+
+
+def test_same_dataset_with_two_workers(aloha_map, small_dataset, tmp_path):
+    out = tmp_path / "two.zarr"
+    run_datagen("aloha", out, 120, SMALL, workers=2, map_path=aloha_map)
+    a, b = MotionStore.open(out), MotionStore.open(small_dataset)
+    for name in ("data/motion", "data/q", "meta/attempts"):
+        np.testing.assert_array_equal(np.asarray(a.array(name)[:]), np.asarray(b.array(name)[:]), err_msg=name)
+
+
+@pytest.mark.slow
+def test_ray_executor_gives_the_same_dataset(aloha_map, small_dataset, tmp_path):
+    pytest.importorskip("ray")
+    out = tmp_path / "ray.zarr"
+    run_datagen("aloha", out, 120, SMALL, workers=2, executor="ray", map_path=aloha_map)
+    a, b = MotionStore.open(out), MotionStore.open(small_dataset)
+    np.testing.assert_array_equal(np.asarray(a.array("data/motion")[:]), np.asarray(b.array("data/motion")[:]))
+
+
+def test_stats_of_a_dataset(small_dataset, tmp_path):
+    from bisail.datagen.stats import dataset_stats, plot_dataset
+
+    stats, samples = dataset_stats(MotionStore.open(small_dataset))
+    assert stats["valid_written"] == 120 and sum(stats["pairing"].values()) == 120
+    assert 0 < stats["rejection_rate"] < 1
+    assert stats["attempts"] == 120 + sum(stats["rejections"].values())
+    assert SMALL.radius_min - 1e-3 <= stats["goal_distance_m"]["p50"] <= SMALL.radius_max + 1e-3
+    assert plot_dataset(samples, "test", tmp_path / "s.png").stat().st_size > 10_000
+
+
+def test_cli_datagen_bad_input(small_dataset, tmp_path):
+    from clitools import assert_one_line_error, run_cli
+
+    assert_one_line_error(
+        run_cli("datagen", "run", "--robot", "r2d2", "--motions", "10", "--out", str(tmp_path / "x.zarr")),
+        "unknown embodiment 'r2d2'",
+    )
+    blocker = tmp_path / "file"
+    blocker.write_text("not a directory")
+    assert_one_line_error(
+        run_cli("datagen", "run", "--robot", "aloha", "--motions", "10", "--out", str(blocker / "x.zarr")),
+        "cannot create the dataset",
+    )
+    before = sorted(p.name for p in small_dataset.rglob("*"))
+    assert_one_line_error(
+        run_cli("datagen", "run", "--robot", "aloha", "--motions", "120", "--out", str(small_dataset)),
+        "already exists",
+        "--resume",
+    )
+    assert_one_line_error(
+        run_cli("datagen", "run", "--robot", "dual_panda", "--motions", "120", "--resume", "--out", str(small_dataset)),
+        "'aloha', not 'dual_panda'",
+        "nothing was changed",
+    )
+    assert sorted(p.name for p in small_dataset.rglob("*")) == before  # nothing overwritten
+    assert_one_line_error(
+        run_cli("datagen", "stats", str(tmp_path / "missing.zarr")), "missing.zarr", "not a bisail motion dataset"
+    )
