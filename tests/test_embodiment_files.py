@@ -119,3 +119,16 @@ def test_cli_info_json_and_render(tmp_path):
     image = np.asarray(Image.open(tmp_path / "p.png"))
     assert image.shape == (120, 160, 3)
     assert image.std() > 10  # not a blank frame
+
+
+def test_missing_optional_package_names_the_extra(tmp_path):
+    from bisail.core import MissingDependencyError
+    from bisail.embodiment.spec import _EXTRA_FOR_MODULE
+
+    desc = _panda_description(PANDA_URDF)
+    for side in ("left", "right"):
+        desc["arms"][side]["model"] = "pkg://no_such_robot_package/robot.urdf"
+    (tmp_path / "r.json").write_text(json.dumps(desc))
+    with pytest.raises(MissingDependencyError, match="needs the Python package 'no_such_robot_package'"):
+        DualArm.load(tmp_path / "r.json")
+    assert _EXTRA_FOR_MODULE["pybullet_data"] == "franka"  # dual_panda's hint: pip install 'bisail[franka]'

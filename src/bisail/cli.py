@@ -255,18 +255,14 @@ def bench_datagen_cmd(
     result = bench_datagen(robot, motions, workers, repeats, dexterity, log=console.print)
     rows = result["rows"]
     table = Table(title=f"datagen on {robot}: {motions} motions, median of {repeats}")
-    table.add_column("setting")
-    metrics = list(next(iter(rows.values())))
-    for m in metrics:
-        table.add_column(m.replace("share_", "% "))
-    for name, row in rows.items():
-        table.add_row(
-            name,
-            *(
-                f"{100 * v:.1f}" if k.startswith("share_") or k == "rejection_rate" else f"{v:.1f}"
-                for k, v in row.items()
-            ),
-        )
+    table.add_column("figure")
+    for name in rows:
+        table.add_column(name, justify="right")
+    for metric in next(iter(rows.values())):
+        percent = metric.startswith("share_") or metric == "rejection_rate"
+        label = f"time in {metric[6:]} (%)" if metric.startswith("share_") else metric.replace("_", " ")
+        label += " (%)" if metric == "rejection_rate" else ""
+        table.add_row(label, *(f"{100 * r[metric]:.1f}" if percent else f"{r[metric]:.1f}" for r in rows.values()))
     console.print(table)
     if json_path is not None:
         _write_json(json_path, result)

@@ -3,18 +3,19 @@
 Conventions (DESIGN.md):
 - rot6d is the first two *columns* of a rotation matrix, concatenated: ``[R[:, 0], R[:, 1]]``;
   the identity is ``[1, 0, 0, 0, 1, 0]``. Decoding is Gram-Schmidt (Zhou et al. 2019).
-- Quaternions are scalar-first ``(w, x, y, z)``, as in MuJoCo. roma (used underneath) is
-  scalar-last; this module is the only place that reorders.
+- Quaternions are scalar-first ``(w, x, y, z)``, as in MuJoCo.
 - A twist ``xi`` is ``[v (3) | w (3)]``: translational part first, rotation vector second.
 - A pose is a homogeneous matrix ``(..., 4, 4)``.
 
-SO(3) exp/log come from roma (Rodrigues; log through a quaternion, stable near 0 and near pi).
-SE(3) exp/log are written here, with Taylor expansions near angle 0.
+Everything is written here (tested against scipy's ``Rotation`` and by ``gradcheck``): the SO(3)
+log goes through a quaternion found by Shepperd's method (stable near angle 0 and near pi), and the
+closed forms switch to Taylor series near angle 0 so that values and gradients stay finite. (roma
+fits too, but importing it imports ``torch._dynamo``: 1.3 s on every start of the CLI and of each
+data-generation worker.)
 """
 
 from __future__ import annotations
 
-import roma
 import torch
 
 # Below this angle (rad) the closed forms of the SE(3) V-matrix coefficients lose precision in
@@ -29,22 +30,48 @@ def matrix_to_rot6d(rot: torch.Tensor) -> torch.Tensor:
 
 def rot6d_to_matrix(d6: torch.Tensor) -> torch.Tensor:
     """rot6d ``(..., 6)`` -> rotation matrices ``(..., 3, 3)`` by Gram-Schmidt on the two columns."""
-    columns = torch.stack([d6[..., 0:3], d6[..., 3:6]], dim=-1)  # (..., 3, 2)
-    return roma.special_gramschmidt(columns)
+    a1, a2 = d6[..., 0:3], d6[..., 3:6]
+    b1 = torch.nn.functional.normalize(a1, dim=-1)
+    b2 = torch.nn.functional.normalize(a2 - (b1 * a2).sum(-1, keepdim=True) * b1, dim=-1)
+    return torch.stack([b1, b2, torch.linalg.cross(b1, b2, dim=-1)], dim=-1)
 
 
 def quaternion_to_matrix(quat: torch.Tensor) -> torch.Tensor:
     """Quaternions ``(..., 4)`` (w, x, y, z; normalised here) -> rotation matrices ``(..., 3, 3)``."""
-    xyzw = torch.cat([quat[..., 1:4], quat[..., 0:1]], dim=-1)
-    return roma.unitquat_to_rotmat(xyzw / xyzw.norm(dim=-1, keepdim=True))
+    w, x, y, z = torch.nn.functional.normalize(quat, dim=-1).unbind(-1)
+    rows = [
+        torch.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], dim=-1),
+        torch.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], dim=-1),
+        torch.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], dim=-1),
+    ]
+    return torch.stack(rows, dim=-2)
 
 
 def matrix_to_quaternion(rot: torch.Tensor) -> torch.Tensor:
-    """Rotation matrices ``(..., 3, 3)`` -> unit quaternions ``(..., 4)`` (w, x, y, z) with w >= 0."""
-    xyzw = roma.rotmat_to_unitquat(rot)
-    wxyz = torch.cat([xyzw[..., 3:4], xyzw[..., 0:3]], dim=-1)
-    sign = torch.where(wxyz[..., :1] < 0, -1.0, 1.0).to(wxyz.dtype)
-    return wxyz * sign
+    """Rotation matrices ``(..., 3, 3)`` -> unit quaternions ``(..., 4)`` (w, x, y, z) with w >= 0.
+
+    Shepperd's method: of the four ways to read the quaternion off the matrix, use the one whose
+    pivot component is largest, so no division by a small number occurs anywhere on SO(3).
+    """
+    r = rot
+    m00, m11, m22 = r[..., 0, 0], r[..., 1, 1], r[..., 2, 2]
+    pivots = torch.stack([1 + m00 + m11 + m22, 1 + m00 - m11 - m22, 1 - m00 + m11 - m22, 1 - m00 - m11 + m22], -1)
+    half = 0.5 * torch.sqrt(torch.clamp(pivots, min=1e-12))  # |w|, |x|, |y|, |z|
+    d21, d02, d10 = r[..., 2, 1] - r[..., 1, 2], r[..., 0, 2] - r[..., 2, 0], r[..., 1, 0] - r[..., 0, 1]
+    s21, s02, s10 = r[..., 2, 1] + r[..., 1, 2], r[..., 0, 2] + r[..., 2, 0], r[..., 1, 0] + r[..., 0, 1]
+    candidates = torch.stack(
+        [  # row k: the quaternion read with component k as pivot, times 4 * half_k
+            torch.stack([pivots[..., 0], d21, d02, d10], -1),
+            torch.stack([d21, pivots[..., 1], s10, s02], -1),
+            torch.stack([d02, s10, pivots[..., 2], s21], -1),
+            torch.stack([d10, s02, s21, pivots[..., 3]], -1),
+        ],
+        dim=-2,
+    ) / (4 * half[..., :, None])
+    best = pivots.argmax(dim=-1)
+    quat = torch.gather(candidates, -2, best[..., None, None].expand(*best.shape, 1, 4))[..., 0, :]
+    quat = torch.nn.functional.normalize(quat, dim=-1)
+    return quat * torch.where(quat[..., :1] < 0, -1.0, 1.0).to(quat.dtype)
 
 
 def hat(w: torch.Tensor) -> torch.Tensor:
@@ -60,13 +87,25 @@ def hat(w: torch.Tensor) -> torch.Tensor:
 
 
 def so3_exp(w: torch.Tensor) -> torch.Tensor:
-    """Rotation vectors ``(..., 3)`` -> rotation matrices ``(..., 3, 3)``."""
-    return roma.rotvec_to_rotmat(w)
+    """Rotation vectors ``(..., 3)`` -> rotation matrices ``(..., 3, 3)`` (Rodrigues)."""
+    theta, theta2, small = _angle_and_masks(w)
+    a = torch.where(small, 1 - theta2 / 6 + theta2**2 / 120, torch.sin(theta) / theta)
+    b = torch.where(small, 0.5 - theta2 / 24 + theta2**2 / 720, (1 - torch.cos(theta)) / theta**2)
+    big_w = hat(w)
+    eye = torch.eye(3, dtype=w.dtype, device=w.device).expand(big_w.shape)
+    return eye + a[..., None, None] * big_w + b[..., None, None] * (big_w @ big_w)
 
 
 def so3_log(rot: torch.Tensor) -> torch.Tensor:
     """Rotation matrices ``(..., 3, 3)`` -> rotation vectors ``(..., 3)`` with norm in ``[0, pi]``."""
-    return roma.rotmat_to_rotvec(rot)
+    quat = matrix_to_quaternion(rot)
+    w, v = quat[..., 0], quat[..., 1:]
+    n2 = (v * v).sum(-1)
+    small = n2 < 1e-10
+    n = torch.sqrt(torch.where(small, torch.ones_like(n2), n2))
+    # angle / sin(angle / 2) with angle = 2 atan2(|v|, w); near 0 its series in |v| (w ~ 1 there).
+    factor = torch.where(small, 2 / w * (1 - n2 / (3 * w * w)), 2 * torch.atan2(n, w) / n)
+    return factor[..., None] * v
 
 
 def _angle_and_masks(w: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:

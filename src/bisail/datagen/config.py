@@ -55,7 +55,7 @@ class DatagenConfig:
     pairing: tuple[float, float, float] = (1 / 3, 1 / 3, 1 / 3)  # symmetric, mirrored, independent
     gripper: tuple[float, float, float, float] = (0.25, 0.25, 0.25, 0.25)  # open, closed, open->close, close->open
     substeps: int = 2  # collision checks per interval between steps (2: the steps and the midpoints)
-    goal_ik_iters: int = 40
+    goal_ik_iters: int = 15  # goals lie near the start: IK converges in a few steps or stalls
     dexterity: DexterityConfig = field(default_factory=DexterityConfig)
 
     def validate(self) -> DatagenConfig:

@@ -113,8 +113,10 @@ class ChunkGenerator:
         rejections = dict.fromkeys(REASONS, 0)
         kept: list[dict[str, np.ndarray]] = []
         n_kept, attempts = 0, 0
+        accept = 0.5  # running estimate of the share of candidates that turn out valid
         while n_kept < size:
-            k = max(64, int(1.5 * (size - n_kept)))
+            # Draw enough candidates to finish in about one more batch (fixed costs are per batch).
+            k = int(min(20 * size, max(64, 1.2 * (size - n_kept) / max(accept, 0.02))))
             reason = np.full(k, -1)  # per candidate: index into REASONS, -1 while valid
 
             def reject(mask: np.ndarray, name: str, reason: np.ndarray = reason) -> None:
@@ -190,6 +192,7 @@ class ChunkGenerator:
             # Keep the first valid candidates in draw order; count attempts and rejections up to the
             # last one kept, as a one-at-a-time generator would have.
             valid = np.flatnonzero(reason < 0)
+            accept = max(len(valid) / k, 1e-3)
             good = valid[: size - n_kept]
             considered = good[-1] + 1 if len(good) == size - n_kept else k
             attempts += int(considered)
