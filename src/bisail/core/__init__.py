@@ -11,6 +11,7 @@ from typing import Any
 
 from bisail.core.errors import (
     BisailError,
+    CheckpointError,
     ConfigError,
     DatasetError,
     EmbodimentError,
@@ -48,6 +49,7 @@ _WHERE = {name: module for module, names in _LAZY.items() for name in names}
 
 __all__ = [
     "BisailError",
+    "CheckpointError",
     "ConfigError",
     "DatasetError",
     "EmbodimentError",

@@ -21,5 +21,9 @@ class DatasetError(BisailError):
     """A dataset store cannot be created, resumed or read (exists, another embodiment, unwritable)."""
 
 
+class CheckpointError(BisailError):
+    """A checkpoint is missing, corrupt, of another schema, or does not fit what it is loaded into."""
+
+
 class MissingDependencyError(BisailError):
     """An optional dependency needed for this feature is not installed."""

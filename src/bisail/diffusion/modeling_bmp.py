@@ -1,0 +1,60 @@
+"""The BMP denoiser: an unconditional transformer encoder over the 16 motion steps (MDM-style).
+
+The diffusion step enters as a token prepended to the sequence (sinusoidal embedding, then an MLP);
+positions are learned embeddings; layers are pre-LN. ``eps(x_t, t)`` maps ``(B, N, D)``, ``(B,)`` to
+``(B, N, D)``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import torch
+from torch import nn
+
+from bisail.diffusion.configuration_bmp import BMPConfig
+
+
+def timestep_embedding(t: torch.Tensor, width: int, max_period: float = 10_000.0) -> torch.Tensor:
+    """Sinusoidal embedding ``(B,) -> (B, width)`` of integer diffusion steps."""
+    half = width // 2
+    freqs = torch.exp(-math.log(max_period) * torch.arange(half, dtype=torch.float32, device=t.device) / half)
+    args = t.float()[:, None] * freqs[None]
+    emb = torch.cat([torch.cos(args), torch.sin(args)], dim=-1)
+    return emb if width % 2 == 0 else torch.cat([emb, torch.zeros_like(emb[:, :1])], dim=-1)
+
+
+class TimestepMLP(nn.Module):
+    def __init__(self, width: int) -> None:
+        super().__init__()
+        self.width = width
+        self.net = nn.Sequential(nn.Linear(width, width), nn.SiLU(), nn.Linear(width, width))
+
+    def forward(self, t: torch.Tensor) -> torch.Tensor:
+        return self.net(timestep_embedding(t, self.width))
+
+
+class BMPTransformer(nn.Module):
+    """Transformer-encoder denoiser (the paper's BMP)."""
+
+    def __init__(self, config: BMPConfig) -> None:
+        super().__init__()
+        self.config = config.validate()
+        w = config.width
+        self.input = nn.Linear(config.dim, w)
+        self.time = TimestepMLP(w)
+        self.position = nn.Parameter(torch.zeros(1, config.horizon + 1, w))
+        nn.init.normal_(self.position, std=0.02)
+        layer = nn.TransformerEncoderLayer(
+            w, config.heads, config.ff_mult * w, config.dropout, activation="gelu", batch_first=True, norm_first=True
+        )
+        self.encoder = nn.TransformerEncoder(layer, config.layers, enable_nested_tensor=False)
+        self.norm = nn.LayerNorm(w)
+        self.output = nn.Linear(w, config.dim)
+
+    def eps(self, x_t: torch.Tensor, t: torch.Tensor, cond: torch.Tensor | None = None) -> torch.Tensor:
+        tokens = torch.cat([self.time(t)[:, None], self.input(x_t)], dim=1) + self.position[:, : x_t.shape[1] + 1]
+        return self.output(self.norm(self.encoder(tokens)[:, 1:]))
+
+    def forward(self, x_t: torch.Tensor, t: torch.Tensor) -> torch.Tensor:
+        return self.eps(x_t, t)

@@ -1,0 +1,216 @@
+"""Training the motion prior with HF Accelerate (the same code on CPU, one GPU or several).
+
+AdamW, cosine schedule with warm-up, EMA weights, a validation split, a progress bar with the loss
+terms, periodic checkpoints, and ``resume`` that continues exactly: network, EMA, optimizer,
+scheduler, both random generators and the step are saved (``torch.load(weights_only=True)``).
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+import math
+import os
+from collections.abc import Callable
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+import torch
+
+from bisail.core.errors import CheckpointError, ConfigError
+from bisail.core.normalizer import MotionNormalizer
+from bisail.diffusion.configuration_bmp import BMPConfig
+from bisail.diffusion.losses import prior_loss
+from bisail.diffusion.networks import build_network
+from bisail.diffusion.prior import MotionPrior
+from bisail.diffusion.schedule import NoiseSchedule, ScheduleConfig
+
+STATE = "train_state.pt"
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    steps: int = 100_000
+    batch: int = 256
+    lr: float = 1e-4
+    weight_decay: float = 1e-6
+    warmup: int = 500
+    ema_decay: float = 0.999
+    # Paper Eq. 15's lambda_1, lambda_2. On the 2-mode test distribution, 600 steps: 84% of samples in
+    # a mode with 1e-3, 60% with 1e-4, 52% with 0 (measured); on ALOHA the weighted terms then start
+    # near L_diff (L_div ~ -150, L_smooth ~ 700 at step 250).
+    lambda_diversity: float = 1e-3
+    lambda_smooth: float = 1e-3
+    aux_weighting: str = "alpha_bar"  # or "none" (the paper's equations unweighted); see losses.py
+    val_every: int = 1000
+    val_batches: int = 8
+    checkpoint_every: int = 2000
+    seed: int = 0
+
+    def validate(self) -> TrainConfig:
+        if self.steps < 1 or self.batch < 2 or self.lr <= 0:
+            raise ConfigError("training: expected steps >= 1, batch >= 2 and lr > 0")
+        if self.aux_weighting not in ("alpha_bar", "none"):
+            raise ConfigError(f"aux_weighting '{self.aux_weighting}': expected 'alpha_bar' or 'none'")
+        return self
+
+
+def _lr_lambda(cfg: TrainConfig) -> Callable[[int], float]:
+    def factor(step: int) -> float:
+        if step < cfg.warmup:
+            return (step + 1) / cfg.warmup
+        progress = (step - cfg.warmup) / max(1, cfg.steps - cfg.warmup)
+        return 0.5 * (1 + math.cos(math.pi * min(progress, 1.0)))
+
+    return factor
+
+
+class PriorTrainer:
+    """One training run in ``out``: ``out/last`` holds the resumable state, ``out`` the EMA prior."""
+
+    def __init__(
+        self,
+        train: torch.Tensor,
+        val: torch.Tensor,
+        embodiment: str,
+        out: str | Path,
+        network: BMPConfig,
+        cfg: TrainConfig,
+        schedule: ScheduleConfig | None = None,
+    ) -> None:
+        from accelerate import Accelerator
+
+        self.cfg, self.out = cfg.validate(), Path(out)
+        self.accelerator = Accelerator(cpu=not torch.cuda.is_available())
+        self.embodiment, self.net_cfg = embodiment, network.validate()
+        self.schedule = NoiseSchedule(schedule)
+        self.normalizer = MotionNormalizer.fit(train)
+        self.train_x = self.normalizer.transform(train).float()
+        self.val_x = self.normalizer.transform(val).float()
+        torch.manual_seed(cfg.seed)
+        self.model = build_network(network)
+        self.ema = copy.deepcopy(self.model).requires_grad_(False)
+        self.optimizer = torch.optim.AdamW(self.model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
+        self.scheduler = torch.optim.lr_scheduler.LambdaLR(self.optimizer, _lr_lambda(cfg))
+        self.model, self.optimizer, self.scheduler = self.accelerator.prepare(
+            self.model, self.optimizer, self.scheduler
+        )
+        self.data_gen = torch.Generator().manual_seed(cfg.seed + 1)  # batches, noise and timesteps
+        self.step = 0
+        self.history: list[dict[str, float]] = []
+
+    # -- one step -----------------------------------------------------------------------------
+
+    def _batch_loss(
+        self, x0: torch.Tensor, model: torch.nn.Module, gen: torch.Generator
+    ) -> tuple[torch.Tensor, dict[str, float]]:
+        noise = torch.randn(x0.shape, generator=gen)
+        t = torch.randint(0, self.schedule.config.train_steps, (x0.shape[0],), generator=gen)
+        device = self.accelerator.device
+        x0, noise, t = x0.to(device), noise.to(device), t.to(device)
+        x_t = self.schedule.add_noise(x0, noise, t)
+        eps = model(x_t, t)
+        x0_hat = self.schedule.x0_hat(x_t, eps, t)
+        weights = self.schedule.alphas_cumprod.to(device)[t] if self.cfg.aux_weighting == "alpha_bar" else None
+        return prior_loss(eps, noise, x0_hat, self.cfg.lambda_diversity, self.cfg.lambda_smooth, weights)
+
+    def train_step(self) -> dict[str, float]:
+        self.model.train()
+        idx = torch.randint(0, len(self.train_x), (self.cfg.batch,), generator=self.data_gen)
+        loss, info = self._batch_loss(self.train_x[idx], self.model, self.data_gen)
+        self.optimizer.zero_grad(set_to_none=True)
+        self.accelerator.backward(loss)
+        self.optimizer.step()
+        self.scheduler.step()
+        self.step += 1
+        decay = min(self.cfg.ema_decay, (1 + self.step) / (10 + self.step))
+        with torch.no_grad():
+            for e, p in zip(self.ema.parameters(), self.accelerator.unwrap_model(self.model).parameters(), strict=True):
+                e.lerp_(p.detach().to(e.device), 1 - decay)
+        info["lr"] = self.scheduler.get_last_lr()[0]
+        return info
+
+    @torch.no_grad()
+    def validate(self) -> float:
+        """Mean diffusion loss of the EMA network on the validation split (fixed noise, so comparable)."""
+        self.ema.eval().to(self.accelerator.device)
+        gen = torch.Generator().manual_seed(12345)
+        losses = []
+        for k in range(self.cfg.val_batches):
+            x0 = self.val_x[(torch.arange(self.cfg.batch) + k * self.cfg.batch) % len(self.val_x)]
+            _, info = self._batch_loss(x0, self.ema, gen)
+            losses.append(info["diff"])
+        return sum(losses) / len(losses)
+
+    # -- checkpoints --------------------------------------------------------------------------
+
+    def prior(self) -> MotionPrior:
+        return MotionPrior(
+            copy.deepcopy(self.ema).cpu(),
+            self.net_cfg,
+            self.schedule,
+            self.normalizer,
+            self.embodiment,
+            {"train": asdict(self.cfg), "step": self.step},
+        )
+
+    def save(self) -> None:
+        """The EMA prior to ``out`` and the resumable state to ``out/last`` (each file atomically)."""
+        self.prior().save(self.out)
+        last = self.out / "last"
+        last.mkdir(parents=True, exist_ok=True)
+        state = {
+            "step": self.step,
+            "model": self.accelerator.unwrap_model(self.model).state_dict(),
+            "ema": self.ema.state_dict(),
+            "optimizer": self.optimizer.state_dict(),
+            "scheduler": self.scheduler.state_dict(),
+            "data_gen": self.data_gen.get_state(),
+            "torch_rng": torch.get_rng_state(),
+        }
+        tmp = last / (STATE + ".tmp")
+        torch.save(state, tmp)
+        os.replace(tmp, last / STATE)
+        (last / "history.json").write_text(json.dumps(self.history))
+        (last / "run.json").write_text(json.dumps({"train": asdict(self.cfg), "network": self.net_cfg.to_dict()}))
+
+    def load_state(self) -> None:
+        path = self.out / "last" / STATE
+        if not path.is_file():
+            raise CheckpointError(f"{self.out}: nothing to resume (no last/{STATE})")
+        run = json.loads((self.out / "last" / "run.json").read_text())
+        if run["network"] != self.net_cfg.to_dict():
+            raise CheckpointError(f"{self.out}: was trained with another network config; nothing was changed")
+        try:
+            state = torch.load(path, weights_only=True)
+        except Exception as exc:  # torch raises several types for a corrupt file
+            raise CheckpointError(f"{path}: corrupt training state ({str(exc).splitlines()[0]})") from None
+        self.accelerator.unwrap_model(self.model).load_state_dict(state["model"])
+        self.ema.load_state_dict(state["ema"])
+        self.optimizer.load_state_dict(state["optimizer"])
+        self.scheduler.load_state_dict(state["scheduler"])
+        self.data_gen.set_state(state["data_gen"])
+        torch.set_rng_state(state["torch_rng"])
+        self.step = int(state["step"])
+        history = self.out / "last" / "history.json"
+        self.history = json.loads(history.read_text()) if history.is_file() else []
+
+    # -- the loop -----------------------------------------------------------------------------
+
+    def fit(
+        self, on_step: Callable[[int, dict[str, float]], None] | None = None, until: int | None = None
+    ) -> dict[str, Any]:
+        """Train to ``cfg.steps`` (or ``until``), validating and checkpointing on schedule."""
+        end = min(self.cfg.steps, until or self.cfg.steps)
+        info: dict[str, float] = {}
+        while self.step < end:
+            info = self.train_step()
+            if self.step % self.cfg.val_every == 0 or self.step == self.cfg.steps:
+                info["val"] = self.validate()
+                self.history.append({"step": self.step, **info})
+            if self.step % self.cfg.checkpoint_every == 0 or self.step == self.cfg.steps:
+                self.save()
+            if on_step is not None:
+                on_step(self.step, info)
+        return {"step": self.step, **info}
