@@ -84,7 +84,7 @@ def test_normalizer_maps_to_unit_box_and_round_trips(tmp_path):
     torch.testing.assert_close(norm.inverse(z), motions)
     norm.save(tmp_path / "norm.json")
     loaded = MotionNormalizer.load(tmp_path / "norm.json")
-    torch.testing.assert_close(loaded.transform(motions), z)
+    assert torch.equal(loaded.transform(motions), z)  # float64 bounds survive JSON exactly
     assert json.loads((tmp_path / "norm.json").read_text())["schema_version"] == 1
     torch.testing.assert_close(loaded.transform(motions.float()), z.float())
 

@@ -141,3 +141,17 @@ def test_cli_train_and_sample_errors(tmp_path):
     assert_one_line_error(
         run_cli("prior", "sample", "--checkpoint", str(tmp_path / "nothing")), "nothing", "expected a checkpoint folder"
     )
+
+
+def test_resume_refuses_another_config(tmp_path):
+    data, val = _two_modes(200, 2), _two_modes(32, 3)
+    net = BMPConfig(width=16, layers=1, heads=2)
+    cfg = TrainConfig(steps=6, batch=16, warmup=2, val_every=3, checkpoint_every=3)
+    PriorTrainer(data, val, "synthetic", tmp_path, net, cfg).fit()
+    other = PriorTrainer(
+        data, val, "synthetic", tmp_path, net, TrainConfig(steps=9, batch=16, warmup=2, val_every=3, checkpoint_every=3)
+    )
+    with pytest.raises(CheckpointError, match="another train"):
+        other.load_state()
+    with pytest.raises(CheckpointError, match="another normalizer"):
+        PriorTrainer(data * 2, val, "synthetic", tmp_path, net, cfg).load_state()

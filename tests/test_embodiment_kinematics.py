@@ -126,3 +126,10 @@ def test_batched_chain_matches_mujoco(robot):
         np.testing.assert_allclose(c_pos, pos[:, side], atol=1e-12)
         np.testing.assert_allclose(c_rot, rot[:, side], atol=1e-12)
         np.testing.assert_allclose(c_jac, jacs[side], atol=1e-12)
+
+
+def test_manipulability_of_a_five_joint_arm_is_not_zero():
+    from bisail.embodiment.chain import manipulability
+
+    jac = np.random.default_rng(8).normal(size=(4, 6, 5))  # 5 joints: J J^T is singular, J^T J is not
+    np.testing.assert_allclose(manipulability(jac), np.linalg.svd(jac, compute_uv=False).prod(axis=1), rtol=1e-9)

@@ -12,7 +12,7 @@ import typer
 from rich.console import Console
 from rich.table import Table
 
-from bisail.core.errors import BisailError
+from bisail.core.errors import BisailError, CheckpointError
 
 app = typer.Typer(
     no_args_is_help=True,
@@ -349,8 +349,8 @@ def train_prior_cmd(
     heads: Annotated[int, typer.Option(help="Attention heads.")] = 4,
     lambda_diversity: Annotated[float, typer.Option(help="Weight of L_diversity (paper Eq. 15).")] = 1e-3,
     lambda_smooth: Annotated[float, typer.Option(help="Weight of L_smooth.")] = 1e-3,
-    checkpoint_every: Annotated[int, typer.Option(help="Steps between checkpoints.")] = 2000,
-    val_every: Annotated[int, typer.Option(help="Steps between validations.")] = 1000,
+    checkpoint_every: Annotated[int, typer.Option(min=1, help="Steps between checkpoints.")] = 2000,
+    val_every: Annotated[int, typer.Option(min=1, help="Steps between validations.")] = 1000,
     limit: Annotated[int | None, typer.Option(help="Train on at most this many motions.")] = None,
     seed: Annotated[int, typer.Option(help="Seed of initialisation, batches and noise.")] = 0,
     resume: Annotated[bool, typer.Option(help="Continue the run in OUT exactly where it stopped.")] = False,
@@ -362,8 +362,10 @@ def train_prior_cmd(
     from bisail.diffusion.data import load_motions
     from bisail.diffusion.train import PriorTrainer, TrainConfig
 
+    if out.exists() and not out.is_dir():
+        raise CheckpointError(f"{out}: exists and is not a folder; choose another --out")
     if out.exists() and not resume and any(out.iterdir()):
-        raise typer_error(f"{out}: already holds a run; pass --resume to continue it, or choose another --out")
+        raise CheckpointError(f"{out}: already holds a run; pass --resume to continue it, or choose another --out")
     motions = load_motions(data, limit=limit)
     net = BMPConfig(width=width, layers=layers, heads=heads)
     cfg = TrainConfig(
@@ -401,10 +403,6 @@ def train_prior_cmd(
         result = trainer.fit(on_step=show)
     trainer.save()
     console.print(f"step {result['step']}: EMA prior in {out} (validation diffusion loss {last_val[0]:.4f})")
-
-
-def typer_error(message: str) -> BisailError:
-    return BisailError(message)
 
 
 def _vec(values: list[float], digits: int = 3) -> str:

@@ -76,13 +76,15 @@ class MotionNormalizer:
 
     @classmethod
     def from_dict(cls, data: dict[str, Any]) -> MotionNormalizer:
+        if not isinstance(data, dict):
+            raise ConfigError(f"normaliser: expected a JSON object, got {type(data).__name__}")
         try:
             if data.get("schema_version") != SCHEMA_VERSION or data.get("kind") != "minmax":
                 raise ConfigError(
                     f"normaliser: expected schema_version {SCHEMA_VERSION} and kind 'minmax', got "
                     f"{data.get('schema_version')!r} and {data.get('kind')!r}"
                 )
-            return cls(torch.tensor(data["low"]), torch.tensor(data["high"]))
+            return cls(torch.tensor(data["low"], dtype=torch.float64), torch.tensor(data["high"], dtype=torch.float64))
         except (KeyError, TypeError, ValueError) as exc:
             raise ConfigError(f"normaliser: malformed data ({exc})") from None
 

@@ -18,9 +18,9 @@ from __future__ import annotations
 
 import torch
 
-# Below this angle (rad) the closed forms of the SE(3) V-matrix coefficients lose precision in
-# float32, so their Taylor series (three terms, error < 1e-13) are used instead.
-_SMALL_ANGLE = 0.05
+# Below this angle (rad) the closed forms lose precision in float32 (cancellation in 1 - cos), so
+# their Taylor series (three terms, error < 1e-9 at the switch) are used instead.
+_SMALL_ANGLE = 0.1
 
 
 def matrix_to_rot6d(rot: torch.Tensor) -> torch.Tensor:

@@ -23,6 +23,7 @@ from bisail.core.errors import ConfigError
 from bisail.datagen.config import DexterityConfig
 from bisail.datagen.sampling import fibonacci_sphere, frames_from_directions
 from bisail.embodiment import DualArm, IKSettings
+from bisail.embodiment.chain import manipulability
 from bisail.embodiment.ik import solve_arm
 
 SCHEMA_VERSION = 1
@@ -129,6 +130,7 @@ class DexterityMap:
         try:
             with np.load(path) as data:
                 meta = json.loads(str(data["meta"]))
+                config = DexterityConfig(**meta["config"])
                 arms = tuple(
                     ArmDexterity(
                         origin=data[f"{s}_origin"],
@@ -141,16 +143,11 @@ class DexterityMap:
                     )
                     for s in ("left", "right")
                 )
-        except (KeyError, ValueError, OSError) as exc:
+        except (KeyError, ValueError, OSError, TypeError, AttributeError) as exc:
             raise ConfigError(f"{path}: expected a bisail dexterity map (.npz) ({exc})") from None
         if meta.get("schema_version") != SCHEMA_VERSION:
             raise ConfigError(f"{path}: dexterity map schema {meta.get('schema_version')}, expected {SCHEMA_VERSION}")
-        return cls(meta["embodiment"], DexterityConfig(**meta["config"]), arms)  # type: ignore[arg-type]
-
-
-def manipulability(jac: np.ndarray) -> np.ndarray:
-    """``sqrt(det(J J^T))`` for Jacobians ``(B, 6, n)`` -> ``(B,)``."""
-    return np.sqrt(np.clip(np.linalg.det(jac @ jac.swapaxes(1, 2)), 0.0, None))
+        return cls(meta["embodiment"], config, arms)  # type: ignore[arg-type]
 
 
 def build_arm_dexterity(
@@ -164,6 +161,11 @@ def build_arm_dexterity(
     pos, rot = chain.fk(samples)
     keep = (pos[:, 2] >= cfg.z_min - cfg.voxel) & ~robot.in_collision(robot.with_arm(side, samples), inter_arm=False)
     samples, pos, rot = samples[keep], pos[keep], rot[keep]
+    if len(samples) == 0:
+        raise ConfigError(
+            f"{robot.name} {arm.side} arm: no collision-free random configuration above z_min; "
+            "check the description's joints, limits and table"
+        )
     lo = np.floor(pos.min(axis=0) / cfg.voxel) * cfg.voxel
     lo[2] = max(lo[2], cfg.z_min)
     hi = np.ceil(pos.max(axis=0) / cfg.voxel) * cfg.voxel

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import torch
 
+from bisail.core.errors import ConfigError, DatasetError
 from bisail.core.motion import BimanualPoses, encode
 from bisail.datagen.config import DatagenConfig
 from bisail.datagen.dexterity import DexterityMap
@@ -25,6 +26,7 @@ PAIRINGS = ("symmetric", "mirrored", "independent")
 GRIPPER_PATTERNS = ("open", "closed", "open_close", "close_open")
 STAGES = ("initial", "goals", "ik", "interpolation", "collision", "encode")
 _MIRROR = np.diag([1.0, -1.0, 1.0])  # reflection through the x-z plane (left <-> right)
+_MAX_CANDIDATES_PER_MOTION = 1000  # give up on a chunk that finds nothing valid in this many
 
 
 @dataclass
@@ -52,6 +54,11 @@ class ChunkGenerator:
         for arm_map in dexterity.arms:
             reachable = np.flatnonzero(arm_map.ratio > 0)
             order = reachable[np.argsort(-arm_map.max_omega[reachable], kind="stable")]
+            if len(order) == 0:
+                raise ConfigError(
+                    f"{robot.name}: the dexterity map has no reachable voxel for an arm; "
+                    "try region 'reach' or a finer voxel"
+                )
             self.top.append(order[: max(1, int(np.ceil(cfg.top_fraction * len(order))))])
         self.lattice = fibonacci_sphere(cfg.sphere_points)
         # Sphere radii: the centres of `radii` equal bands over [radius_min, radius_max].
@@ -115,6 +122,11 @@ class ChunkGenerator:
         n_kept, attempts = 0, 0
         accept = 0.5  # running estimate of the share of candidates that turn out valid
         while n_kept < size:
+            if attempts > _MAX_CANDIDATES_PER_MOTION * size and n_kept == 0:
+                raise DatasetError(
+                    f"chunk {index}: no valid motion in {attempts} candidates ({dict(rejections)}); the goal radii "
+                    "or the dexterity map do not fit this robot"
+                )
             # Draw enough candidates to finish in about one more batch (fixed costs are per batch).
             k = int(min(20 * size, max(64, 1.2 * (size - n_kept) / max(accept, 0.02))))
             reason = np.full(k, -1)  # per candidate: index into REASONS, -1 while valid

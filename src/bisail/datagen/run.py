@@ -83,6 +83,8 @@ def ensure_dexterity_map(
         dex = DexterityMap.load(map_path)
         if dex.embodiment != robot.name:
             raise ConfigError(f"{map_path}: dexterity map of '{dex.embodiment}', expected '{robot.name}'")
+        if dex.config != cfg.dexterity:
+            raise ConfigError(f"{map_path}: computed with other dexterity settings than this run's ({dex.config})")
     else:
         log(f"computing the dexterity map of {robot.name} (voxel {cfg.dexterity.voxel} m)")
         t0 = time.perf_counter()
@@ -180,9 +182,8 @@ def run_datagen(
     dex_path = ensure_dexterity_map(store.dexterity_path, robot, robot_arg, cfg, workers, map_path, log)
     done = store.done()
     todo = [(i, store.chunk_rows(i).stop - store.chunk_rows(i).start) for i in np.flatnonzero(~done)]
-    progress = Progress(
-        valid=sum(store.chunk_rows(i).stop - store.chunk_rows(i).start for i in np.flatnonzero(done)), target=n_motions
-    )
+    before = store.summary()  # a resumed run counts what is already written
+    progress = Progress(valid=before["valid_written"], attempts=before["attempts"], target=n_motions)
     already = progress.valid
     t0 = time.perf_counter()
     results = (

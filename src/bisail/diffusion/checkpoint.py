@@ -48,6 +48,8 @@ def load_checkpoint(directory: str | Path, kind: str) -> tuple[dict[str, torch.T
         config = json.loads(config_path.read_text())
     except json.JSONDecodeError as exc:
         raise CheckpointError(f"{config_path}: not valid JSON ({exc.msg} at line {exc.lineno})") from None
+    if not isinstance(config, dict):
+        raise CheckpointError(f"{config_path}: expected a JSON object")
     if config.get("schema_version") != SCHEMA_VERSION:
         raise CheckpointError(
             f"{directory}: checkpoint schema {config.get('schema_version')!r}, this bisail reads {SCHEMA_VERSION}"

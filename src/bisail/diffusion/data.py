@@ -32,16 +32,24 @@ def load_motions(path: str | Path, val_fraction: float = 0.02, limit: int | None
     if len(done) == 0:
         raise DatasetError(f"{path}: no completed chunk to train on")
     n_val = max(1, round(val_fraction * len(done))) if len(done) > 1 else 0
-    parts = []
-    for i in done:
-        parts.append(np.asarray(store.array("data/motion")[store.chunk_rows(int(i))]))
-        if limit is not None and sum(len(p) for p in parts) >= limit + (n_val * store.chunk_size):
-            break
-    motions = torch.from_numpy(np.concatenate(parts))
-    if motions.ndim != 3 or motions.shape[-1] != MOTION_DIM or not torch.isfinite(motions).all():
-        raise DatasetError(f"{path}: data/motion must be finite (M, N, {MOTION_DIM})")
-    n_val_rows = n_val * store.chunk_size if n_val else 0
-    val, train = motions[len(motions) - n_val_rows :], motions[: len(motions) - n_val_rows]
-    if limit is not None:
-        train = train[:limit]
-    return MotionData(train, val if len(val) else train[:256], store.embodiment)
+    train_chunks, val_chunks = done[: len(done) - n_val], done[len(done) - n_val :]
+
+    def read(chunks: np.ndarray, cap: int | None) -> torch.Tensor:
+        parts, total = [], 0
+        for i in chunks:
+            if cap is not None and total >= cap:
+                break
+            part = np.asarray(store.array("data/motion")[store.chunk_rows(int(i))])
+            parts.append(part)
+            total += len(part)
+        empty = np.zeros((0, store.config.steps, MOTION_DIM), dtype=np.float32)
+        return torch.from_numpy(np.concatenate(parts) if parts else empty)
+
+    train, val = read(train_chunks, limit), read(val_chunks, None)
+    train = train[:limit] if limit is not None else train
+    for name, split in (("train", train), ("validation", val)):
+        if not torch.isfinite(split).all():
+            raise DatasetError(f"{path}: the {name} motions contain NaN or infinite values")
+    if len(val) == 0:
+        val = train[:256]
+    return MotionData(train, val, store.embodiment)

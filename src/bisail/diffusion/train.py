@@ -51,6 +51,8 @@ class TrainConfig:
     def validate(self) -> TrainConfig:
         if self.steps < 1 or self.batch < 2 or self.lr <= 0:
             raise ConfigError("training: expected steps >= 1, batch >= 2 and lr > 0")
+        if self.val_every < 1 or self.checkpoint_every < 1 or self.val_batches < 1 or self.warmup < 1:
+            raise ConfigError("training: expected val_every, checkpoint_every, val_batches and warmup >= 1")
         if self.aux_weighting not in ("alpha_bar", "none"):
             raise ConfigError(f"aux_weighting '{self.aux_weighting}': expected 'alpha_bar' or 'none'")
         return self
@@ -90,13 +92,20 @@ class PriorTrainer:
         self.val_x = self.normalizer.transform(val).float()
         torch.manual_seed(cfg.seed)
         self.model = build_network(network)
-        self.ema = copy.deepcopy(self.model).requires_grad_(False)
+        self.ema = copy.deepcopy(self.model).requires_grad_(False).to(self.accelerator.device)
         self.optimizer = torch.optim.AdamW(self.model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
+        # Stepped here once per optimizer step (not prepared: Accelerate would step it once per process).
         self.scheduler = torch.optim.lr_scheduler.LambdaLR(self.optimizer, _lr_lambda(cfg))
-        self.model, self.optimizer, self.scheduler = self.accelerator.prepare(
-            self.model, self.optimizer, self.scheduler
-        )
-        self.data_gen = torch.Generator().manual_seed(cfg.seed + 1)  # batches, noise and timesteps
+        self.model, self.optimizer = self.accelerator.prepare(self.model, self.optimizer)
+        # Batches, noise and timesteps: one stream per process, so several GPUs see different data.
+        self.data_gen = torch.Generator().manual_seed(cfg.seed + 1 + 1000 * self.accelerator.process_index)
+        self.run_identity = {
+            "train": asdict(cfg),
+            "network": network.to_dict(),
+            "schedule": self.schedule.to_dict(),
+            "normalizer": self.normalizer.to_dict(),
+            "train_motions": len(train),
+        }
         self.step = 0
         self.history: list[dict[str, float]] = []
 
@@ -156,7 +165,11 @@ class PriorTrainer:
         )
 
     def save(self) -> None:
-        """The EMA prior to ``out`` and the resumable state to ``out/last`` (each file atomically)."""
+        """The EMA prior to ``out`` and the resumable state to ``out/last`` (each file atomically);
+        only the main process writes."""
+        self.accelerator.wait_for_everyone()
+        if not self.accelerator.is_main_process:
+            return
         self.prior().save(self.out)
         last = self.out / "last"
         last.mkdir(parents=True, exist_ok=True)
@@ -168,33 +181,40 @@ class PriorTrainer:
             "scheduler": self.scheduler.state_dict(),
             "data_gen": self.data_gen.get_state(),
             "torch_rng": torch.get_rng_state(),
+            "history": json.dumps(self.history),
+            "run": json.dumps(self.run_identity),
         }
+        if torch.cuda.is_available():
+            state["cuda_rng"] = torch.cuda.get_rng_state_all()
         tmp = last / (STATE + ".tmp")
         torch.save(state, tmp)
-        os.replace(tmp, last / STATE)
-        (last / "history.json").write_text(json.dumps(self.history))
-        (last / "run.json").write_text(json.dumps({"train": asdict(self.cfg), "network": self.net_cfg.to_dict()}))
+        os.replace(tmp, last / STATE)  # one file: state, history and run identity change together
 
     def load_state(self) -> None:
         path = self.out / "last" / STATE
         if not path.is_file():
             raise CheckpointError(f"{self.out}: nothing to resume (no last/{STATE})")
-        run = json.loads((self.out / "last" / "run.json").read_text())
-        if run["network"] != self.net_cfg.to_dict():
-            raise CheckpointError(f"{self.out}: was trained with another network config; nothing was changed")
         try:
             state = torch.load(path, weights_only=True)
+            run, history = json.loads(state["run"]), json.loads(state["history"])
         except Exception as exc:  # torch raises several types for a corrupt file
             raise CheckpointError(f"{path}: corrupt training state ({str(exc).splitlines()[0]})") from None
+        for key in ("network", "train", "schedule", "normalizer", "train_motions"):
+            if run.get(key) != json.loads(json.dumps(self.run_identity[key])):
+                raise CheckpointError(
+                    f"{self.out}: was trained with another {key.replace('_', ' ')} (resuming needs the same "
+                    "data, flags and config); nothing was changed"
+                )
         self.accelerator.unwrap_model(self.model).load_state_dict(state["model"])
         self.ema.load_state_dict(state["ema"])
         self.optimizer.load_state_dict(state["optimizer"])
         self.scheduler.load_state_dict(state["scheduler"])
         self.data_gen.set_state(state["data_gen"])
         torch.set_rng_state(state["torch_rng"])
+        if "cuda_rng" in state and torch.cuda.is_available():
+            torch.cuda.set_rng_state_all(state["cuda_rng"])
         self.step = int(state["step"])
-        history = self.out / "last" / "history.json"
-        self.history = json.loads(history.read_text()) if history.is_file() else []
+        self.history = history
 
     # -- the loop -----------------------------------------------------------------------------
 
@@ -206,7 +226,8 @@ class PriorTrainer:
         info: dict[str, float] = {}
         while self.step < end:
             info = self.train_step()
-            if self.step % self.cfg.val_every == 0 or self.step == self.cfg.steps:
+            due = self.step % self.cfg.val_every == 0 or self.step == self.cfg.steps
+            if due and self.accelerator.is_main_process:
                 info["val"] = self.validate()
                 self.history.append({"step": self.step, **info})
             if self.step % self.cfg.checkpoint_every == 0 or self.step == self.cfg.steps:

@@ -123,3 +123,11 @@ def _axis_angle(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
     k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
     s, c = np.sin(angle)[:, None, None], np.cos(angle)[:, None, None]
     return np.eye(3) + s * k + (1 - c) * (k @ k)
+
+
+def manipulability(jac: np.ndarray) -> np.ndarray:
+    """Yoshikawa's ``sqrt(det(J J^T))`` for Jacobians ``(B, 6, n)`` -> ``(B,)``; for arms with fewer
+    than 6 joints ``J J^T`` is singular, and ``sqrt(det(J^T J))`` (the product of the singular values)
+    is used instead."""
+    gram = jac @ jac.swapaxes(1, 2) if jac.shape[2] >= jac.shape[1] else jac.swapaxes(1, 2) @ jac
+    return np.sqrt(np.clip(np.linalg.det(gram), 0.0, None))

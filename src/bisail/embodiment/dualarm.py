@@ -18,7 +18,7 @@ import numpy as np
 
 from bisail.core.errors import ShapeError
 from bisail.embodiment.build import SIDES, build_model, ee_site_name, joint_id, prefix
-from bisail.embodiment.chain import ArmChain
+from bisail.embodiment.chain import ArmChain, manipulability
 from bisail.embodiment.ik import IKResult, IKSettings, solve_arm
 from bisail.embodiment.spec import RobotSpec, load_spec
 
@@ -242,8 +242,7 @@ class DualArm:
 
     def manipulability(self, q: np.ndarray) -> np.ndarray:
         """Yoshikawa's measure ``sqrt(det(J J^T))`` per arm, ``(B, nq)`` -> ``(B, 2)``."""
-        jacs = self.jacobian(q)
-        return np.stack([np.sqrt(np.clip(np.linalg.det(j @ j.swapaxes(-1, -2)), 0, None)) for j in jacs], -1)
+        return np.stack([manipulability(j) for j in self.jacobian(q)], -1)
 
     def ik(
         self,

@@ -121,6 +121,7 @@ def solve_arm(
         in_attempt[idx] += 1
         done = (pos_err <= s.pos_tol) & (rot_err <= s.rot_tol)
         success[idx[done]] = True
+        best_pos[idx[done]], best_rot[idx[done]] = pos_err[done], rot_err[done]  # residuals of the returned q
         at_window = in_attempt[idx] % s.stall_window == 0
         stalled = at_window & (score > 0.9 * window_start[idx])
         window_start[idx[at_window]] = score[at_window]

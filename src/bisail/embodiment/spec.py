@@ -152,6 +152,7 @@ def load_spec(name_or_path: str | Path) -> RobotSpec:
         raise EmbodimentError(f"{path}: not valid {path.suffix[1:].upper()} ({str(exc).splitlines()[0]})") from None
     if not isinstance(raw, dict):
         raise EmbodimentError(f"{path}: expected a mapping with 'name' and 'arms' at the top level")
+    raw.pop("source", None)  # set from where the file was read, not from the file
     try:
         return RobotSpec(**raw, source=path.resolve())
     except ValidationError as exc:
