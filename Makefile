@@ -20,6 +20,7 @@ demo: $(STAMP)
 	$(BIN)/bisail robot info aloha
 	$(BIN)/bisail robot render aloha --out out/aloha.png
 	$(BIN)/bisail robot render dual_panda --out out/dual_panda.png
+	$(BIN)/bisail prior sample --checkpoint models/aloha-prior --n 32
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q

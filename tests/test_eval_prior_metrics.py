@@ -33,5 +33,7 @@ def test_coverage_of_itself_is_one_and_of_nothing_near_is_zero():
     m = _motions(200, 1)
     assert coverage(m, m) == 1.0
     far = m.clone()
-    far[..., 0] += 10.0
+    far[..., 0] += 10.0  # the left arm's end points all move away: half the per-arm coverage remains
+    assert coverage(far, m) == 0.5
+    far[..., 10] += 10.0
     assert coverage(far, m) == 0.0

@@ -288,12 +288,23 @@ def bench_prior_cmd(
     rows = result["rows"]
     order = ["parameters", "sample_32_ms", "diversity_ratio", "coverage", "smoothness", "dataset_smoothness", "finite"]
     metrics = [m for m in order if any(m in r for r in rows.values())]
-    table = Table(title=f"motion prior: 10-step DDIM, 32 motions, {result['threads']} threads")
+    table = Table(title=f"motion prior: one 10-step DDIM sample of 32 motions, {result['threads']} threads")
     table.add_column("network")
+    headers = {
+        "parameters": "params",
+        "sample_32_ms": "ms",
+        "diversity_ratio": "div/data",
+        "coverage": "cover",
+        "smoothness": "smooth",
+        "dataset_smoothness": "data smooth",
+        "finite": "finite",
+    }
     for m in metrics:
-        table.add_column(m.replace("_", " "), justify="right")
+        table.add_column(headers[m], justify="right")
     for name, row in rows.items():
-        table.add_row(name, *(f"{row[m]:.4g}" if m in row else "" for m in metrics))
+        table.add_row(
+            name, *((f"{row[m]:.0f}" if m == "parameters" else f"{row[m]:.4g}") if m in row else "" for m in metrics)
+        )
     console.print(table)
     if json_path is not None:
         _write_json(json_path, result)

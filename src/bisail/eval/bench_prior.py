@@ -28,10 +28,10 @@ def sample_time_ms(
     x = torch.randn(n, horizon, dim, generator=torch.Generator().manual_seed(0))
     times = []
     with torch.inference_mode():
-        for k in range(repeats + 3):
+        for k in range(repeats + 5):
             start = time.perf_counter()
             schedule.sample(eps_fn, x)
-            if k >= 3:  # warm-up
+            if k >= 5:  # warm-up
                 times.append(time.perf_counter() - start)
     return 1e3 * float(np.median(times))
 
@@ -40,9 +40,10 @@ def size_sweep(widths: tuple[int, ...], layers: tuple[int, ...], repeats: int) -
     """BMP (transformer encoder) at each width x layers, then every Table II architecture at width 64,
     2 layers."""
     schedule = NoiseSchedule()
-    configs = {f"BMP width {w}, {n} layers": BMPConfig(width=w, layers=n, heads=4) for w in widths for n in layers}
+    configs = {f"bmp-{w}x{n}": BMPConfig(width=w, layers=n, heads=4) for w in widths for n in layers}
+    short = {"transformer_decoder": "decoder", "transformer_encoder_decoder": "enc-dec", "unet1d": "unet1d"}
     for arch in ARCHITECTURES[1:]:
-        configs[f"{arch} width 64, 2 layers"] = BMPConfig(architecture=arch, width=64, layers=2, heads=4)
+        configs[f"{short[arch]}-64x2"] = BMPConfig(architecture=arch, width=64, layers=2, heads=4)
     rows = {}
     for name, cfg in configs.items():
         net = build_network(cfg).eval()
@@ -73,14 +74,18 @@ def smoothness(motion: torch.Tensor) -> float:
 
 
 def coverage(samples: torch.Tensor, reference: torch.Tensor, voxel: float = 0.02) -> float:
-    """Share of the 2 cm voxels of the reference's final displacements (both arms) that samples reach."""
+    """Share of the 2 cm voxels holding the reference's final displacements that samples reach too,
+    per arm (3D), averaged over the two arms."""
 
-    def cells(m: torch.Tensor) -> set[tuple[int, ...]]:
-        end = _positions(m)[:, -1].reshape(len(m), 6).numpy()
+    def cells(m: torch.Tensor, side: int) -> set[tuple[int, ...]]:
+        end = _positions(m)[:, -1, side].numpy()
         return {tuple(c) for c in np.floor(end / voxel).astype(int)}
 
-    ref = cells(reference)
-    return len(ref & cells(samples)) / max(len(ref), 1)
+    shares = []
+    for side in range(2):
+        ref = cells(reference, side)
+        shares.append(len(ref & cells(samples, side)) / max(len(ref), 1))
+    return float(np.mean(shares))
 
 
 def prior_quality(prior: MotionPrior, reference: torch.Tensor, n: int = 1000, seed: int = 0) -> dict[str, float]:
@@ -98,7 +103,7 @@ def prior_quality(prior: MotionPrior, reference: torch.Tensor, n: int = 1000, se
 
 def bench_prior(checkpoint: Path | None, data: Path | None, quick: bool) -> dict[str, Any]:
     torch.manual_seed(0)
-    repeats = 11 if quick else 41
+    repeats = 21 if quick else 61
     rows = size_sweep((64, 128) if quick else (64, 128, 256), (2, 4) if quick else (2, 4, 8), repeats)
     result: dict[str, Any] = {"rows": rows, "threads": torch.get_num_threads()}
     if checkpoint is not None:
@@ -111,5 +116,5 @@ def bench_prior(checkpoint: Path | None, data: Path | None, quick: bool) -> dict
             from bisail.diffusion.data import load_motions
 
             row.update(prior_quality(prior, load_motions(data).val, n=500 if quick else 2000))
-        rows[f"checkpoint {checkpoint.name}"] = row
+        rows[checkpoint.name] = row
     return result
