@@ -155,3 +155,15 @@ def test_resume_refuses_another_config(tmp_path):
         other.load_state()
     with pytest.raises(CheckpointError, match="another normalizer"):
         PriorTrainer(data * 2, val, "synthetic", tmp_path, net, cfg).load_state()
+
+
+def test_the_shipped_default_prior_loads_and_samples():
+    from pathlib import Path
+
+    shipped = Path(__file__).resolve().parents[1] / "models" / "aloha-prior"
+    prior = MotionPrior.load(shipped)
+    assert prior.embodiment == "aloha" and prior.config.width == 64 and prior.config.layers == 2
+    sample = prior.sample(8, generator=torch.Generator().manual_seed(0))
+    assert sample.motion.shape == (8, 16, 20) and torch.isfinite(sample.motion).all()
+    # Relative layout: step 0 is the start pose (zero displacement, identity rotation) up to model error.
+    assert sample.motion[:, 0, [0, 1, 2, 10, 11, 12]].abs().max() < 0.05
