@@ -23,8 +23,8 @@ def _layer(cfg: BMPConfig, decoder: bool) -> nn.Module:
     )
 
 
-class DecoderOnlyTransformer(nn.Module):
-    """Causal self-attention over [time token | motion tokens]: step n sees only steps <= n."""
+class _TokenDenoiser(nn.Module):
+    """What both variants share: motion and step embeddings, learned positions, the output head."""
 
     def __init__(self, config: BMPConfig) -> None:
         super().__init__()
@@ -32,8 +32,18 @@ class DecoderOnlyTransformer(nn.Module):
         w = config.width
         self.input, self.time = nn.Linear(config.dim, w), TimestepMLP(w)
         self.position = nn.Parameter(torch.randn(1, config.horizon + 1, w) * 0.02)
-        self.blocks = nn.TransformerEncoder(_layer(config, decoder=False), config.layers, enable_nested_tensor=False)
         self.norm, self.output = nn.LayerNorm(w), nn.Linear(w, config.dim)
+
+    def forward(self, x_t: torch.Tensor, t: torch.Tensor) -> torch.Tensor:
+        return self.eps(x_t, t)
+
+
+class DecoderOnlyTransformer(_TokenDenoiser):
+    """Causal self-attention over [time token | motion tokens]: step n sees only steps <= n."""
+
+    def __init__(self, config: BMPConfig) -> None:
+        super().__init__(config)
+        self.blocks = nn.TransformerEncoder(_layer(config, decoder=False), config.layers, enable_nested_tensor=False)
         mask = torch.triu(torch.full((config.horizon + 1, config.horizon + 1), float("-inf")), diagonal=1)
         self.register_buffer("causal", mask, persistent=False)
 
@@ -42,23 +52,15 @@ class DecoderOnlyTransformer(nn.Module):
         tokens = torch.cat([self.time(t)[:, None], self.input(x_t)], dim=1) + self.position[:, :n]
         return self.output(self.norm(self.blocks(tokens, mask=self.causal[:n, :n])[:, 1:]))
 
-    def forward(self, x_t: torch.Tensor, t: torch.Tensor) -> torch.Tensor:
-        return self.eps(x_t, t)
 
-
-class EncoderDecoderTransformer(nn.Module):
+class EncoderDecoderTransformer(_TokenDenoiser):
     """``layers`` encoder layers over the noisy motion, ``layers`` decoder layers from step queries."""
 
     def __init__(self, config: BMPConfig) -> None:
-        super().__init__()
-        self.config = config.validate()
-        w = config.width
-        self.input, self.time = nn.Linear(config.dim, w), TimestepMLP(w)
-        self.position = nn.Parameter(torch.randn(1, config.horizon + 1, w) * 0.02)
-        self.queries = nn.Parameter(torch.randn(1, config.horizon, w) * 0.02)
+        super().__init__(config)
+        self.queries = nn.Parameter(torch.randn(1, config.horizon, config.width) * 0.02)
         self.encoder = nn.TransformerEncoder(_layer(config, decoder=False), config.layers, enable_nested_tensor=False)
         self.decoder = nn.TransformerDecoder(_layer(config, decoder=True), config.layers)
-        self.norm, self.output = nn.LayerNorm(w), nn.Linear(w, config.dim)
 
     def eps(self, x_t: torch.Tensor, t: torch.Tensor, cond: torch.Tensor | None = None) -> torch.Tensor:
         n = x_t.shape[1]
@@ -66,6 +68,3 @@ class EncoderDecoderTransformer(nn.Module):
         memory = self.encoder(torch.cat([time, self.input(x_t)], dim=1) + self.position[:, : n + 1])
         queries = self.queries[:, :n].expand(x_t.shape[0], -1, -1) + time
         return self.output(self.norm(self.decoder(queries, memory)))
-
-    def forward(self, x_t: torch.Tensor, t: torch.Tensor) -> torch.Tensor:
-        return self.eps(x_t, t)
