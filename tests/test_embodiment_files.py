@@ -121,9 +121,10 @@ def test_cli_info_json_and_render(tmp_path):
     assert image.std() > 10  # not a blank frame
 
 
-def test_missing_optional_package_names_the_extra(tmp_path):
+def test_missing_optional_package_names_the_extra(tmp_path, monkeypatch):
+    import importlib.util
+
     from bisail.core import MissingDependencyError
-    from bisail.embodiment.spec import _EXTRA_FOR_MODULE
 
     desc = _panda_description(PANDA_URDF)
     for side in ("left", "right"):
@@ -131,4 +132,10 @@ def test_missing_optional_package_names_the_extra(tmp_path):
     (tmp_path / "r.json").write_text(json.dumps(desc))
     with pytest.raises(MissingDependencyError, match="needs the Python package 'no_such_robot_package'"):
         DualArm.load(tmp_path / "r.json")
-    assert _EXTRA_FOR_MODULE["pybullet_data"] == "franka"  # dual_panda's hint: pip install 'bisail[franka]'
+    # As if the franka extra were not installed: dual_panda names the extra to install.
+    real = importlib.util.find_spec
+    monkeypatch.setattr(
+        importlib.util, "find_spec", lambda name, *a: None if name == "pybullet_data" else real(name, *a)
+    )
+    with pytest.raises(MissingDependencyError, match=r"pip install 'bisail\[franka\]'"):
+        DualArm.load("dual_panda")

@@ -13,11 +13,8 @@ def _motions(n: int, seed: int) -> torch.Tensor:
 
 def test_mean_pairwise_distance_matches_scipy():
     m = _motions(40, 0)
-    positions = torch.cat([m[..., 0:3], m[..., 10:13]], dim=-1)  # (B, N, 6): both arms' positions
-    ours = mean_pairwise_distance(m)
-    flat = m.reshape(40, 16, 2, 10)[..., 0:3].reshape(40, -1).numpy()
-    assert np.isclose(ours, pdist(flat).mean())
-    assert positions.shape == (40, 16, 6)
+    flat = m.reshape(40, 16, 2, 10)[..., 0:3].reshape(40, -1).numpy()  # both arms' position trajectories
+    assert np.isclose(mean_pairwise_distance(m), pdist(flat).mean())
 
 
 def test_smoothness_hand_checked():

@@ -31,6 +31,12 @@ _BATCH = 20_000  # IK problems solved at once (memory ~ batch x 6 x n doubles pe
 _ROT_WEIGHT = 0.2  # m per unit of axis difference, for nearest-pose seeding
 
 
+def grid_centers(origin: np.ndarray, voxel: float, shape: tuple[int, int, int]) -> np.ndarray:
+    """Centres ``(V, 3)`` of a voxel grid in flat (C) order; voxel 0 is centred on ``origin``."""
+    idx = np.stack(np.unravel_index(np.arange(int(np.prod(shape))), shape), axis=1)
+    return origin + idx * voxel
+
+
 @dataclass
 class ArmDexterity:
     """One arm's map. The grid has ``shape (nx, ny, nz)`` voxels of size ``voxel`` from ``origin``
@@ -48,8 +54,7 @@ class ArmDexterity:
     @property
     def centers(self) -> np.ndarray:
         """Voxel centres ``(V, 3)`` in the world frame."""
-        idx = np.stack(np.unravel_index(np.arange(int(np.prod(self.shape))), self.shape), axis=1)
-        return self.origin + idx * self.voxel
+        return grid_centers(self.origin, self.voxel, self.shape)
 
     @property
     def ratio(self) -> np.ndarray:
@@ -174,10 +179,7 @@ def build_arm_dexterity(
         lo[:2] = np.maximum(lo[:2], np.floor((table[0, :2] - cfg.table_margin) / cfg.voxel) * cfg.voxel)
         hi[:2] = np.minimum(hi[:2], np.ceil((table[1, :2] + cfg.table_margin) / cfg.voxel) * cfg.voxel)
     shape = tuple(int(v) for v in np.floor((hi - lo) / cfg.voxel + 1e-9).astype(int) + 1)
-    grid = ArmDexterity(
-        lo, cfg.voxel, shape, np.empty((0, 3, 3)), np.empty((0, 0), bool), np.empty((0, 0)), np.empty((0, 0, n))
-    )
-    centers = grid.centers
+    centers = grid_centers(lo, cfg.voxel, shape)
     orientations = frames_from_directions(fibonacci_sphere(cfg.directions), cfg.rolls)
     n_vox, n_ori = len(centers), len(orientations)
     dist, _ = cKDTree(pos).query(centers)

@@ -183,8 +183,9 @@ class DualArm:
 
     # -- grippers -----------------------------------------------------------------------------
 
-    def gripper_to_joints(self, side: int, g: float) -> np.ndarray:
-        """Gripper value in [0, 1] (0 closed, 1 open) -> finger joint positions of arm ``side``."""
+    def gripper_to_joints(self, side: int, g: float | np.ndarray) -> np.ndarray:
+        """Gripper value in [0, 1] (0 closed, 1 open; a scalar or ``(B, 1)``) -> finger joint positions
+        of arm ``side``, ``(g,)`` or ``(B, g)``."""
         arm = self.arms[side]
         return arm.gripper_closed + np.clip(g, 0.0, 1.0) * (arm.gripper_open - arm.gripper_closed)
 
@@ -295,14 +296,14 @@ class DualArm:
 
     # -- collisions ---------------------------------------------------------------------------
 
-    def _classify(self, body1: int, body2: int) -> tuple[CollisionKind, int | None, int | None]:
+    def _classify(self, body1: int, body2: int) -> CollisionKind:
         s1 = self._side_of_root.get(int(self.model.body_rootid[body1]))
         s2 = self._side_of_root.get(int(self.model.body_rootid[body2]))
         if s1 is not None and s1 == s2:
-            return "self", s1, s2
+            return "self"
         if s1 is not None and s2 is not None:
-            return "inter_arm", s1, s2
-        return "environment", s1, s2
+            return "inter_arm"
+        return "environment"
 
     @cached_property
     def _counts(self) -> np.ndarray:
@@ -330,8 +331,11 @@ class DualArm:
             b1, b2 = int(self.model.geom_bodyid[contact.geom1]), int(self.model.geom_bodyid[contact.geom2])
             if not self._counts[b1, b2]:
                 continue
-            kind, _, _ = self._classify(b1, b2)
-            found.append(Contact(kind, self.model.body(b1).name, self.model.body(b2).name, -float(contact.dist)))
+            found.append(
+                Contact(
+                    self._classify(b1, b2), self.model.body(b1).name, self.model.body(b2).name, -float(contact.dist)
+                )
+            )
         return found
 
     def _colliding_now(self, counts: np.ndarray) -> bool:
@@ -371,8 +375,7 @@ class DualArm:
         qpos[:, self._arm_qpos_idx] = q
         for side, arm in enumerate(self.arms):
             if arm.gripper_qpos_idx.size:
-                span = arm.gripper_open - arm.gripper_closed
-                qpos[:, arm.gripper_qpos_idx] = arm.gripper_closed + np.clip(grip[:, side : side + 1], 0, 1) * span
+                qpos[:, arm.gripper_qpos_idx] = self.gripper_to_joints(side, grip[:, side : side + 1])
         return qpos
 
     def in_collision_qpos(self, qpos: np.ndarray, inter_arm: bool = True, first: bool = False) -> np.ndarray:

@@ -19,7 +19,7 @@ from bisail.core.errors import EmbodimentError, MissingDependencyError
 
 BUILTIN_DIR = Path(__file__).parent / "robots"
 # Which pip extra provides a module that a built-in description reads from.
-_EXTRA_FOR_MODULE = {"pybullet_data": "franka", "gym_aloha": "core install"}
+_EXTRA_FOR_MODULE = {"pybullet_data": "franka"}
 
 Vec3 = tuple[float, float, float]
 Quat = tuple[float, float, float, float]
@@ -112,7 +112,7 @@ class RobotSpec(_Strict):
             found = importlib.util.find_spec(module)
             if found is None or not found.submodule_search_locations:
                 extra = _EXTRA_FOR_MODULE.get(module)
-                hint = f" (pip install 'bisail[{extra}]')" if extra and extra != "core install" else ""
+                hint = f" (pip install 'bisail[{extra}]')" if extra else ""
                 raise MissingDependencyError(
                     f"robot '{self.name}': needs the Python package '{module}', which is not installed{hint}"
                 )
