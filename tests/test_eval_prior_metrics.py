@@ -4,7 +4,7 @@ import numpy as np
 import torch
 from scipy.spatial.distance import pdist
 
-from bisail.eval.bench_prior import coverage, mean_pairwise_distance, smoothness
+from bisail.eval.prior_metrics import coverage, mean_pairwise_distance, smoothness
 
 
 def _motions(n: int, seed: int) -> torch.Tensor:

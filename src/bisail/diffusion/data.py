@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -20,11 +20,16 @@ class MotionData:
     train: torch.Tensor
     val: torch.Tensor
     embodiment: str
+    train_labels: dict[str, torch.Tensor] = field(default_factory=dict)  # per-motion ``data/<key>`` arrays
+    val_labels: dict[str, torch.Tensor] = field(default_factory=dict)
 
 
-def load_motions(path: str | Path, val_fraction: float = 0.02, limit: int | None = None) -> MotionData:
+def load_motions(
+    path: str | Path, val_fraction: float = 0.02, limit: int | None = None, labels: tuple[str, ...] = ()
+) -> MotionData:
     """Completed chunks of a dataset written by ``bisail datagen run``; the last chunks are the
-    validation split (so it is the same for every run on the same store)."""
+    validation split (so it is the same for every run on the same store). ``labels`` names further
+    per-motion arrays to read beside the motions (e.g. ``("pairing", "gripper")``)."""
     from bisail.datagen.store import MotionStore  # the dataset format is owned by datagen
 
     store = MotionStore.open(path)
@@ -34,22 +39,28 @@ def load_motions(path: str | Path, val_fraction: float = 0.02, limit: int | None
     n_val = max(1, round(val_fraction * len(done))) if len(done) > 1 else 0
     train_chunks, val_chunks = done[: len(done) - n_val], done[len(done) - n_val :]
 
-    def read(chunks: np.ndarray, cap: int | None) -> torch.Tensor:
+    def read(chunks: np.ndarray, cap: int | None, key: str = "motion") -> torch.Tensor:
         parts, total = [], 0
         for i in chunks:
             if cap is not None and total >= cap:
                 break
-            part = np.asarray(store.array("data/motion")[store.chunk_rows(int(i))])
+            part = np.asarray(store.array(f"data/{key}")[store.chunk_rows(int(i))])
             parts.append(part)
             total += len(part)
-        empty = np.zeros((0, store.config.steps, MOTION_DIM), dtype=np.float32)
-        return torch.from_numpy(np.concatenate(parts) if parts else empty)
+        if not parts:
+            return torch.zeros((0, store.config.steps, MOTION_DIM)) if key == "motion" else torch.zeros(0)
+        out = torch.from_numpy(np.concatenate(parts))
+        return out[:cap] if cap is not None else out
 
+    for key in labels:
+        if f"data/{key}" not in store.group:
+            raise DatasetError(f"{path}: has no per-motion array 'data/{key}'")
     train, val = read(train_chunks, limit), read(val_chunks, None)
-    train = train[:limit] if limit is not None else train
+    train_labels = {key: read(train_chunks, limit, key) for key in labels}
+    val_labels = {key: read(val_chunks, None, key) for key in labels}
     for name, split in (("train", train), ("validation", val)):
         if not torch.isfinite(split).all():
             raise DatasetError(f"{path}: the {name} motions contain NaN or infinite values")
     if len(val) == 0:
-        val = train[:256]
-    return MotionData(train, val, store.embodiment)
+        val, val_labels = train[:256], {key: v[:256] for key, v in train_labels.items()}
+    return MotionData(train, val, store.embodiment, train_labels, val_labels)

@@ -1,45 +1,23 @@
-"""The ``bisail`` command. Thin: it parses arguments and calls a stage."""
+"""``bisail robot ...``, ``bisail datagen ...`` and ``bisail bench datagen``."""
 
 from __future__ import annotations
 
-import json
-import sys
 from pathlib import Path
 from typing import Annotated
 
-import numpy as np
 import typer
-from rich.console import Console
 from rich.table import Table
 
-from bisail.core.errors import BisailError, CheckpointError
-
-app = typer.Typer(
-    no_args_is_help=True,
-    pretty_exceptions_enable=False,
-    add_completion=False,
-    help="Correct a dual-arm robot's learned skill by talking to it.",
+from bisail.cli.common import (
+    JsonOpt,
+    RobotArg,
+    bench_app,
+    console,
+    datagen_app,
+    fmt_vec,
+    robot_app,
+    write_json,
 )
-robot_app = typer.Typer(no_args_is_help=True, help="Inspect and render dual-arm embodiments.")
-datagen_app = typer.Typer(no_args_is_help=True, help="Generate the motion-prior dataset from a robot description.")
-bench_app = typer.Typer(no_args_is_help=True, help="Benchmarks: print a table, optionally write --json.")
-prior_app = typer.Typer(no_args_is_help=True, help="Use a trained motion prior.")
-train_app = typer.Typer(no_args_is_help=True, help="Train the motion prior (HF Accelerate: CPU, one GPU or several).")
-app.add_typer(robot_app, name="robot")
-app.add_typer(datagen_app, name="datagen")
-app.add_typer(bench_app, name="bench")
-app.add_typer(train_app, name="train")
-app.add_typer(prior_app, name="prior")
-console = Console()
-
-RobotArg = Annotated[str, typer.Argument(help="A built-in embodiment (aloha, dual_panda) or a robot YAML/JSON file.")]
-
-
-def _write_json(path: Path, data: dict) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(json.dumps(data, indent=2))
-    tmp.replace(path)
 
 
 @robot_app.command("info")
@@ -61,14 +39,14 @@ def robot_info(
         summary.add_column(arm["side"])
     rows = [
         ("DoF", lambda a: str(a["dof"])),
-        ("base xyz (m)", lambda a: _vec(a["base_pos"])),
-        ("base rpy (deg)", lambda a: _vec(a["base_rpy_deg"], 1)),
+        ("base xyz (m)", lambda a: fmt_vec(a["base_pos"])),
+        ("base rpy (deg)", lambda a: fmt_vec(a["base_rpy_deg"], 1)),
         ("end effector", lambda a: a["ee_frame"]),
         ("gripper", lambda a: a["gripper"]),
-        ("home EE xyz (m)", lambda a: _vec(a["home_ee_pos"])),
+        ("home EE xyz (m)", lambda a: fmt_vec(a["home_ee_pos"])),
         ("manipulability at home", lambda a: f"{a['home_manipulability']:.4f}"),
-        (f"workspace min (m, {info['workspace_samples']} samples)", lambda a: _vec(a["workspace_min"], 2)),
-        ("workspace max (m)", lambda a: _vec(a["workspace_max"], 2)),
+        (f"workspace min (m, {info['workspace_samples']} samples)", lambda a: fmt_vec(a["workspace_min"], 2)),
+        ("workspace max (m)", lambda a: fmt_vec(a["workspace_max"], 2)),
     ]
     for label, cell in rows:
         summary.add_row(label, *(cell(arm) for arm in info["arms"]))
@@ -82,7 +60,7 @@ def robot_info(
     console.print(joints)
     console.print("collision pairs excluded by default: " + ", ".join("–".join(p) for p in info["excluded_pairs"]))
     if json_path is not None:
-        _write_json(json_path, info)
+        write_json(json_path, info)
         console.print(f"wrote {json_path}")
 
 
@@ -101,9 +79,6 @@ def robot_render(
 
     image = render(DualArm.load(robot), width=width, height=height, azimuth=azimuth, elevation=elevation)
     console.print(f"wrote {save_png(image, out)} ({width}x{height})")
-
-
-JsonOpt = Annotated[Path | None, typer.Option("--json", help="Also write the figures as JSON.")]
 
 
 @datagen_app.command("map")
@@ -226,8 +201,8 @@ def datagen_stats(
         for name, count in stats.get(key, {}).items():
             table.add_row(f"{key.replace('_', ' ')}: {name}", str(count))
     for side, box in stats.get("coverage", {}).items():
-        table.add_row(f"{side} coverage min (m)", _vec(box["min"], 2))
-        table.add_row(f"{side} coverage max (m)", _vec(box["max"], 2))
+        table.add_row(f"{side} coverage min (m)", fmt_vec(box["min"], 2))
+        table.add_row(f"{side} coverage max (m)", fmt_vec(box["max"], 2))
     for key in ("path_length_m", "goal_distance_m"):
         if key in stats:
             fig = stats[key]
@@ -240,7 +215,7 @@ def datagen_stats(
         title = f"{dataset.name}: {stats['embodiment']}, {stats['valid_written']} motions"
         console.print(f"wrote {plot_dataset(samples, title, plot)}")
     if json_path is not None:
-        _write_json(json_path, stats)
+        write_json(json_path, stats)
         console.print(f"wrote {json_path}")
 
 
@@ -269,164 +244,5 @@ def bench_datagen_cmd(
         table.add_row(label, *(f"{100 * r[metric]:.1f}" if percent else f"{r[metric]:.1f}" for r in rows.values()))
     console.print(table)
     if json_path is not None:
-        _write_json(json_path, result)
+        write_json(json_path, result)
         console.print(f"wrote {json_path}")
-
-
-@bench_app.command("prior")
-def bench_prior_cmd(
-    checkpoint: Annotated[Path | None, typer.Option(help="A trained prior to time and score.")] = None,
-    data: Annotated[Path | None, typer.Option(help="Its dataset: held-out motions for the quality figures.")] = None,
-    quick: Annotated[bool, typer.Option(help="Fewer sizes and repeats (about a minute here).")] = False,
-    json_path: JsonOpt = None,
-) -> None:
-    """Sampling time (one 10-step sample of 32 motions, median) against network size, and a prior's
-    diversity, smoothness and coverage relative to its dataset."""
-    from bisail.eval.bench_prior import bench_prior
-
-    result = bench_prior(checkpoint, data, quick)
-    rows = result["rows"]
-    order = ["parameters", "sample_32_ms", "diversity_ratio", "coverage", "smoothness", "dataset_smoothness", "finite"]
-    metrics = [m for m in order if any(m in r for r in rows.values())]
-    table = Table(title=f"motion prior: one 10-step DDIM sample of 32 motions, {result['threads']} threads")
-    table.add_column("network")
-    headers = {
-        "parameters": "params",
-        "sample_32_ms": "ms",
-        "diversity_ratio": "div/data",
-        "coverage": "cover",
-        "smoothness": "smooth",
-        "dataset_smoothness": "data smooth",
-        "finite": "finite",
-    }
-    for m in metrics:
-        table.add_column(headers[m], justify="right")
-    for name, row in rows.items():
-        table.add_row(
-            name, *((f"{row[m]:.0f}" if m == "parameters" else f"{row[m]:.4g}") if m in row else "" for m in metrics)
-        )
-    console.print(table)
-    if json_path is not None:
-        _write_json(json_path, result)
-        console.print(f"wrote {json_path}")
-
-
-@prior_app.command("sample")
-def prior_sample_cmd(
-    checkpoint: Annotated[Path, typer.Option(help="A prior trained by 'train prior'.")] = Path("models/aloha-prior"),
-    n: Annotated[int, typer.Option("--n", min=1, max=100_000, help="Motions to sample.")] = 32,
-    seed: Annotated[int, typer.Option(help="Seed of the initial noise.")] = 0,
-    out: Annotated[Path | None, typer.Option(help="Also write the motions (N, 16, 20) as .npy.")] = None,
-) -> None:
-    """Sample motions from a prior (10-step DDIM) and summarise them."""
-    import time
-
-    import numpy as np
-    import torch
-
-    from bisail.diffusion import MotionPrior
-
-    prior = MotionPrior.load(checkpoint)
-    start = time.perf_counter()
-    motion = prior.sample(n, generator=torch.Generator().manual_seed(seed)).motion
-    elapsed = time.perf_counter() - start
-    end = motion[:, -1].reshape(n, 2, 10)[..., :3]
-    table = Table(title=f"{n} motions from {checkpoint} ({prior.embodiment}, step {prior.meta.get('step', '?')})")
-    table.add_column("figure")
-    table.add_column("left", justify="right")
-    table.add_column("right", justify="right")
-    dist = end.norm(dim=-1)
-    table.add_row("end displacement mean (m)", f"{dist[:, 0].mean():.3f}", f"{dist[:, 1].mean():.3f}")
-    table.add_row("end displacement max (m)", f"{dist[:, 0].max():.3f}", f"{dist[:, 1].max():.3f}")
-    grip = motion.reshape(n, 16, 2, 10)[..., 9]
-    table.add_row("gripper mean", f"{grip[..., 0].mean():.2f}", f"{grip[..., 1].mean():.2f}")
-    console.print(table)
-    console.print(f"sampled in {1e3 * elapsed:.1f} ms; all finite: {bool(torch.isfinite(motion).all())}")
-    if out is not None:
-        out.parent.mkdir(parents=True, exist_ok=True)
-        np.save(out, motion.numpy())
-        console.print(f"wrote {out}")
-
-
-@train_app.command("prior")
-def train_prior_cmd(
-    data: Annotated[Path, typer.Option("--data", help="A dataset from 'datagen run'.")] = Path("data/aloha.zarr"),
-    out: Annotated[Path, typer.Option("--out", help="Checkpoint folder.")] = Path("models/aloha-prior"),
-    steps: Annotated[int, typer.Option(help="Optimizer steps.")] = 100_000,
-    batch: Annotated[int, typer.Option(help="Batch size.")] = 256,
-    lr: Annotated[float, typer.Option(help="Peak learning rate (AdamW, cosine with warm-up).")] = 1e-4,
-    width: Annotated[int, typer.Option(help="Transformer width.")] = 64,
-    layers: Annotated[int, typer.Option(help="Transformer layers.")] = 2,
-    heads: Annotated[int, typer.Option(help="Attention heads.")] = 4,
-    lambda_diversity: Annotated[float, typer.Option(help="Weight of L_diversity (paper Eq. 15).")] = 1e-3,
-    lambda_smooth: Annotated[float, typer.Option(help="Weight of L_smooth.")] = 1e-3,
-    checkpoint_every: Annotated[int, typer.Option(min=1, help="Steps between checkpoints.")] = 2000,
-    val_every: Annotated[int, typer.Option(min=1, help="Steps between validations.")] = 1000,
-    limit: Annotated[int | None, typer.Option(help="Train on at most this many motions.")] = None,
-    seed: Annotated[int, typer.Option(help="Seed of initialisation, batches and noise.")] = 0,
-    resume: Annotated[bool, typer.Option(help="Continue the run in OUT exactly where it stopped.")] = False,
-) -> None:
-    """Train the Bimanual Motion Prior (L_diff + lambda1 L_diversity + lambda2 L_smooth) with EMA weights."""
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
-
-    from bisail.diffusion import BMPConfig
-    from bisail.diffusion.data import load_motions
-    from bisail.diffusion.train import PriorTrainer, TrainConfig
-
-    if out.exists() and not out.is_dir():
-        raise CheckpointError(f"{out}: exists and is not a folder; choose another --out")
-    if out.exists() and not resume and any(out.iterdir()):
-        raise CheckpointError(f"{out}: already holds a run; pass --resume to continue it, or choose another --out")
-    motions = load_motions(data, limit=limit)
-    net = BMPConfig(width=width, layers=layers, heads=heads)
-    cfg = TrainConfig(
-        steps=steps,
-        batch=batch,
-        lr=lr,
-        lambda_diversity=lambda_diversity,
-        lambda_smooth=lambda_smooth,
-        checkpoint_every=checkpoint_every,
-        val_every=val_every,
-        seed=seed,
-    )
-    trainer = PriorTrainer(motions.train, motions.val, motions.embodiment, out, net, cfg)
-    if resume:
-        trainer.load_state()
-    console.print(
-        f"training on {len(motions.train)} motions of {motions.embodiment} "
-        f"({sum(p.numel() for p in trainer.ema.parameters())} parameters) on {trainer.accelerator.device}"
-    )
-    columns = (
-        TextColumn("[bold]step"),
-        BarColumn(),
-        MofNCompleteColumn(),
-        TextColumn("loss {task.fields[loss]:.4f} diff {task.fields[diff]:.4f} val {task.fields[val]:.4f}"),
-        TimeRemainingColumn(),
-    )
-    with Progress(*columns, console=console) as bar:
-        task = bar.add_task("train", total=steps, completed=trainer.step, loss=0.0, diff=0.0, val=float("nan"))
-        last_val = [float("nan")]
-
-        def show(step: int, info: dict) -> None:
-            last_val[0] = info.get("val", last_val[0])
-            bar.update(task, completed=step, loss=info["loss"], diff=info["diff"], val=last_val[0])
-
-        result = trainer.fit(on_step=show)
-    trainer.save()
-    console.print(f"step {result['step']}: EMA prior in {out} (validation diffusion loss {last_val[0]:.4f})")
-
-
-def _vec(values: list[float], digits: int = 3) -> str:
-    return "(" + ", ".join(f"{v:+.{digits}f}" for v in np.asarray(values).ravel()) + ")"
-
-
-def main() -> None:
-    try:
-        app()
-    except BisailError as exc:
-        print(f"bisail: error: {exc}", file=sys.stderr)
-        sys.exit(2)
-
-
-if __name__ == "__main__":
-    main()

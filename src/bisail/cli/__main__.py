@@ -1,0 +1,3 @@
+from bisail.cli import main
+
+main()

@@ -1,0 +1,158 @@
+"""``bisail task ...``: the kitchen tasks."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import numpy as np
+import typer
+from rich.table import Table
+
+from bisail.cli.common import JsonOpt, console, task_app, write_json
+
+TaskArg = Annotated[str, typer.Argument(help="A task name (see 'bisail task list').")]
+VariationOpt = Annotated[str | None, typer.Option(help="A variation of the task (default: nominal).")]
+
+
+@task_app.command("list")
+def task_list() -> None:
+    """The tasks, their coordination category and their variations by kind."""
+    from bisail.tasks import TASKS, get_task
+    from bisail.tasks.variations import KINDS
+
+    table = Table(title="kitchen tasks")
+    for col in ("task", "category", "description", *KINDS):
+        table.add_column(col)
+    for name in TASKS:
+        task = get_task(name)
+        by_kind = {k: [v for v, var in task.variations.items() if var.kind == k] for k in KINDS}
+        table.add_row(name, task.category, task.description, *(", ".join(by_kind[k]) for k in KINDS))
+    console.print(table)
+
+
+@task_app.command("show")
+def task_show(
+    task: TaskArg,
+    variation: VariationOpt = None,
+    seed: Annotated[int, typer.Option(help="Seed of the object poses.")] = 0,
+    out: Annotated[Path, typer.Option(help="PNG to write.")] = Path("out/scene.png"),
+) -> None:
+    """Render the scene at the skill's start state (front and side views) and list its names."""
+    from bisail.embodiment.render import save_png
+    from bisail.tasks import get_task
+    from bisail.tasks.render import render_states
+
+    t = get_task(task)
+    scene = t.scene(seed, variation)
+    robot = t.robot_for(scene)
+    views = [render_states(robot, scene, scene.start.q, scene.start.grip, view=v)[0] for v in ("front", "side")]
+    console.print(f"wrote {save_png(np.concatenate(views, axis=1), out)}")
+    info = scene.describe()
+    table = Table(title=f"{task} ({variation or 'nominal'}, seed {seed})")
+    table.add_column("kind")
+    table.add_column("names")
+    for key in ("objects", "keypoints", "held_points", "regions"):
+        table.add_row(key, ", ".join(info[key]))
+    console.print(table)
+
+
+@task_app.command("demo")
+def task_demo(
+    task: TaskArg,
+    variation: VariationOpt = None,
+    seed: Annotated[int, typer.Option(help="Seed of the object poses and the demo's noise.")] = 0,
+    adapted: Annotated[bool, typer.Option(help="Show the variation's hand-made adaptation instead.")] = False,
+    out: Annotated[Path, typer.Option(help="Video to write (.mp4 or .gif).")] = Path("out/demo.mp4"),
+    view: Annotated[str, typer.Option(help="front, side or top.")] = "front",
+) -> None:
+    """Render a scripted demonstration, executed in MuJoCo, as a video (headless)."""
+    from bisail.core.errors import TaskError
+    from bisail.tasks import get_task
+    from bisail.tasks.render import VIEWS, render_states, save_video
+
+    if view not in VIEWS:
+        raise TaskError(f"--view {view!r}: expected one of {', '.join(VIEWS)}")
+    t = get_task(task)
+    scene = t.scene(seed, variation)
+    if adapted:
+        if variation is None:
+            raise TaskError("--adapted needs --variation")
+        motion = t.adapted_demo(scene, variation)
+    else:
+        motion = t.demo(t.scene(seed), np.random.default_rng(seed))  # the nominal skill, in this scene
+    ex = t.execute(motion, scene)
+    outcome = t.success(ex, scene)
+    frames = render_states(t.robot_for(scene), scene, ex.q[0], ex.grip[0], view=view)
+    console.print(f"wrote {save_video(frames, out)} ({len(frames)} frames)")
+    verdict = "success" if outcome.ok[0] else "failure: " + "; ".join(outcome.reasons[0])
+    console.print(f"task predicate: {verdict}")
+    if variation is not None:
+        from bisail.tasks.predicates import intent_holds
+
+        var = t.variation(variation)
+        assert var is not None
+        console.print(f"intent of {variation!r}: {bool(intent_holds(var.intent, ex, scene)[0])}")
+
+
+@task_app.command("eval")
+def task_eval(
+    task: Annotated[str | None, typer.Argument(help="A task (default: every task).")] = None,
+    policy: Annotated[str, typer.Option(help="'scripted' or a task-policy checkpoint folder.")] = "scripted",
+    variation: VariationOpt = None,
+    seeds: Annotated[int, typer.Option(min=1, help="Seeds for the nominal success rate.")] = 50,
+    variation_seeds: Annotated[int, typer.Option(min=1, help="Seeds per variation.")] = 10,
+    json_path: JsonOpt = None,
+) -> None:
+    """Nominal success of a skill, and how often the unadapted skill meets each variation's intent."""
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
+    from bisail.eval.task_eval import evaluate_task, scripted
+    from bisail.tasks import TASKS, get_task
+
+    names = [task] if task else list(TASKS)
+    tasks = [get_task(n) for n in names]  # unknown names fail here, before any work
+    skill = scripted if policy == "scripted" else _policy_skill(Path(policy))
+    results = {}
+    columns = (TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn())
+    with Progress(*columns, console=console, transient=True) as bar:
+        for t in tasks:
+            job = bar.add_task(t.name, total=None)
+            results[t.name] = evaluate_task(
+                t,
+                skill,
+                seeds,
+                variation_seeds,
+                [variation] if variation else None,
+                lambda done, total, job=job: bar.update(job, completed=done, total=total),
+            )
+    table = Table(title=f"tasks: {policy} skill, {seeds} seeds nominal, {variation_seeds} per variation")
+    for col in ("task", "success", "unadapted IA object", "environment", "preference", "adapted IA"):
+        table.add_column(col, justify="left" if col == "task" else "right")
+    for name, r in results.items():
+        adapted = np.mean([v["adapted_ia"] for v in r["variations"].values()]) if r["variations"] else float("nan")
+        pct = lambda key, r=r: f"{100 * r[key]:.0f}%" if key in r else ""  # noqa: E731
+        cells = [pct(f"unadapted_ia_{k}") for k in ("object", "environment", "preference")]
+        table.add_row(name, pct("success"), *cells, f"{100 * adapted:.0f}%")
+    console.print(table)
+    if variation or len(names) == 1:
+        detail = Table(title="per variation")
+        for col in ("variation", "kind", "unadapted IA", "unadapted TA", "adapted IA"):
+            detail.add_column(col)
+        for r in results.values():
+            for vname, v in r["variations"].items():
+                row = [f"{100 * v[k]:.0f}%" for k in ("unadapted_ia", "unadapted_ta", "adapted_ia")]
+                detail.add_row(vname, v["kind"], *row)
+        console.print(detail)
+    if json_path is not None:
+        rows = {name: {k: v for k, v in r.items() if k != "variations"} for name, r in results.items()}
+        for name, r in results.items():
+            rows.update({f"{name}/{vn}": v for vn, v in r["variations"].items()})
+        write_json(json_path, {"rows": rows, "policy": policy})
+        console.print(f"wrote {json_path}")
+
+
+def _policy_skill(path: Path):
+    from bisail.core.errors import CheckpointError
+
+    raise CheckpointError(f"{path}: task-policy checkpoints are not available yet; use --policy scripted")
