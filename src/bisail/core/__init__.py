@@ -16,7 +16,9 @@ from bisail.core.errors import (
     DatasetError,
     EmbodimentError,
     MissingDependencyError,
+    ObjectiveError,
     ShapeError,
+    TaskError,
 )
 
 _LAZY = {
@@ -54,7 +56,9 @@ __all__ = [
     "DatasetError",
     "EmbodimentError",
     "MissingDependencyError",
+    "ObjectiveError",
     "ShapeError",
+    "TaskError",
     *sorted(_WHERE),
 ]
 

@@ -27,3 +27,12 @@ class CheckpointError(BisailError):
 
 class MissingDependencyError(BisailError):
     """An optional dependency needed for this feature is not installed."""
+
+
+class ObjectiveError(BisailError):
+    """An adaptation Objective is malformed (unknown primitive or name, wrong type, NaN) or does not fit
+    the scene it is evaluated in."""
+
+
+class TaskError(BisailError):
+    """An unknown task or variation, or a task scene that cannot be built or executed."""

@@ -256,16 +256,22 @@ def contacting_body_pairs(model: mujoco.MjModel, data: mujoco.MjData) -> set[tup
 
 
 def build_model(
-    spec: RobotSpec, calibration: Callable[[mujoco.MjModel], list[np.ndarray]]
+    spec: RobotSpec,
+    calibration: Callable[[mujoco.MjModel], list[np.ndarray]],
+    extend: Callable[[mujoco.MjSpec], None] | None = None,
 ) -> tuple[mujoco.MjModel, list[tuple[str, str]]]:
     """Compile the robot, excluding body pairs of one arm that touch in its default poses.
 
     ``calibration(model)`` gives the default ``qpos`` vectors (home, gripper open and closed). Pairs
     of one arm touching there (a gripper's two fingers, a link and its massless flange) touch by
     construction, as in an SRDF's "collision by default" list; each arm's base is also excluded
-    against the world it is bolted to. Returns the model and the excluded pairs (body names).
+    against the world it is bolted to. ``extend(world)`` may add a scene before compiling (fixtures,
+    mocap bodies, objects attached to a gripper: those touching their arm by default are excluded
+    like its links). Returns the model and the excluded pairs (body names).
     """
     world = assemble(spec)
+    if extend is not None:
+        extend(world)
     model = _compile(world, spec.name)
     joint_ids = {side: [joint_id(model, spec, side, j) for j in spec.arms[side].joints] for side in SIDES}
     roots = arm_roots(model, joint_ids)

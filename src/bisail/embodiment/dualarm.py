@@ -8,6 +8,7 @@ left. A gripper value is in ``[0, 1]``: 0 closed, 1 open. Everything here is num
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
@@ -81,10 +82,11 @@ class Arm:
 class DualArm:
     """A dual-arm robot: kinematics, Jacobians, manipulability, IK and classified collisions."""
 
-    def __init__(self, spec: RobotSpec) -> None:
+    def __init__(self, spec: RobotSpec, extend: Callable[[mujoco.MjSpec], None] | None = None) -> None:
+        """``extend(world_spec)`` adds a scene to the robot before compiling (see ``build_model``)."""
         self.spec = spec
         self.name = spec.name
-        self.model, self.excluded_pairs = build_model(spec, self._default_qpos)
+        self.model, self.excluded_pairs = build_model(spec, self._default_qpos, extend)
         self.data = mujoco.MjData(self.model)
         self.arms = tuple(self._arm(side) for side in SIDES)
         self.nq = sum(len(a.joint_names) for a in self.arms)
@@ -93,9 +95,10 @@ class DualArm:
         self.data.qpos[:] = self._default_qpos(self.model)[0]
 
     @classmethod
-    def load(cls, name_or_path: str | Path) -> DualArm:
-        """A built-in embodiment by name (``aloha``, ``dual_panda``) or a robot description file."""
-        return cls(load_spec(name_or_path))
+    def load(cls, name_or_path: str | Path, extend: Callable[[mujoco.MjSpec], None] | None = None) -> DualArm:
+        """A built-in embodiment by name (``aloha``, ``dual_panda``) or a robot description file,
+        optionally with a scene added by ``extend``."""
+        return cls(load_spec(name_or_path), extend)
 
     # -- construction -------------------------------------------------------------------------
 

@@ -1,0 +1,158 @@
+"""Reward primitives: an ``Objective`` evaluated on a batch of absolute bimanual motions.
+
+``reward(objective, poses, scene, original=None) -> (B,)`` torch, higher is better, vectorised over
+the batch (no Python loop over motions). Each primitive is a cost in metres (or a fraction for
+orientation, gripper and coverage) turned into ``-weight * cost`` (coverage adds ``weight * share``).
+Modulation treats the sum as a black box; nothing here needs to be differentiable.
+"""
+
+from __future__ import annotations
+
+import math
+
+import torch
+
+from bisail.core.errors import ObjectiveError
+from bisail.core.motion import BimanualPoses
+from bisail.reasoning.objective import (
+    NAMED_DIRECTIONS,
+    Coverage,
+    Gripper,
+    KeepAway,
+    Objective,
+    Offset,
+    Orientation,
+    PassAbove,
+    Reach,
+    StayInRegion,
+)
+from bisail.tasks.scene import SIDE_NAMES, Scene, SceneObject
+
+AXES = {"x": 0, "y": 1, "z": 2}
+
+
+def point_path(name: str, poses: BimanualPoses, scene: Scene) -> torch.Tensor:
+    """World positions ``(B, N, 3)`` of an end effector (``left``/``right``) or a held point."""
+    if name in SIDE_NAMES:
+        return poses.pos[:, :, SIDE_NAMES.index(name)]
+    held = scene.held_points.get(name)
+    if held is None:
+        raise ObjectiveError(f"objective: unknown point {name!r} (expected one of {', '.join(scene.point_names())})")
+    offset = torch.as_tensor(held.offset, dtype=poses.pos.dtype, device=poses.pos.device)
+    return poses.pos[:, :, held.arm] + poses.rot[:, :, held.arm] @ offset
+
+
+def _box_distance(p: torch.Tensor, box: torch.Tensor) -> torch.Tensor:
+    """Distance from points ``(..., 3)`` to an axis-aligned box ``(2, 3)`` (0 inside)."""
+    return (torch.clamp(box[0] - p, min=0) + torch.clamp(p - box[1], min=0)).norm(dim=-1)
+
+
+def _object_distance(p: torch.Tensor, obj: SceneObject) -> torch.Tensor:
+    """Distance from points ``(..., 3)`` to a box or cylinder at its start pose (0 inside)."""
+    c = torch.as_tensor(obj.pos, dtype=p.dtype, device=p.device)
+    cos, sin = math.cos(obj.yaw), math.sin(obj.yaw)
+    d = p - c
+    local = torch.stack([cos * d[..., 0] + sin * d[..., 1], -sin * d[..., 0] + cos * d[..., 1], d[..., 2]], dim=-1)
+    if obj.shape == "box":
+        half = torch.as_tensor(obj.size, dtype=p.dtype, device=p.device)
+        return torch.clamp(local.abs() - half, min=0).norm(dim=-1)
+    radial = torch.clamp(local[..., :2].norm(dim=-1) - obj.size[0], min=0)
+    vertical = torch.clamp(local[..., 2].abs() - obj.size[1], min=0)
+    return torch.hypot(radial, vertical)
+
+
+def target_distance(name: str, p: torch.Tensor, scene: Scene) -> torch.Tensor:
+    """Distance ``(...)`` from points ``(..., 3)`` to a keypoint, region or object of the scene."""
+    if name in scene.keypoints:
+        return (p - torch.as_tensor(scene.keypoints[name], dtype=p.dtype, device=p.device)).norm(dim=-1)
+    if name in scene.regions:
+        return _box_distance(p, torch.as_tensor(scene.regions[name], dtype=p.dtype, device=p.device))
+    if name in scene.objects:
+        return _object_distance(p, scene.objects[name])
+    raise ObjectiveError(f"objective: unknown target {name!r} (expected one of {', '.join(scene.target_names())})")
+
+
+def _direction(d: str | tuple[float, float, float], like: torch.Tensor) -> torch.Tensor:
+    v = torch.as_tensor(NAMED_DIRECTIONS[d] if isinstance(d, str) else d, dtype=like.dtype, device=like.device)
+    return v / v.norm()
+
+
+def _over_time(cost: torch.Tensor, when: str) -> torch.Tensor:
+    """``(B, N)`` -> ``(B,)``: at the last step, the best step, or the mean over steps."""
+    return cost[:, -1] if when == "end" else cost.min(dim=1).values if when == "any" else cost.mean(dim=1)
+
+
+def term_reward(term, poses: BimanualPoses, scene: Scene, original: BimanualPoses | None) -> torch.Tensor:
+    """One term's contribution ``(B,)``."""
+    if isinstance(term, Reach):
+        d = target_distance(term.target, point_path(term.point, poses, scene), scene)
+        return -term.weight * _over_time(torch.clamp(d - term.tolerance, min=0), term.when)
+    if isinstance(term, KeepAway):
+        p = point_path(term.point, poses, scene)
+        obstacle = term.obstacle
+        d = target_distance(obstacle, p, scene)
+        return -term.weight * torch.clamp(term.margin - d, min=0).amax(dim=1)
+    if isinstance(term, PassAbove):
+        p = point_path(term.point, poses, scene)
+        if term.height is not None:
+            return -term.weight * torch.clamp(term.height - p[..., 2].amax(dim=1), min=0)  # rise that high once
+        obj = scene.objects.get(term.obstacle) if term.obstacle else None
+        if obj is None:
+            raise ObjectiveError(f"objective: pass_above.obstacle {term.obstacle!r} is not an object of the scene")
+        box = torch.as_tensor(obj.footprint(), dtype=p.dtype, device=p.device)
+        over = ((p[..., :2] >= box[0, :2] - term.margin) & (p[..., :2] <= box[1, :2] + term.margin)).all(dim=-1)
+        short = torch.clamp(box[1, 2] + term.margin - p[..., 2], min=0) * over
+        return -term.weight * short.amax(dim=1)
+    if isinstance(term, StayInRegion):
+        p = point_path(term.point, poses, scene)
+        box = torch.as_tensor(scene.regions[term.region], dtype=p.dtype, device=p.device)
+        return -term.weight * _over_time(_box_distance(p, box), term.when)
+    if isinstance(term, Offset):
+        if original is None:
+            raise ObjectiveError("objective: an offset term needs the original motion")
+        delta = point_path(term.point, poses, scene) - point_path(term.point, original, scene)
+        goal = term.distance * _direction(term.direction, delta)
+        return -term.weight * _over_time((delta - goal).norm(dim=-1), term.when)
+    if isinstance(term, Orientation):
+        arm = SIDE_NAMES.index(term.arm)
+        axis = poses.rot[:, :, arm, :, AXES[term.axis]]  # (B, N, 3): a column of the rotation
+        cos = (axis * _direction(term.direction, axis)).sum(-1)
+        return -term.weight * _over_time(1 - cos, term.when)
+    if isinstance(term, Gripper):
+        g = poses.grip[:, :, SIDE_NAMES.index(term.arm)]
+        target = 1.0 if term.state == "open" else 0.0
+        return -term.weight * _over_time((g - target).abs(), term.when)
+    if isinstance(term, Coverage):
+        return term.weight * coverage_share(point_path(term.point, poses, scene), scene.regions[term.region], term)
+    raise ObjectiveError(f"objective: no reward for term kind {getattr(term, 'kind', type(term).__name__)!r}")
+
+
+def coverage_share(path: torch.Tensor, region, term: Coverage, cells: int = 8) -> torch.Tensor:
+    """Share ``(B,)`` of a ``cells x cells`` grid over the region's x-y that the path ``(B, N, 3)``
+    (densified 4x by linear interpolation) passes within ``radius`` of, at most ``height`` above the
+    region's top."""
+    box = torch.as_tensor(region, dtype=path.dtype, device=path.device)
+    u = (torch.arange(cells, dtype=path.dtype, device=path.device) + 0.5) / cells
+    gx, gy = box[0, 0] + u * (box[1, 0] - box[0, 0]), box[0, 1] + u * (box[1, 1] - box[0, 1])
+    grid = torch.stack(torch.meshgrid(gx, gy, indexing="ij"), dim=-1).reshape(-1, 2)  # (C, 2)
+    w = torch.linspace(0, 1, 5, dtype=path.dtype, device=path.device)[:-1]
+    dense = (path[:, :-1, None] * (1 - w[:, None]) + path[:, 1:, None] * w[:, None]).reshape(len(path), -1, 3)
+    dense = torch.cat([dense, path[:, -1:]], dim=1)  # (B, T, 3)
+    low = (dense[..., 2] >= box[0, 2] - 0.01) & (dense[..., 2] <= box[1, 2] + term.height)  # (B, T)
+    d = torch.cdist(grid[None].expand(len(path), -1, -1), dense[..., :2])  # (B, C, T)
+    d = torch.where(low[:, None, :], d, torch.full_like(d, float("inf")))
+    return (d.amin(dim=-1) <= term.radius).to(path.dtype).mean(dim=-1)
+
+
+def reward(
+    objective: Objective, poses: BimanualPoses, scene: Scene, original: BimanualPoses | None = None
+) -> torch.Tensor:
+    """The objective's reward ``(B,)`` for absolute motions ``poses`` (``pos (B, N, 2, 3)``, ...);
+    ``original`` (batch 1 or B) is the unadapted motion that offset terms are measured from."""
+    if original is not None and original.pos.shape[0] == 1 and poses.pos.shape[0] > 1:
+        n = poses.pos.shape[0]
+        original = BimanualPoses(*(x.expand(n, *x.shape[1:]) for x in original))
+    total = torch.zeros(poses.pos.shape[0], dtype=poses.pos.dtype, device=poses.pos.device)
+    for term in objective.terms:
+        total = total + term_reward(term, poses, scene, original)
+    return total

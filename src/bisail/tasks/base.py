@@ -1,0 +1,352 @@
+"""What every kitchen task shares: the ``Task`` contract, scene models, start states, scripted demos,
+execution and the common parts of the success predicate.
+
+A task module subclasses ``KitchenTask`` and supplies ``layout`` (the objects, keypoints and regions
+of one seed and variation, and the start end-effector poses) and ``keyframes`` (the scripted skill as
+a few end-effector poses). The base turns those into a MuJoCo scene (fixtures and obstacles as mocap
+bodies, so a new seed moves them without recompiling; held objects as bodies of their gripper), an
+IK-feasible start state, noisy demonstrations, executions and predicates.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import lru_cache
+from typing import Any, ClassVar, Literal, Protocol
+
+import mujoco
+import numpy as np
+import torch
+
+from bisail.core.errors import TaskError
+from bisail.core.motion import BimanualPoses, encode
+from bisail.embodiment import DualArm
+from bisail.embodiment.build import prefix
+from bisail.embodiment.spec import load_spec
+from bisail.tasks.execution import Execution, track
+from bisail.tasks.scene import HeldPoint, Scene, SceneObject, StartState
+from bisail.tasks.variations import Variation, load_variations
+
+HORIZON = 16
+
+
+@dataclass
+class Layout:
+    """One seed's scene before the start state is solved: objects, keypoints, regions, held points,
+    obstacles, and the start end-effector poses ``pos (2, 3)``, ``rot (2, 3, 3)``, ``grip (2,)``."""
+
+    objects: dict[str, SceneObject]
+    keypoints: dict[str, np.ndarray]
+    regions: dict[str, np.ndarray]
+    held_points: dict[str, HeldPoint]
+    start_pos: np.ndarray
+    start_rot: np.ndarray
+    start_grip: np.ndarray
+    obstacles: tuple[str, ...] = ()
+    meta: dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class Keyframe:
+    """End-effector targets at a time fraction ``s`` in ``[0, 1]`` of the chunk: ``pos (2, 3)``,
+    ``rot (2, 3, 3)``, ``grip (2,)``."""
+
+    s: float
+    pos: np.ndarray
+    rot: np.ndarray
+    grip: np.ndarray
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """A predicate's verdict per motion: ``ok (B,)`` and, per motion, the reasons it failed."""
+
+    ok: np.ndarray
+    reasons: list[list[str]]
+
+    @classmethod
+    def combine(cls, *parts: Outcome) -> Outcome:
+        ok = np.logical_and.reduce([p.ok for p in parts])
+        reasons = [[r for p in parts for r in p.reasons[i]] for i in range(len(ok))]
+        return cls(ok, reasons)
+
+    @classmethod
+    def check(cls, ok: np.ndarray, reason: str) -> Outcome:
+        ok = np.asarray(ok, dtype=bool)
+        return cls(ok, [[] if o else [reason] for o in ok])
+
+
+class Task(Protocol):
+    """The contract every task meets."""
+
+    name: str
+    category: Literal["sym", "asym"]
+    coordination: str
+
+    def scene(self, seed: int, variation: str | None = None) -> Scene: ...
+
+    def demo(self, scene: Scene, rng: np.random.Generator, noise: float = 1.0) -> torch.Tensor: ...
+
+    def execute(self, motion: torch.Tensor, scene: Scene) -> Execution: ...
+
+    def success(self, execution: Execution, scene: Scene) -> Outcome: ...
+
+
+def _quat(rot: np.ndarray) -> list[float]:
+    q = np.empty(4)
+    mujoco.mju_mat2Quat(q, np.ascontiguousarray(rot, dtype=np.float64).ravel())
+    return q.tolist()
+
+
+def _geom_kwargs(obj: SceneObject) -> dict[str, Any]:
+    kind = mujoco.mjtGeom.mjGEOM_BOX if obj.shape == "box" else mujoco.mjtGeom.mjGEOM_CYLINDER
+    size = list(obj.size) + [0.0] * (3 - len(obj.size))
+    return {"type": kind, "size": size, "rgba": list(obj.rgba)}
+
+
+def yaw_rotation(yaw: float) -> np.ndarray:
+    c, s = np.cos(yaw), np.sin(yaw)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def min_jerk(s: np.ndarray) -> np.ndarray:
+    """The quintic ``10 s^3 - 15 s^4 + 6 s^5``: 0 to 1 with zero velocity and acceleration at both ends."""
+    return 10 * s**3 - 15 * s**4 + 6 * s**5
+
+
+class KitchenTask:
+    """Base of the six tasks (see the module docstring)."""
+
+    name: ClassVar[str]
+    category: ClassVar[Literal["sym", "asym"]]
+    coordination: ClassVar[str]
+    description: ClassVar[str]
+    # Body pairs that may touch without that being a collision (the second hand on a carried pot's
+    # handle, the sponge on the held plate); ``left_hand`` / ``right_hand`` stand for every body of
+    # that gripper (the end-effector body and below).
+    allowed_contacts: ClassVar[tuple[tuple[str, str], ...]] = ()
+    # The scene keypoints the task policy observes (beside the start end-effector positions and
+    # grippers). Variation-specific objects are not observed: the policy is blind to them, as a
+    # skill trained without them would be.
+    observation_keypoints: ClassVar[tuple[str, ...]] = ()
+
+    def __init__(self, embodiment: str = "aloha") -> None:
+        self.embodiment = embodiment
+        self.variations: dict[str, Variation] = load_variations(self.name)
+
+    # -- to be supplied by each task ----------------------------------------------------------
+
+    def layout(self, rng: np.random.Generator, changes: dict[str, Any]) -> Layout:
+        raise NotImplementedError
+
+    def keyframes(self, scene: Scene, rng: np.random.Generator, noise: float, plan: dict[str, Any]) -> list[Keyframe]:
+        """The scripted skill (after the start pose, which is implied); ``plan`` holds a variation's
+        hand-made adaptation (e.g. another goal), empty for the nominal skill."""
+        raise NotImplementedError
+
+    def goal_reached(self, execution: Execution, scene: Scene) -> Outcome:
+        raise NotImplementedError
+
+    # -- scenes --------------------------------------------------------------------------------
+
+    def variation(self, name: str | None) -> Variation | None:
+        if name is None or name == "nominal":
+            return None
+        if name not in self.variations:
+            raise TaskError(
+                f"task {self.name!r}: unknown variation {name!r} (expected one of {', '.join(self.variations)})"
+            )
+        return self.variations[name]
+
+    def scene(self, seed: int, variation: str | None = None) -> Scene:
+        """The scene of ``seed`` (object poses randomised) under ``variation`` (None: nominal)."""
+        var = self.variation(variation)
+        layout = self.layout(np.random.default_rng(seed), dict(var.changes) if var else {})
+        robot = self.robot_for(layout)
+        q0 = self._solve_start(robot, layout, seed)
+        return Scene(
+            task=self.name,
+            embodiment=self.embodiment,
+            objects=layout.objects,
+            keypoints=layout.keypoints,
+            held_points=layout.held_points,
+            regions=layout.regions,
+            start=StartState(q0, layout.start_pos, layout.start_rot, layout.start_grip),
+            obstacles=layout.obstacles,
+            meta={"seed": seed, "variation": variation or "nominal", **layout.meta},
+        )
+
+    def robot_for(self, layout: Layout | Scene) -> DualArm:
+        """The scene model for this layout's set of objects (cached by shapes; poses set here)."""
+        signature = tuple(_signature(o) for o in layout.objects.values())
+        robot = _scene_robot(self.embodiment, signature, self.allowed_contacts)
+        for obj in layout.objects.values():
+            if obj.holder is not None:
+                continue
+            mocap = robot.model.body_mocapid[robot.model.body(obj.name).id]
+            robot.data.mocap_pos[mocap] = obj.pos
+            robot.data.mocap_quat[mocap] = _quat(yaw_rotation(obj.yaw))
+        return robot
+
+    def _solve_start(self, robot: DualArm, layout: Layout, seed: int) -> np.ndarray:
+        result = robot.ik(layout.start_pos, layout.start_rot, seed=seed)
+        if not result.success.all():
+            raise TaskError(
+                f"task {self.name!r}, seed {seed}: the start pose is not reachable "
+                f"(position errors {result.pos_error.round(4).tolist()} m)"
+            )
+        q0 = result.q[0]
+        hits = robot.collisions(q0, layout.start_grip)[0]
+        if hits.any:
+            first = hits.contacts[0]
+            raise TaskError(
+                f"task {self.name!r}, seed {seed}: the start state collides "
+                f"({first.kind}: {first.body1} - {first.body2})"
+            )
+        return q0
+
+    # -- observation ---------------------------------------------------------------------------
+
+    def observation_names(self) -> list[str]:
+        names = [f"{arm}.{c}" for arm in ("left", "right") for c in "xyz"] + ["left.grip", "right.grip"]
+        return names + [f"{k}.{c}" for k in self.observation_keypoints for c in "xyz"]
+
+    def observation(self, scene: Scene) -> np.ndarray:
+        """The policy's observation ``(O,)``: start end-effector positions, grippers, keypoints."""
+        parts = [scene.start.pos.ravel(), scene.start.grip, *(scene.keypoints[k] for k in self.observation_keypoints)]
+        return np.concatenate(parts).astype(np.float64)
+
+    # -- demonstrations ------------------------------------------------------------------------
+
+    def demo(
+        self, scene: Scene, rng: np.random.Generator, noise: float = 1.0, plan: dict[str, Any] | None = None
+    ) -> torch.Tensor:
+        """One scripted motion ``(1, 16, 20)`` (relative Motion layout) from ``scene.start``."""
+        frames = [
+            Keyframe(0.0, scene.start.pos, scene.start.rot, scene.start.grip),
+            *self.keyframes(scene, rng, noise, plan or {}),
+        ]
+        return interpolate_keyframes(frames)
+
+    def adapted_demo(self, scene: Scene, variation: str, rng: np.random.Generator | None = None) -> torch.Tensor:
+        """The hand-made adapted motion of ``variation`` (its ``adapted`` plan), ``(1, 16, 20)``."""
+        var = self.variation(variation)
+        if var is None:
+            raise TaskError("adapted_demo needs a variation")
+        return self.demo(scene, rng or np.random.default_rng(0), noise=0.0, plan=dict(var.adapted))
+
+    # -- execution and success -----------------------------------------------------------------
+
+    def execute(self, motion: torch.Tensor, scene: Scene) -> Execution:
+        return track(self.robot_for(scene), motion, scene)
+
+    def success(self, execution: Execution, scene: Scene) -> Outcome:
+        """Goal reached, no collision of the robot or what it holds, and (sym tasks) the two grippers
+        kept their relative pose (the carried object was not dropped)."""
+        parts = [self.goal_reached(execution, scene), no_collisions(execution)]
+        if self.category == "sym":
+            parts.append(grasp_kept(execution, scene))
+        parts.append(Outcome.check(execution.tracking_error.max(axis=(1, 2)) < 0.01, "not tracked (IK error > 1 cm)"))
+        return Outcome.combine(*parts)
+
+
+def interpolate_keyframes(frames: list[Keyframe], steps: int = HORIZON) -> torch.Tensor:
+    """Minimum-jerk interpolation between keyframes (positions, rotations by geodesic, grippers) at
+    ``steps`` evenly spaced times -> relative motion ``(1, steps, 20)``."""
+    from bisail.core.rotations import so3_exp, so3_log
+
+    s = np.linspace(0.0, 1.0, steps)
+    times = np.array([f.s for f in frames])
+    if times[0] != 0.0 or times[-1] != 1.0 or np.any(np.diff(times) <= 0):
+        raise TaskError(f"keyframes: expected increasing times from 0 to 1, got {times.tolist()}")
+    pos, rot, grip = np.empty((steps, 2, 3)), np.empty((steps, 2, 3, 3)), np.empty((steps, 2))
+    for k, t in enumerate(s):
+        i = min(int(np.searchsorted(times, t, side="right")) - 1, len(frames) - 2)
+        a, b = frames[i], frames[i + 1]
+        u = float(min_jerk(np.clip((t - a.s) / (b.s - a.s), 0.0, 1.0)))
+        pos[k] = a.pos + u * (b.pos - a.pos)
+        grip[k] = a.grip + u * (b.grip - a.grip)
+        rel = torch.as_tensor(np.swapaxes(a.rot, -1, -2) @ b.rot)
+        rot[k] = a.rot @ so3_exp(u * so3_log(rel)).numpy()
+    poses = BimanualPoses(*(torch.as_tensor(x)[None] for x in (pos, rot, grip)))
+    return encode(poses).float()
+
+
+def no_collisions(execution: Execution) -> Outcome:
+    """No penetrating contact of any class (self, inter-arm, with the scene) at any tracked state."""
+    reasons = []
+    for found in execution.contacts:
+        reasons.append([f"{kind} contact {a} - {b} at state {t}" for t, kind, a, b, _ in found[:1]])
+    return Outcome(np.array([not r for r in reasons]), reasons)
+
+
+def grasp_kept(execution: Execution, scene: Scene, pos_tol: float = 0.01, rot_tol: float = 0.05) -> Outcome:
+    """Sym tasks: the right gripper's pose seen from the left stays the start's (1 cm, 0.05 rad)."""
+    rel0_rot = scene.start.rot[0].T @ scene.start.rot[1]
+    rel0_pos = scene.start.rot[0].T @ (scene.start.pos[1] - scene.start.pos[0])
+    rot_l, rot_r = execution.rot[:, :, 0], execution.rot[:, :, 1]
+    rel_pos = np.einsum("btji,btj->bti", rot_l, execution.pos[:, :, 1] - execution.pos[:, :, 0])
+    rel_rot = np.swapaxes(rot_l, -1, -2) @ rot_r
+    pos_dev = np.linalg.norm(rel_pos - rel0_pos, axis=-1).max(axis=1)
+    cos = (np.trace(rel0_rot.T @ rel_rot, axis1=-2, axis2=-1) - 1) / 2
+    rot_dev = np.arccos(np.clip(cos, -1, 1)).max(axis=1)
+    ok = (pos_dev <= pos_tol) & (rot_dev <= rot_tol)
+    reasons = [
+        [] if o else [f"dropped: grippers moved {p * 100:.1f} cm / {r:.2f} rad apart"]
+        for o, p, r in zip(ok, pos_dev, rot_dev, strict=True)
+    ]
+    return Outcome(ok, reasons)
+
+
+def _signature(o: SceneObject) -> tuple:
+    grasp = None if o.grasp is None else np.asarray(o.grasp, dtype=np.float64).round(6).tobytes()
+    return (o.name, o.shape, tuple(np.round(o.size, 6)), o.role, o.holder, grasp, tuple(o.rgba))
+
+
+def _grasp(raw: bytes | None) -> np.ndarray | None:
+    return None if raw is None else np.frombuffer(raw).reshape(4, 4)
+
+
+@lru_cache(maxsize=32)
+def _scene_robot(embodiment: str, signature: tuple, allowed: tuple[tuple[str, str], ...]) -> DualArm:
+    """A ``DualArm`` with the scene's objects added (one per embodiment and set of object shapes)."""
+    spec = load_spec(embodiment)
+    objects = [
+        SceneObject(name, shape, size, np.zeros(3), 0.0, rgba, role, holder, _grasp(g))
+        for (name, shape, size, role, holder, g, rgba) in signature
+    ]
+
+    def extend(world: mujoco.MjSpec) -> None:
+        for obj in objects:
+            if obj.holder is None:
+                body = world.worldbody.add_body(name=obj.name, mocap=True)
+                body.add_geom(name=obj.name, **_geom_kwargs(obj))
+                continue
+            side = ("left", "right")[obj.holder]
+            ee = spec.arms[side].ee
+            parent = world.body(prefix(spec, side) + ee.body)
+            site = np.eye(4)
+            site[:3, 3] = ee.pos
+            rot = np.empty(9)
+            mujoco.mju_quat2Mat(rot, np.asarray(ee.quat, dtype=np.float64))
+            site[:3, :3] = rot.reshape(3, 3)
+            pose = site @ obj.grasp
+            body = parent.add_body(name=obj.name, pos=pose[:3, 3].tolist(), quat=_quat(pose[:3, :3]))
+            body.add_geom(name=obj.name, **_geom_kwargs(obj))
+
+        def bodies(name: str) -> list[str]:
+            if name not in ("left_hand", "right_hand"):
+                return [name]
+            side = name.split("_")[0]
+            root = world.body(prefix(spec, side) + spec.arms[side].ee.body)
+            return [root.name, *(b.name for b in root.find_all(mujoco.mjtObj.mjOBJ_BODY))]
+
+        names = {o.name for o in objects}
+        for a, b in allowed:
+            if not {a, b} - {"left_hand", "right_hand"} <= names:
+                continue  # a pair for an object this variation does not have
+            for name_a in bodies(a):
+                for name_b in bodies(b):
+                    world.add_exclude(bodyname1=name_a, bodyname2=name_b)
+
+    return DualArm(spec, extend)

@@ -1,0 +1,98 @@
+"""The demonstration dataset a task policy trains on: scripted demos that succeed when executed.
+
+A zarr group: ``data/motion (M, 16, 20)`` (relative Motion layout), ``data/obs (M, O)`` (the task's
+observation of the demo's scene) and ``data/seed (M,)``; attributes name the task, the embodiment and
+the observation's fields. Written to a temporary folder and renamed, so a half-written dataset is
+never read as whole.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import torch
+import zarr
+
+from bisail.core.errors import DatasetError
+from bisail.tasks.base import KitchenTask
+
+
+@dataclass
+class Demos:
+    motion: torch.Tensor  # (M, 16, 20)
+    obs: torch.Tensor  # (M, O)
+    seeds: np.ndarray  # (M,)
+    task: str
+    embodiment: str
+    attempts: int
+
+
+def generate_demos(
+    task: KitchenTask,
+    seeds: int,
+    per_seed: int = 4,
+    first_seed: int = 0,
+    on_progress: Callable[[int], None] | None = None,
+) -> Demos:
+    """``per_seed`` noisy scripted demos in each of ``seeds`` scenes; keeps those the task predicate
+    accepts after execution."""
+    motions, obs, kept_seeds, attempts = [], [], [], 0
+    for k, seed in enumerate(range(first_seed, first_seed + seeds)):
+        scene = task.scene(seed)
+        rng = np.random.default_rng(10_000 + seed)
+        batch = torch.cat([task.demo(scene, rng) for _ in range(per_seed)])
+        ok = task.success(task.execute(batch, scene), scene).ok
+        attempts += per_seed
+        motions.append(batch[ok])
+        obs.append(np.repeat(task.observation(scene)[None], int(ok.sum()), axis=0))
+        kept_seeds.append(np.full(int(ok.sum()), seed))
+        if on_progress:
+            on_progress(k + 1)
+    motion = torch.cat(motions)
+    if len(motion) == 0:
+        raise DatasetError(f"task {task.name!r}: no scripted demo succeeded in {seeds} seeds")
+    return Demos(
+        motion,
+        torch.as_tensor(np.concatenate(obs)).float(),
+        np.concatenate(kept_seeds),
+        task.name,
+        task.embodiment,
+        attempts,
+    )
+
+
+def save_demos(demos: Demos, path: str | Path, obs_names: list[str]) -> Path:
+    path = Path(path)
+    tmp = path.with_name(path.name + ".tmp")
+    shutil.rmtree(tmp, ignore_errors=True)
+    group = zarr.open_group(str(tmp), mode="w")
+    group.create_array("data/motion", data=demos.motion.numpy())
+    group.create_array("data/obs", data=demos.obs.numpy())
+    group.create_array("data/seed", data=demos.seeds.astype(np.int64))
+    group.attrs.update(task=demos.task, embodiment=demos.embodiment, obs_names=obs_names, attempts=demos.attempts)
+    if path.exists():
+        shutil.rmtree(path)
+    os.replace(tmp, path)
+    return path
+
+
+def load_demos(path: str | Path) -> Demos:
+    path = Path(path)
+    try:
+        group = zarr.open_group(str(path), mode="r")
+        attrs = dict(group.attrs)
+        return Demos(
+            torch.as_tensor(np.asarray(group["data/motion"][:])),
+            torch.as_tensor(np.asarray(group["data/obs"][:])),
+            np.asarray(group["data/seed"][:]),
+            str(attrs["task"]),
+            str(attrs["embodiment"]),
+            int(attrs.get("attempts", 0)),
+        )
+    except (FileNotFoundError, KeyError, ValueError) as exc:
+        raise DatasetError(f"{path}: not a demo dataset written by 'bisail train policy' ({exc})") from None

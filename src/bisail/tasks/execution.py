@@ -1,0 +1,127 @@
+"""Executing a Motion in a task scene: IK tracking in MuJoCo, held objects, contacts.
+
+The 16 steps are densified (``substeps`` per interval: linear in position, geodesic in rotation,
+linear in the gripper) and tracked with the batched IK of ``bisail.embodiment``, each waypoint warm
+started from the previous solution, so the arms move continuously. Achieved end-effector poses come
+from forward kinematics of the tracked joints; held objects move with their grippers (they are
+bodies of the gripper in the scene model); every tracked state is collision-checked and its
+penetrating contacts are recorded with their class.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import torch
+
+from bisail.core.errors import ShapeError
+from bisail.core.motion import HORIZON, MOTION_DIM, decode
+from bisail.core.rotations import so3_exp, so3_log
+from bisail.embodiment import DualArm
+from bisail.embodiment.ik import IKSettings
+from bisail.tasks.scene import Scene
+
+TRACK_IK = IKSettings(pos_tol=5e-4, rot_tol=5e-3, max_iters=40, restarts=2)
+
+
+@dataclass
+class Execution:
+    """The executed trajectory of ``B`` motions over ``T`` tracked states.
+
+    ``q (B, T, nq)``; achieved ``pos (B, T, 2, 3)``, ``rot (B, T, 2, 3, 3)``, ``grip (B, T, 2)``;
+    commanded ``target_pos (B, T, 2, 3)``; ``tracking_error (B, T, 2)`` (m); ``held (name -> (B, T,
+    3))`` world positions of the scene's held points; ``contacts[b]`` a list of ``(t, kind, body1,
+    body2, depth)``.
+    """
+
+    q: np.ndarray
+    pos: np.ndarray
+    rot: np.ndarray
+    grip: np.ndarray
+    target_pos: np.ndarray
+    tracking_error: np.ndarray
+    held: dict[str, np.ndarray]
+    contacts: list[list[tuple[int, str, str, str, float]]] = field(default_factory=list)
+
+    @property
+    def batch(self) -> int:
+        return len(self.q)
+
+    def point(self, name: str) -> np.ndarray:
+        """``(B, T, 3)`` path of ``left``, ``right`` or a held point."""
+        if name in ("left", "right"):
+            return self.pos[:, :, ("left", "right").index(name)]
+        return self.held[name]
+
+
+def absolute_poses(motion: torch.Tensor, scene: Scene) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Relative motions ``(B, 16, 20)`` -> world ``pos (B, 16, 2, 3)``, ``rot (B, 16, 2, 3, 3)``,
+    ``grip (B, 16, 2)`` from the scene's start pose."""
+    if motion.ndim != 3 or motion.shape[1:] != (HORIZON, MOTION_DIM):
+        raise ShapeError(f"motion: expected (B, {HORIZON}, {MOTION_DIM}), got {tuple(motion.shape)}")
+    if not torch.isfinite(motion).all():
+        raise ShapeError("motion: contains NaN or infinite values; expected a finite motion to execute")
+    b = len(motion)
+    m = motion.double()
+    start_pos = torch.as_tensor(scene.start.pos).expand(b, 2, 3)
+    start_rot = torch.as_tensor(scene.start.rot).expand(b, 2, 3, 3)
+    poses = decode(m, start_pos, start_rot)
+    return poses.pos.numpy(), poses.rot.numpy(), poses.grip.clamp(0, 1).numpy()
+
+
+def densify(
+    pos: np.ndarray, rot: np.ndarray, grip: np.ndarray, substeps: int
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(B, N, ...)`` waypoints -> ``(B, (N-1) * substeps + 1, ...)``."""
+    if substeps <= 1:
+        return pos, rot, grip
+    w = np.arange(substeps) / substeps  # (S,)
+    p = pos[:, :-1, None] + w[None, None, :, None, None] * (pos[:, 1:, None] - pos[:, :-1, None])
+    g = grip[:, :-1, None] + w[None, None, :, None] * (grip[:, 1:, None] - grip[:, :-1, None])
+    rel = torch.as_tensor(np.swapaxes(rot[:, :-1], -1, -2) @ rot[:, 1:])  # (B, N-1, 2, 3, 3)
+    omega = so3_log(rel)  # (B, N-1, 2, 3)
+    steps = so3_exp(omega[:, :, None] * torch.as_tensor(w)[None, None, :, None, None]).numpy()
+    r = rot[:, :-1, None] @ steps  # (B, N-1, S, 2, 3, 3)
+    b = len(pos)
+    cat = np.concatenate
+    return (
+        cat([p.reshape(b, -1, 2, 3), pos[:, -1:]], 1),
+        cat([r.reshape(b, -1, 2, 3, 3), rot[:, -1:]], 1),
+        cat([g.reshape(b, -1, 2), grip[:, -1:]], 1),
+    )
+
+
+def track(robot: DualArm, motion: torch.Tensor, scene: Scene, substeps: int = 4) -> Execution:
+    """Execute motions ``(B, 16, 20)`` (relative to ``scene.start``) in ``robot`` (the task's scene
+    model) by IK tracking; see the module docstring."""
+    pos, rot, grip = densify(*absolute_poses(motion, scene), substeps)
+    b, t = pos.shape[:2]
+    q = np.empty((b, t, robot.nq))
+    current = np.broadcast_to(scene.start.q, (b, robot.nq)).copy()
+    for k in range(t):
+        result = robot.ik(pos[:, k], rot[:, k], q0=current, settings=TRACK_IK, seed=k)
+        current = result.q
+        q[:, k] = current
+    flat = q.reshape(b * t, robot.nq)
+    got_pos, got_rot = robot.fk(flat)
+    got_pos, got_rot = got_pos.reshape(b, t, 2, 3), got_rot.reshape(b, t, 2, 3, 3)
+    held = {name: got_pos[:, :, hp.arm] + got_rot[:, :, hp.arm] @ hp.offset for name, hp in scene.held_points.items()}
+    contacts: list[list[tuple[int, str, str, str, float]]] = []
+    states = robot.collisions(flat, grip.reshape(b * t, 2))
+    for i in range(b):
+        found = []
+        for k in range(t):
+            for c in states[i * t + k].contacts:
+                found.append((k, c.kind, c.body1, c.body2, c.depth))
+        contacts.append(found)
+    return Execution(
+        q=q,
+        pos=got_pos,
+        rot=got_rot,
+        grip=grip,
+        target_pos=pos,
+        tracking_error=np.linalg.norm(got_pos - pos, axis=-1),
+        held=held,
+        contacts=contacts,
+    )

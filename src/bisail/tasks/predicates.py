@@ -1,0 +1,131 @@
+"""Ground-truth intent predicates on an executed trajectory (for Intent Alignment).
+
+Written independently of the reward primitives (``bisail.reasoning.rewards``): they read the
+*executed* trajectory (tracked joints, achieved poses, MuJoCo contacts), in numpy, and say yes or no.
+A predicate is data: ``{"kind": ..., args}``; ``all`` combines several.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+
+from bisail.core.errors import TaskError
+from bisail.tasks.execution import Execution
+from bisail.tasks.scene import Scene
+
+_Check = Callable[[Execution, Scene, dict[str, Any], Execution | None], np.ndarray]
+_CHECKS: dict[str, _Check] = {}
+
+
+def _register(name: str) -> Callable[[_Check], _Check]:
+    def wrap(fn: _Check) -> _Check:
+        _CHECKS[name] = fn
+        return fn
+
+    return wrap
+
+
+def _inside(p: np.ndarray, box: np.ndarray, tol: float) -> np.ndarray:
+    return np.all((p >= box[0] - tol) & (p <= box[1] + tol), axis=-1)
+
+
+def _box(scene: Scene, name: str) -> np.ndarray:
+    if name in scene.regions:
+        return np.asarray(scene.regions[name])
+    if name in scene.objects:
+        return scene.objects[name].footprint()
+    raise TaskError(f"intent predicate: unknown region {name!r}")
+
+
+@_register("ends_in")
+def _ends_in(ex: Execution, scene: Scene, a: dict[str, Any], _: Execution | None) -> np.ndarray:
+    """The point's last position lies in the region (``tol`` m of slack)."""
+    return _inside(ex.point(a["point"])[:, -1], _box(scene, a["region"]), a.get("tol", 0.0))
+
+
+@_register("ends_near")
+def _ends_near(ex: Execution, scene: Scene, a: dict[str, Any], _: Execution | None) -> np.ndarray:
+    """The point ends within ``tol`` of a keypoint."""
+    return np.linalg.norm(ex.point(a["point"])[:, -1] - scene.keypoints[a["keypoint"]], axis=-1) <= a["tol"]
+
+
+@_register("clear_of")
+def _clear_of(ex: Execution, scene: Scene, a: dict[str, Any], _: Execution | None) -> np.ndarray:
+    """No contact with the object, and every listed point stays ``margin`` from its solid."""
+    obj = scene.objects[a["object"]]
+    touched = np.array([any(obj.name in (b1, b2) for _, _, b1, b2, _ in found) for found in ex.contacts])
+    points = a.get("points", ["left", "right", *scene.held_points])
+    gap = np.min([obj.distance(ex.point(p)).min(axis=1) for p in points], axis=0)
+    return ~touched & (gap >= a.get("margin", 0.0))
+
+
+@_register("min_height")
+def _min_height(ex: Execution, scene: Scene, a: dict[str, Any], _: Execution | None) -> np.ndarray:
+    """The point reaches at least ``height`` (m, world z; above keypoint ``above`` if given) at some
+    state (``at: any``) or at the end."""
+    z = ex.point(a["point"])[..., 2]
+    floor = a["height"] + (scene.keypoints[a["above"]][2] if "above" in a else 0.0)
+    return (z[:, -1] if a.get("at", "any") == "end" else z.max(axis=1)) >= floor
+
+
+@_register("max_height")
+def _max_height(ex: Execution, scene: Scene, a: dict[str, Any], _: Execution | None) -> np.ndarray:
+    """The point never goes above ``height``."""
+    return ex.point(a["point"])[..., 2].max(axis=1) <= a["height"]
+
+
+@_register("height_above")
+def _height_above(ex: Execution, scene: Scene, a: dict[str, Any], _: Execution | None) -> np.ndarray:
+    """The point ends between ``low`` and ``high`` metres above a keypoint's height."""
+    dz = ex.point(a["point"])[:, -1, 2] - scene.keypoints[a["keypoint"]][2]
+    return (dz >= a.get("low", 0.0)) & (dz <= a["high"])
+
+
+@_register("arm_still")
+def _arm_still(ex: Execution, scene: Scene, a: dict[str, Any], nominal: Execution | None) -> np.ndarray:
+    """The arm's end effector stays within ``tol`` of where the nominal skill put it."""
+    side = ("left", "right").index(a["arm"])
+    ref = scene.start.pos[side][None, None] if nominal is None else nominal.pos[:1, :, side]
+    return np.linalg.norm(ex.pos[:, :, side] - ref, axis=-1).max(axis=1) <= a.get("tol", 0.02)
+
+
+@_register("covers")
+def _covers(ex: Execution, scene: Scene, a: dict[str, Any], _: Execution | None) -> np.ndarray:
+    """Wiping: at least ``share`` of a 10 x 10 grid over the region's x-y has the point pass within
+    ``radius`` while no higher than ``height`` above the region's top."""
+    box = _box(scene, a["region"])
+    u = (np.arange(10) + 0.5) / 10
+    gx, gy = np.meshgrid(box[0, 0] + u * (box[1, 0] - box[0, 0]), box[0, 1] + u * (box[1, 1] - box[0, 1]))
+    cells = np.stack([gx.ravel(), gy.ravel()], -1)  # (100, 2)
+    p = ex.point(a["point"])  # (B, T, 3)
+    low = p[..., 2] <= box[1, 2] + a.get("height", 0.03)
+    d = np.linalg.norm(cells[None, :, None] - p[:, None, :, :2], axis=-1)  # (B, 100, T)
+    d = np.where(low[:, None], d, np.inf)
+    return (d.min(axis=-1) <= a.get("radius", 0.03)).mean(axis=-1) >= a["share"]
+
+
+@_register("gripper")
+def _gripper(ex: Execution, scene: Scene, a: dict[str, Any], _: Execution | None) -> np.ndarray:
+    """The gripper ends open (>= 0.8) or closed (<= 0.2)."""
+    g = ex.grip[:, -1, ("left", "right").index(a["arm"])]
+    return g >= 0.8 if a["state"] == "open" else g <= 0.2
+
+
+def intent_holds(
+    spec: dict[str, Any], execution: Execution, scene: Scene, nominal: Execution | None = None
+) -> np.ndarray:
+    """Evaluate an intent predicate ``spec`` on ``execution`` -> ``(B,)`` bool. ``nominal`` is the
+    executed unadapted skill (for predicates relative to it)."""
+    kind = spec.get("kind")
+    if kind == "all":
+        parts = [intent_holds(s, execution, scene, nominal) for s in spec["of"]]
+        return np.logical_and.reduce(parts)
+    if kind not in _CHECKS:
+        raise TaskError(f"intent predicate: unknown kind {kind!r} (expected one of all, {', '.join(_CHECKS)})")
+    try:
+        return np.asarray(_CHECKS[kind](execution, scene, spec, nominal), dtype=bool)
+    except KeyError as exc:
+        raise TaskError(f"intent predicate {kind!r}: missing argument or unknown name {exc}") from None

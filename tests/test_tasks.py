@@ -1,0 +1,99 @@
+"""The kitchen tasks: scripted demos succeed, failing motions fail, variations break the nominal skill
+and their hand-made adaptations meet the intent, annotated Objectives rank them right."""
+
+import mujoco
+import numpy as np
+import pytest
+import torch
+
+from bisail.core import TaskError
+from bisail.core.motion import BimanualPoses
+from bisail.reasoning.objective import Objective
+from bisail.reasoning.rewards import reward
+from bisail.tasks import TASKS, get_task
+from bisail.tasks.execution import absolute_poses
+from bisail.tasks.predicates import intent_holds
+from bisail.tasks.variations import KINDS
+
+TASK_NAMES = sorted(TASKS)
+
+
+def _poses(motion: torch.Tensor, scene) -> BimanualPoses:
+    return BimanualPoses(*(torch.as_tensor(x) for x in absolute_poses(motion, scene)))
+
+
+@pytest.mark.parametrize("name", TASK_NAMES)
+def test_scripted_demos_succeed_over_50_seeds(name):
+    task = get_task(name)
+    ok = []
+    for seed in range(50):
+        scene = task.scene(seed)
+        ok.append(task.success(task.execute(task.demo(scene, np.random.default_rng(seed)), scene), scene).ok[0])
+    assert np.mean(ok) >= 0.98
+
+
+@pytest.mark.parametrize("name", TASK_NAMES)
+def test_demos_are_diverse_and_start_at_the_start_state(name):
+    task = get_task(name)
+    scene = task.scene(3)
+    demos = torch.cat([task.demo(scene, np.random.default_rng(s)) for s in range(8)])
+    assert torch.allclose(demos[:, 0, [0, 1, 2, 10, 11, 12]], torch.zeros(8, 6), atol=1e-6)  # relative layout
+    ends = demos[:, -1, [0, 1, 2]]
+    assert (ends - ends.mean(0)).norm(dim=-1).mean() > 1e-3  # noise makes distinct demos
+
+
+def test_held_points_follow_mujoco_bodies():
+    task = get_task("bowl_shelve")
+    scene = task.scene(1)
+    ex = task.execute(task.demo(scene, np.random.default_rng(1)), scene)
+    robot = task.robot_for(scene)
+    robot.set_state(ex.q[0, -1], ex.grip[0, -1])
+    mujoco.mj_kinematics(robot.model, robot.data)
+    bowl = robot.data.body("bowl").xpos  # MuJoCo places the attached bowl body itself
+    assert np.allclose(ex.point("bowl.center")[0, -1], bowl, atol=1e-9)
+    assert ex.tracking_error.max() < 1e-3
+
+
+def test_hand_made_failures_fail_the_task_predicate():
+    task = get_task("bowl_shelve")
+    scene = task.scene(2)
+    good = task.demo(scene, np.random.default_rng(2))
+    drop = good.clone()
+    drop[:, :, 10:13] = 0.0  # the right hand stays where it was: the bowl is dropped on one side
+    collide = good.clone()
+    collide[:, 8:, [2, 12]] -= torch.linspace(0, 0.12, 8)[:, None]  # both hands drive the bowl into the table
+    miss = good.clone()
+    miss[:, :, [0, 10]] *= 0.5  # stops half way to the shelf
+    out = task.success(task.execute(torch.cat([good, drop, collide, miss]), scene), scene)
+    assert out.ok.tolist() == [True, False, False, False]
+    assert any("dropped" in r for r in out.reasons[1])
+    assert any("contact" in r for r in out.reasons[2])
+    assert any("not set down" in r for r in out.reasons[3])
+
+
+@pytest.mark.parametrize("name", TASK_NAMES)
+def test_variations_break_the_nominal_skill_and_adaptations_meet_the_intent(name):
+    task = get_task(name)
+    kinds = [v.kind for v in task.variations.values()]
+    assert all(kinds.count(k) >= 3 for k in KINDS)
+    for var_name, var in task.variations.items():
+        assert len(set(var.feedback)) >= 5
+        for seed in (0, 7):
+            nominal_scene, scene = task.scene(seed), task.scene(seed, var_name)
+            nominal = task.demo(nominal_scene, np.random.default_rng(seed))
+            adapted = task.adapted_demo(scene, var_name)
+            ex = task.execute(torch.cat([nominal, adapted]), scene)
+            intent = intent_holds(var.intent, ex, scene)
+            assert intent.tolist() == [False, True], (var_name, seed)
+            assert task.success(ex, scene).ok[1], (var_name, seed, task.success(ex, scene).reasons[1])
+            objective = Objective.parse(var.objective, source=f"{name}/{var_name}").check(scene)
+            assert objective.coordination == var.coordination
+            r = reward(objective, _poses(torch.cat([nominal, adapted]), scene), scene, _poses(nominal, scene))
+            assert r[1] > r[0], (var_name, seed, r)
+
+
+def test_unknown_task_and_variation_are_one_line_errors():
+    with pytest.raises(TaskError, match="unknown task 'bowl_shelf'"):
+        get_task("bowl_shelf")
+    with pytest.raises(TaskError, match="unknown variation 'higher_shelf'"):
+        get_task("bowl_shelve").scene(0, "higher_shelf")
