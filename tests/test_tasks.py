@@ -38,7 +38,7 @@ def test_demos_are_diverse_and_start_at_the_start_state(name):
     scene = task.scene(3)
     demos = torch.cat([task.demo(scene, np.random.default_rng(s)) for s in range(8)])
     assert torch.allclose(demos[:, 0, [0, 1, 2, 10, 11, 12]], torch.zeros(8, 6), atol=1e-6)  # relative layout
-    ends = demos[:, -1, [0, 1, 2]]
+    ends = demos[:, -1, [0, 1, 2, 10, 11, 12]]
     assert (ends - ends.mean(0)).norm(dim=-1).mean() > 1e-3  # noise makes distinct demos
 
 

@@ -12,21 +12,21 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from bisail.tasks.base import Keyframe, KitchenTask, Layout, Outcome
-from bisail.tasks.execution import Execution
+from bisail.tasks.base import Layout
+from bisail.tasks.carry import CarryTask, object_in_hand
 from bisail.tasks.layout import add_obstacles, held_point, side_grasp
-from bisail.tasks.scene import Scene, SceneObject
+from bisail.tasks.scene import SceneObject
 
 WOOD, BOWL = (0.62, 0.45, 0.3, 1.0), (0.85, 0.85, 0.95, 1.0)
 BOARD_HALF = (0.09, 0.2, 0.01)
 LOWER_TOP, UPPER_TOP = 0.06, 0.32
-RELEASE = 0.005  # the bowl is set down this far above a board
 
 
-class BowlShelve(KitchenTask):
+class BowlShelve(CarryTask):
     name: ClassVar[str] = "bowl_shelve"
-    category: ClassVar[str] = "sym"
-    coordination: ClassVar[str] = "sym"
+    carried: ClassVar[str] = "bowl"
+    goal_keypoint: ClassVar[str] = "shelf.lower.center"
+    goal_surfaces: ClassVar[tuple[str, ...]] = ("shelf.lower", "shelf.top")
     description: ClassVar[str] = "both hands carry a bowl by its rim onto a shelf"
     allowed_contacts: ClassVar[tuple[tuple[str, str], ...]] = (("bowl", "right_hand"), ("ladle", "bowl"))
     observation_keypoints: ClassVar[tuple[str, ...]] = ("shelf.lower.center", "bowl.start")
@@ -49,13 +49,13 @@ class BowlShelve(KitchenTask):
         }
         objects["bowl"] = SceneObject(
             "bowl", "cylinder", (radius, half), centre, rgba=BOWL, role="held", holder=0,
-            grasp=_grasp(pos[0], rot[0], centre),
+            grasp=object_in_hand(pos[0], rot[0], centre),
         )  # fmt: skip
         if changes.get("ladle"):  # a ladle standing in the bowl, 15 cm above the rim
             ladle = centre + np.array([0.0, 0.0, half + 0.06])
             objects["ladle"] = SceneObject(
                 "ladle", "box", (0.008, 0.008, 0.09), ladle, rgba=(0.3, 0.3, 0.35, 1.0), role="held", holder=0,
-                grasp=_grasp(pos[0], rot[0], ladle),
+                grasp=object_in_hand(pos[0], rot[0], ladle),
             )  # fmt: skip
         board = lambda top: np.array([[xs - 0.09, ys - 0.2, top], [xs + 0.09, ys + 0.2, top + 0.2]])  # noqa: E731
         regions = {
@@ -81,50 +81,6 @@ class BowlShelve(KitchenTask):
         if "ladle" in objects:
             held["ladle.tip"] = held_point(0, pos[0], rot[0], centre + np.array([0, 0, half + 0.15]))
         layout = Layout(objects, keypoints, regions, held, pos, rot, np.array([0.0, 0.0]))
-        layout.meta.update(bowl_radius=radius, bowl_half_height=half)
+        layout.meta.update(radius=radius, half_height=half)
         add_obstacles(layout, changes.get("obstacles", []))
         return layout
-
-    def keyframes(self, scene: Scene, rng: np.random.Generator, noise: float, plan: dict[str, Any]) -> list[Keyframe]:
-        start = scene.held_start("bowl.center")
-        half = scene.meta["bowl_half_height"]
-        goal_name = plan.get("goal", "shelf.lower.center")
-        goal = (
-            scene.keypoints[goal_name]
-            + np.array([0.0, 0.0, half + RELEASE])
-            + np.asarray(plan.get("offset", [0, 0, 0]))
-        )
-        lift = plan.get("lift", 0.04)
-        jitter = lambda s: noise * rng.normal(0.0, s, 3)  # noqa: E731
-        approach = goal + np.array([-0.03, 0.0, 0.04]) + jitter(0.005)
-        lifted = start + np.array([0.09, 0.0, lift]) + jitter(0.008)
-        lifted[2] = max(lifted[2], approach[2])  # rise before moving in over a higher board
-        waypoints = [(0.35, lifted), (0.75, approach), (1.0, goal + jitter(0.002) * [1, 1, 0])]
-        if "via_height" in plan:  # pass over something: rise in place first, cross at this height
-            lifted[2] = plan["via_height"] + half
-            approach[2] = max(approach[2], lifted[2])  # stay up until inside the shelf
-            rise = start + np.array([0.0, 0.0, lifted[2] - start[2]])
-            waypoints = [(0.25, rise), (0.5, lifted), *waypoints[1:]]
-        frames = []
-        for s, centre in waypoints:
-            shift = centre - start
-            frames.append(Keyframe(s, scene.start.pos + shift, scene.start.rot, scene.start.grip))
-        return frames
-
-    def goal_reached(self, execution: Execution, scene: Scene) -> Outcome:
-        centre, bottom = execution.point("bowl.center")[:, -1], execution.point("bowl.bottom")[:, -1]
-        on = np.zeros(len(centre), dtype=bool)
-        for board in ("shelf.lower", "shelf.top"):
-            box = scene.objects[board].footprint()
-            over = np.all((centre[:, :2] >= box[0, :2]) & (centre[:, :2] <= box[1, :2]), axis=-1)
-            gap = bottom[:, 2] - box[1, 2]
-            on |= over & (gap >= -0.002) & (gap <= 0.02)
-        return Outcome.check(on, "the bowl is not set down on a shelf board")
-
-
-def _grasp(pos: np.ndarray, rot: np.ndarray, centre: np.ndarray) -> np.ndarray:
-    """The bowl's pose (upright at ``centre``) in the left end-effector frame ``(pos, rot)``."""
-    g = np.eye(4)
-    g[:3, :3] = rot.T
-    g[:3, 3] = rot.T @ (centre - pos)
-    return g

@@ -40,7 +40,8 @@ def held_point(arm: int, ee_pos: np.ndarray, ee_rot: np.ndarray, world: np.ndarr
 def add_obstacles(layout: Any, specs: list[dict[str, Any]]) -> None:
     """Add a variation's obstacles: ``{name, shape, size, at: keypoint, offset: [dx, dy, dz], rgba}``;
     the object stands on the table at the keypoint's x-y (plus offset), on the keypoint itself with
-    ``on: true``, or is centred at height ``z``."""
+    ``on_top: true`` (lifted by the offset's z), or is centred at height ``z``. (Not ``on``: YAML
+    reads that key as a boolean.)"""
     for spec in specs:
         try:
             name, shape, size = spec["name"], spec["shape"], tuple(float(v) for v in spec["size"])
@@ -49,7 +50,10 @@ def add_obstacles(layout: Any, specs: list[dict[str, Any]]) -> None:
             raise TaskError(f"variation obstacle {spec.get('name', '?')!r}: missing or unknown {exc}") from None
         pos = np.array(anchor, dtype=np.float64) + np.asarray(spec.get("offset", [0.0, 0.0, 0.0]))
         height = size[2] if shape == "box" else size[1]
-        pos[2] = spec["z"] if "z" in spec else anchor[2] + height if spec.get("on") else height
+        if "z" in spec:
+            pos[2] = spec["z"]
+        else:  # standing on the table, or on the keypoint itself, lifted by the offset's z
+            pos[2] = (anchor[2] if spec.get("on_top") else 0.0) + height + float(spec.get("offset", [0, 0, 0])[2])
         rgba = tuple(spec.get("rgba", (0.8, 0.3, 0.3, 1.0)))
         layout.objects[name] = SceneObject(name, shape, size, pos, float(spec.get("yaw", 0.0)), rgba, "obstacle")
         layout.keypoints[f"{name}.center"] = pos.copy()

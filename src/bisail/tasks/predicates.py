@@ -107,6 +107,18 @@ def _covers(ex: Execution, scene: Scene, a: dict[str, Any], _: Execution | None)
     return (d.min(axis=-1) <= a.get("radius", 0.03)).mean(axis=-1) >= a["share"]
 
 
+@_register("stays_over")
+def _stays_over(ex: Execution, scene: Scene, a: dict[str, Any], _: Execution | None) -> np.ndarray:
+    """Whenever the point is low (at most ``height`` above the region's floor), its x-y lies inside
+    the region's (``tol`` m of slack): it works only there."""
+    box = _box(scene, a["region"])
+    p = ex.point(a["point"])
+    low = p[..., 2] <= box[0, 2] + a.get("height", 0.015)
+    tol = a.get("tol", 0.0)
+    inside = np.all((p[..., :2] >= box[0, :2] - tol) & (p[..., :2] <= box[1, :2] + tol), axis=-1)
+    return np.all(inside | ~low, axis=1)
+
+
 @_register("gripper")
 def _gripper(ex: Execution, scene: Scene, a: dict[str, Any], _: Execution | None) -> np.ndarray:
     """The gripper ends open (>= 0.8) or closed (<= 0.2)."""

@@ -7,8 +7,10 @@ from functools import cache
 from bisail.core.errors import TaskError
 from bisail.tasks.base import KitchenTask
 from bisail.tasks.bowl_shelve import BowlShelve
+from bisail.tasks.plate_wiping import PlateWiping
+from bisail.tasks.pot_place import PotPlace
 
-TASKS: dict[str, type[KitchenTask]] = {cls.name: cls for cls in (BowlShelve,)}
+TASKS: dict[str, type[KitchenTask]] = {cls.name: cls for cls in (BowlShelve, PotPlace, PlateWiping)}
 
 
 @cache

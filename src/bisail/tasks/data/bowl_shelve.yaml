@@ -125,7 +125,7 @@ variations:
     description: a cup already stands at the back of the lower board
     changes:
       obstacles:
-        - {name: cup, shape: cylinder, size: [0.025, 0.045], at: shelf.lower.center, offset: [0.055, 0.0, 0.0], on: true, rgba: [0.9, 0.3, 0.3, 1.0]}
+        - {name: cup, shape: cylinder, size: [0.025, 0.045], at: shelf.lower.center, offset: [0.055, 0.0, 0.0], on_top: true, rgba: [0.9, 0.3, 0.3, 1.0]}
     feedback:
       - there's a cup at the back of the shelf, leave the bowl at the front
       - don't push the bowl into the red cup, stop closer to the edge
