@@ -9,7 +9,7 @@ import numpy as np
 import typer
 from rich.table import Table
 
-from bisail.cli.common import JsonOpt, console, task_app, write_json
+from bisail.cli.common import JsonOpt, console, task_app, train_app, write_json
 
 TaskArg = Annotated[str, typer.Argument(help="A task name (see 'bisail task list').")]
 VariationOpt = Annotated[str | None, typer.Option(help="A variation of the task (default: nominal).")]
@@ -153,6 +153,90 @@ def task_eval(
 
 
 def _policy_skill(path: Path):
-    from bisail.core.errors import CheckpointError
+    """A task policy checkpoint as a skill: one DDIM sample from the scene's observation."""
+    import torch
 
-    raise CheckpointError(f"{path}: task-policy checkpoints are not available yet; use --policy scripted")
+    from bisail.diffusion.policy import TaskPolicy
+
+    policy = TaskPolicy.load(path)
+
+    def skill(task, scene, seed: int) -> torch.Tensor:
+        from bisail.core.errors import CheckpointError
+
+        if policy.task != task.name:
+            raise CheckpointError(f"{path}: a policy for {policy.task!r}, not {task.name!r}")
+        gen = torch.Generator().manual_seed(seed)
+        return policy.sample(task.observation(scene), generator=gen).motion.float()
+
+    return skill
+
+
+@train_app.command("policy")
+def train_policy_cmd(
+    task: TaskArg,
+    prior: Annotated[Path, typer.Option(help="The motion prior whose normaliser and schedule to share.")] = Path(
+        "models/aloha-prior"
+    ),
+    demos: Annotated[
+        Path | None, typer.Option(help="Demo dataset (default data/demos/TASK.zarr; made if missing).")
+    ] = None,
+    seeds: Annotated[int, typer.Option(min=2, help="Scenes to script demos in, when making the dataset.")] = 150,
+    per_seed: Annotated[int, typer.Option(min=1, help="Noisy demos per scene.")] = 4,
+    out: Annotated[Path | None, typer.Option(help="Checkpoint folder (default models/policies/TASK).")] = None,
+    steps: Annotated[int, typer.Option(min=1, help="Optimizer steps.")] = 4000,
+    batch: Annotated[int, typer.Option(min=2, help="Batch size.")] = 256,
+    lr: Annotated[float, typer.Option(help="Peak learning rate.")] = 5e-4,
+    width: Annotated[int, typer.Option(help="Transformer width.")] = 64,
+    layers: Annotated[int, typer.Option(help="Transformer layers.")] = 3,
+    seed: Annotated[int, typer.Option(help="Seed of initialisation, batches and noise.")] = 0,
+    resume: Annotated[bool, typer.Option(help="Continue the run in OUT exactly where it stopped.")] = False,
+) -> None:
+    """Train a task's diffusion policy p(motion | observation) on its scripted demos, sharing the prior's
+    normaliser and noise schedule (so their scores compose)."""
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
+    from bisail.core.errors import CheckpointError
+    from bisail.diffusion import MotionPrior
+    from bisail.diffusion.configuration_policy import PolicyConfig
+    from bisail.diffusion.train import PriorTrainer, TrainConfig
+    from bisail.tasks import get_task
+    from bisail.tasks.demos import generate_demos, load_demos, save_demos
+
+    t = get_task(task)
+    out = out or Path("models/policies") / task
+    demos = demos or Path("data/demos") / f"{task}.zarr"
+    if out.exists() and not resume and any(out.iterdir()):
+        raise CheckpointError(f"{out}: already holds a run; pass --resume to continue it, or choose another --out")
+    base = MotionPrior.load(prior)
+    if base.embodiment != t.embodiment:
+        raise CheckpointError(f"{prior}: a prior for {base.embodiment!r}, the task runs on {t.embodiment!r}")
+    columns = (TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn())
+    if not demos.exists():
+        with Progress(*columns, console=console) as bar:
+            job = bar.add_task(f"scripting {task} demos", total=seeds)
+            made = generate_demos(t, seeds, per_seed, on_progress=lambda k: bar.update(job, completed=k))
+        save_demos(made, demos, t.observation_names())
+        console.print(f"wrote {demos}: {len(made.motion)} of {made.attempts} scripted demos succeeded")
+    data = load_demos(demos)
+    if data.task != task:
+        raise CheckpointError(f"{demos}: demos of {data.task!r}, not {task!r}")
+    cut = np.quantile(data.seeds, 0.9)  # the last tenth of the scenes validates
+    train_rows, val_rows = np.flatnonzero(data.seeds <= cut), np.flatnonzero(data.seeds > cut)
+    val_rows = val_rows if len(val_rows) else train_rows[:64]
+    cfg = TrainConfig(steps=steps, batch=batch, lr=lr, warmup=max(1, min(500, steps // 10)),
+                      lambda_diversity=0.0, lambda_smooth=0.0, val_every=max(1, steps // 10),
+                      checkpoint_every=max(1, steps // 4), seed=seed)  # fmt: skip
+    net = PolicyConfig(obs_dim=data.obs.shape[1], width=width, layers=layers)
+    trainer = PriorTrainer(
+        data.motion[train_rows], data.motion[val_rows], t.embodiment, out, net, cfg, base.schedule,
+        base.normalizer, (data.obs[train_rows], data.obs[val_rows]), task,
+    )  # fmt: skip
+    if resume:
+        trainer.load_state()
+    console.print(f"training the {task} policy on {len(train_rows)} demos ({len(val_rows)} validate)")
+    with Progress(*columns, TextColumn("loss {task.fields[loss]:.4f}"), console=console) as bar:
+        job = bar.add_task("train", total=steps, completed=trainer.step, loss=float("nan"))
+        result = trainer.fit(on_step=lambda step, info: bar.update(job, completed=step, loss=info["loss"]))
+    trainer.save()
+    val = trainer.history[-1]["val"] if trainer.history else float("nan")
+    console.print(f"step {result['step']}: {task} policy in {out} (validation diffusion loss {val:.4f})")

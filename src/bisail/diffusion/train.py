@@ -21,8 +21,11 @@ import torch
 from bisail.core.errors import CheckpointError, ConfigError
 from bisail.core.normalizer import MotionNormalizer
 from bisail.diffusion.configuration_bmp import BMPConfig
+from bisail.diffusion.configuration_policy import PolicyConfig
 from bisail.diffusion.losses import prior_loss
+from bisail.diffusion.modeling_policy import PolicyTransformer
 from bisail.diffusion.networks import build_network
+from bisail.diffusion.policy import TaskPolicy
 from bisail.diffusion.prior import MotionPrior
 from bisail.diffusion.schedule import NoiseSchedule, ScheduleConfig
 
@@ -77,21 +80,35 @@ class PriorTrainer:
         val: torch.Tensor,
         embodiment: str,
         out: str | Path,
-        network: BMPConfig,
+        network: BMPConfig | PolicyConfig,
         cfg: TrainConfig,
-        schedule: ScheduleConfig | None = None,
+        schedule: ScheduleConfig | NoiseSchedule | None = None,
+        normalizer: MotionNormalizer | None = None,
+        cond: tuple[torch.Tensor, torch.Tensor] | None = None,
+        task: str | None = None,
     ) -> None:
+        """``network`` a ``BMPConfig`` trains a prior; a ``PolicyConfig`` with ``cond`` (raw train and
+        validation observations ``(M, O)``) and ``task`` trains a task policy, usually with the prior's
+        ``schedule`` and ``normalizer`` (without one, it is fitted on ``train``)."""
         from accelerate import Accelerator
 
         self.cfg, self.out = cfg.validate(), Path(out)
         self.accelerator = Accelerator(cpu=not torch.cuda.is_available())
-        self.embodiment, self.net_cfg = embodiment, network.validate()
-        self.schedule = NoiseSchedule(schedule)
-        self.normalizer = MotionNormalizer.fit(train)
+        self.embodiment, self.net_cfg, self.task = embodiment, network.validate(), task
+        if isinstance(network, PolicyConfig) and (cond is None or task is None):
+            raise ConfigError("training a task policy needs observations and a task name")
+        self.schedule = schedule if isinstance(schedule, NoiseSchedule) else NoiseSchedule(schedule)
+        self.normalizer = normalizer or MotionNormalizer.fit(train)
         self.train_x = self.normalizer.transform(train).float()
         self.val_x = self.normalizer.transform(val).float()
+        self.obs_mean = self.obs_std = None
+        self.train_c = self.val_c = None
+        if cond is not None:
+            self.obs_mean, self.obs_std = cond[0].float().mean(0), cond[0].float().std(0).clamp_min(1e-3)
+            self.train_c = (cond[0].float() - self.obs_mean) / self.obs_std
+            self.val_c = (cond[1].float() - self.obs_mean) / self.obs_std
         torch.manual_seed(cfg.seed)
-        self.model = build_network(network)
+        self.model = PolicyTransformer(network) if isinstance(network, PolicyConfig) else build_network(network)
         self.ema = copy.deepcopy(self.model).requires_grad_(False).to(self.accelerator.device)
         self.optimizer = torch.optim.AdamW(self.model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
         # Stepped here once per optimizer step (not prepared: Accelerate would step it once per process).
@@ -105,6 +122,7 @@ class PriorTrainer:
             "schedule": self.schedule.to_dict(),
             "normalizer": self.normalizer.to_dict(),
             "train_motions": len(train),
+            "task": task,
         }
         self.step = 0
         self.history: list[dict[str, float]] = []
@@ -112,14 +130,14 @@ class PriorTrainer:
     # -- one step -----------------------------------------------------------------------------
 
     def _batch_loss(
-        self, x0: torch.Tensor, model: torch.nn.Module, gen: torch.Generator
+        self, x0: torch.Tensor, model: torch.nn.Module, gen: torch.Generator, cond: torch.Tensor | None = None
     ) -> tuple[torch.Tensor, dict[str, float]]:
         noise = torch.randn(x0.shape, generator=gen)
         t = torch.randint(0, self.schedule.config.train_steps, (x0.shape[0],), generator=gen)
         device = self.accelerator.device
         x0, noise, t = x0.to(device), noise.to(device), t.to(device)
         x_t = self.schedule.add_noise(x0, noise, t)
-        eps = model(x_t, t)
+        eps = model(x_t, t) if cond is None else model(x_t, t, cond.to(device))
         x0_hat = self.schedule.x0_hat(x_t, eps, t)
         weights = self.schedule.alphas_cumprod.to(device)[t] if self.cfg.aux_weighting == "alpha_bar" else None
         return prior_loss(eps, noise, x0_hat, self.cfg.lambda_diversity, self.cfg.lambda_smooth, weights)
@@ -127,7 +145,8 @@ class PriorTrainer:
     def train_step(self) -> dict[str, float]:
         self.model.train()
         idx = torch.randint(0, len(self.train_x), (self.cfg.batch,), generator=self.data_gen)
-        loss, info = self._batch_loss(self.train_x[idx], self.model, self.data_gen)
+        cond = None if self.train_c is None else self.train_c[idx]
+        loss, info = self._batch_loss(self.train_x[idx], self.model, self.data_gen, cond)
         self.optimizer.zero_grad(set_to_none=True)
         self.accelerator.backward(loss)
         self.optimizer.step()
@@ -147,22 +166,27 @@ class PriorTrainer:
         gen = torch.Generator().manual_seed(12345)
         losses = []
         for k in range(self.cfg.val_batches):
-            x0 = self.val_x[(torch.arange(self.cfg.batch) + k * self.cfg.batch) % len(self.val_x)]
-            _, info = self._batch_loss(x0, self.ema, gen)
+            rows = (torch.arange(self.cfg.batch) + k * self.cfg.batch) % len(self.val_x)
+            _, info = self._batch_loss(
+                self.val_x[rows], self.ema, gen, None if self.val_c is None else self.val_c[rows]
+            )
             losses.append(info["diff"])
         return sum(losses) / len(losses)
 
     # -- checkpoints --------------------------------------------------------------------------
 
-    def prior(self) -> MotionPrior:
-        return MotionPrior(
-            copy.deepcopy(self.ema).cpu(),
-            self.net_cfg,
-            self.schedule,
-            self.normalizer,
-            self.embodiment,
-            {"train": asdict(self.cfg), "step": self.step},
-        )
+    def prior(self) -> MotionPrior | TaskPolicy:
+        """The EMA model as what it is: a ``MotionPrior``, or a ``TaskPolicy`` when trained with
+        observations."""
+        meta = {"train": asdict(self.cfg), "step": self.step}
+        net = copy.deepcopy(self.ema).cpu()
+        if isinstance(self.net_cfg, PolicyConfig):
+            assert self.obs_mean is not None and self.obs_std is not None and self.task is not None
+            return TaskPolicy(
+                net, self.net_cfg, self.schedule, self.normalizer, self.obs_mean, self.obs_std, self.task,
+                self.embodiment, meta,
+            )  # fmt: skip
+        return MotionPrior(net, self.net_cfg, self.schedule, self.normalizer, self.embodiment, meta)
 
     def save(self) -> None:
         """The EMA prior to ``out`` and the resumable state to ``out/last`` (each file atomically);
@@ -199,7 +223,7 @@ class PriorTrainer:
             run, history = json.loads(state["run"]), json.loads(state["history"])
         except Exception as exc:  # torch raises several types for a corrupt file
             raise CheckpointError(f"{path}: corrupt training state ({str(exc).splitlines()[0]})") from None
-        for key in ("network", "train", "schedule", "normalizer", "train_motions"):
+        for key in ("network", "train", "schedule", "normalizer", "train_motions", "task"):
             if run.get(key) != json.loads(json.dumps(self.run_identity[key])):
                 raise CheckpointError(
                     f"{self.out}: was trained with another {key.replace('_', ' ')} (resuming needs the same "

@@ -1,0 +1,121 @@
+"""``TaskPolicy``: a task's diffusion policy p_theta(tau | o) over the prior's Motion space.
+
+It shares the prior's normaliser and noise schedule (composed scores must live in one space; the
+trainer copies them from the prior checkpoint and ``check_composable`` refuses a mismatch), and
+standardises its observation with the mean and std of its demonstrations.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from bisail.core.errors import CheckpointError, ShapeError
+from bisail.core.normalizer import MotionNormalizer
+from bisail.diffusion.checkpoint import load_checkpoint, load_state_into, save_checkpoint
+from bisail.diffusion.configuration_policy import PolicyConfig
+from bisail.diffusion.modeling_policy import PolicyTransformer
+from bisail.diffusion.prior import PriorSample
+from bisail.diffusion.schedule import NoiseSchedule
+
+KIND = "bisail.task_policy"
+
+
+class TaskPolicy:
+    """A conditional denoiser (a ``Denoiser``: ``eps(x_t, t, cond)``) for one task."""
+
+    def __init__(
+        self,
+        network: PolicyTransformer,
+        config: PolicyConfig,
+        schedule: NoiseSchedule,
+        normalizer: MotionNormalizer,
+        obs_mean: torch.Tensor,
+        obs_std: torch.Tensor,
+        task: str,
+        embodiment: str,
+        meta: dict[str, Any] | None = None,
+    ) -> None:
+        self.network, self.config, self.schedule, self.normalizer = network, config, schedule, normalizer
+        self.obs_mean, self.obs_std = obs_mean.float(), obs_std.float()
+        self.task, self.embodiment, self.meta = task, embodiment, meta or {}
+        self.network.eval()
+
+    @property
+    def device(self) -> torch.device:
+        return next(self.network.parameters()).device
+
+    def condition(self, obs: np.ndarray | torch.Tensor) -> torch.Tensor:
+        """Raw observations ``(B, obs_dim)`` or ``(obs_dim,)`` -> standardised ``(B, obs_dim)``."""
+        o = torch.as_tensor(np.asarray(obs, dtype=np.float32)).to(self.device)
+        o = o[None] if o.ndim == 1 else o
+        if o.shape[-1] != self.config.obs_dim or not torch.isfinite(o).all():
+            raise ShapeError(
+                f"policy {self.task}: expected finite observations (B, {self.config.obs_dim}), got {tuple(o.shape)}"
+            )
+        return (o - self.obs_mean.to(o.device)) / self.obs_std.to(o.device)
+
+    def eps(self, x_t: torch.Tensor, t: torch.Tensor, cond: torch.Tensor | None = None) -> torch.Tensor:
+        """Noise prediction ``(B, N, D)`` in the normalised space; ``cond`` from ``condition``."""
+        return self.network.eps(x_t, t, cond)
+
+    @torch.inference_mode()
+    def sample(
+        self,
+        obs: np.ndarray | torch.Tensor,
+        n: int = 1,
+        steps: int | None = None,
+        generator: torch.Generator | None = None,
+    ) -> PriorSample:
+        """``n`` motions per observation (DDIM, ``steps`` default 10): ``(B n, N, D)``."""
+        cond = self.condition(obs).repeat_interleave(n, dim=0)
+        noise = torch.randn((len(cond), self.config.horizon, self.config.dim), generator=generator).to(self.device)
+        x0 = self.schedule.sample(lambda x, t: self.eps(x, t, cond), noise, steps)
+        return PriorSample(x0, self.normalizer.inverse(x0))
+
+    def check_composable(self, prior: Any) -> None:
+        """Refuse to compose with a prior of another embodiment, normaliser or schedule."""
+        if prior.embodiment != self.embodiment:
+            raise CheckpointError(f"policy {self.task} is for {self.embodiment!r}, the prior for {prior.embodiment!r}")
+        if prior.normalizer.to_dict() != self.normalizer.to_dict():
+            raise CheckpointError(
+                f"policy {self.task} and the prior use different normalisers; retrain with this prior"
+            )
+        if prior.schedule.to_dict() != self.schedule.to_dict():
+            raise CheckpointError(f"policy {self.task} and the prior use different noise schedules")
+
+    def save(self, directory: str | Path) -> Path:
+        weights = {**self.network.state_dict(), "obs_mean": self.obs_mean, "obs_std": self.obs_std}
+        return save_checkpoint(
+            directory,
+            weights,
+            {
+                "kind": KIND,
+                "task": self.task,
+                "embodiment": self.embodiment,
+                "network": self.config.to_dict(),
+                "schedule": self.schedule.to_dict(),
+                "normalizer": self.normalizer.to_dict(),
+                "meta": self.meta,
+            },
+        )
+
+    @classmethod
+    def load(cls, directory: str | Path, device: str | torch.device = "cpu") -> TaskPolicy:
+        weights, cfg = load_checkpoint(directory, KIND)
+        try:
+            config = PolicyConfig.from_dict(cfg["network"])
+            schedule = NoiseSchedule.from_dict(cfg["schedule"])
+            normalizer = MotionNormalizer.from_dict(cfg["normalizer"])
+            task, embodiment = str(cfg["task"]), str(cfg["embodiment"])
+            obs_mean, obs_std = weights.pop("obs_mean"), weights.pop("obs_std")
+        except KeyError as exc:
+            raise CheckpointError(f"{directory}: checkpoint lacks {exc}") from None
+        network = PolicyTransformer(config)
+        load_state_into(network, weights, Path(directory))
+        return cls(
+            network.to(device), config, schedule, normalizer, obs_mean, obs_std, task, embodiment, cfg.get("meta", {})
+        )

@@ -1,0 +1,70 @@
+"""The task policy: it learns p(motion | observation), round-trips, and refuses a foreign prior."""
+
+import pytest
+import torch
+
+from bisail.core import CheckpointError
+from bisail.core.normalizer import MotionNormalizer
+from bisail.diffusion import BMPConfig, MotionPrior, NoiseSchedule
+from bisail.diffusion.configuration_policy import PolicyConfig
+from bisail.diffusion.policy import TaskPolicy
+from bisail.diffusion.train import PriorTrainer, TrainConfig
+
+
+def _conditional(n: int, seed: int) -> tuple[torch.Tensor, torch.Tensor]:
+    """Motions whose both arms end at the displacement the observation names (x, y in +-0.15 m),
+    along a straight line; identity rotations, open grippers."""
+    g = torch.Generator().manual_seed(seed)
+    goal = (torch.rand(n, 2, generator=g) - 0.5) * 0.3
+    s = torch.linspace(0, 1, 16)[None, :, None]
+    x = torch.zeros(n, 16, 20)
+    for arm in (0, 10):
+        x[..., arm : arm + 2] = s * goal[:, None]
+        x[..., arm + 3] = x[..., arm + 7] = 1.0
+        x[..., arm + 9] = 1.0
+    return x + 0.002 * torch.randn(x.shape, generator=g), goal
+
+
+@pytest.fixture(scope="module")
+def policy(tmp_path_factory):
+    x, obs = _conditional(3000, 0)
+    xv, obs_v = _conditional(256, 1)
+    normalizer = MotionNormalizer.fit(x)
+    cfg = TrainConfig(steps=500, batch=128, lr=2e-3, warmup=25, val_every=250, checkpoint_every=500,
+                      lambda_diversity=0.0, lambda_smooth=0.0)  # fmt: skip
+    net = PolicyConfig(obs_dim=2, width=32, layers=2, heads=2)
+    out = tmp_path_factory.mktemp("policy")
+    trainer = PriorTrainer(x, xv, "aloha", out, net, cfg, None, normalizer, (obs, obs_v), "toy")
+    trainer.fit()
+    trainer.save()
+    return TaskPolicy.load(out), trainer
+
+
+def test_policy_follows_its_observation(policy):
+    pol, trainer = policy
+    assert trainer.history[-1]["val"] < trainer.history[0]["val"]
+    _, goals = _conditional(64, 2)
+    end = pol.sample(goals.numpy(), generator=torch.Generator().manual_seed(0)).motion[:, -1, 0:2]
+    error = (end - goals).norm(dim=-1)
+    spread = (goals - goals.mean(0)).norm(dim=-1)
+    assert error.median() < 0.25 * spread.median()  # it goes where it is told, not to the mean
+
+
+def test_policy_round_trip_and_composability(policy, tmp_path):
+    pol, _ = policy
+    pol.save(tmp_path / "again")
+    again = TaskPolicy.load(tmp_path / "again")
+    obs = torch.tensor([[0.1, -0.05]])
+    a = pol.sample(obs, n=4, generator=torch.Generator().manual_seed(3)).motion
+    b = again.sample(obs, n=4, generator=torch.Generator().manual_seed(3)).motion
+    assert torch.equal(a, b)
+    same = MotionPrior.create(BMPConfig(width=32, layers=1, heads=2), NoiseSchedule(), pol.normalizer, "aloha")
+    pol.check_composable(same)
+    other = MotionPrior.create(
+        BMPConfig(width=32, layers=1, heads=2), NoiseSchedule(), MotionNormalizer.fit(torch.randn(64, 16, 20)), "aloha"
+    )
+    with pytest.raises(CheckpointError, match="different normalisers"):
+        pol.check_composable(other)
+    with pytest.raises(CheckpointError, match=r"expected 'bisail\.task_policy'"):
+        other.save(tmp_path / "prior")
+        TaskPolicy.load(tmp_path / "prior")
