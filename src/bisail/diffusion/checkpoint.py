@@ -74,3 +74,16 @@ def load_state_into(module: torch.nn.Module, weights: dict[str, torch.Tensor], w
         )
         raise CheckpointError(f"{where}: weights do not fit the network in its config ({detail})")
     module.load_state_dict(weights)
+
+
+def read_shared(config: dict[str, Any], directory: str | Path) -> tuple[Any, Any, str]:
+    """The noise schedule, normaliser and embodiment every diffusion checkpoint carries."""
+    from bisail.core.normalizer import MotionNormalizer
+    from bisail.diffusion.schedule import NoiseSchedule
+
+    try:
+        schedule = NoiseSchedule.from_dict(config["schedule"])
+        normalizer = MotionNormalizer.from_dict(config["normalizer"])
+        return schedule, normalizer, str(config["embodiment"])
+    except KeyError as exc:
+        raise CheckpointError(f"{directory}: config.json lacks {exc}") from None

@@ -24,6 +24,14 @@ def timestep_embedding(t: torch.Tensor, width: int, max_period: float = 10_000.0
     return emb if width % 2 == 0 else torch.cat([emb, torch.zeros_like(emb[:, :1])], dim=-1)
 
 
+def encoder_stack(width: int, heads: int, ff_mult: int, dropout: float, layers: int) -> nn.TransformerEncoder:
+    """Pre-LN transformer encoder layers (GELU, batch first)."""
+    layer = nn.TransformerEncoderLayer(
+        width, heads, ff_mult * width, dropout, activation="gelu", batch_first=True, norm_first=True
+    )
+    return nn.TransformerEncoder(layer, layers, enable_nested_tensor=False)
+
+
 class TimestepMLP(nn.Module):
     def __init__(self, width: int) -> None:
         super().__init__()
@@ -45,10 +53,7 @@ class BMPTransformer(nn.Module):
         self.time = TimestepMLP(w)
         self.position = nn.Parameter(torch.zeros(1, config.horizon + 1, w))
         nn.init.normal_(self.position, std=0.02)
-        layer = nn.TransformerEncoderLayer(
-            w, config.heads, config.ff_mult * w, config.dropout, activation="gelu", batch_first=True, norm_first=True
-        )
-        self.encoder = nn.TransformerEncoder(layer, config.layers, enable_nested_tensor=False)
+        self.encoder = encoder_stack(w, config.heads, config.ff_mult, config.dropout, config.layers)
         self.norm = nn.LayerNorm(w)
         self.output = nn.Linear(w, config.dim)
 

@@ -11,7 +11,7 @@ from torch import nn
 
 from bisail.core.errors import ShapeError
 from bisail.diffusion.configuration_policy import PolicyConfig
-from bisail.diffusion.modeling_bmp import TimestepMLP
+from bisail.diffusion.modeling_bmp import TimestepMLP, encoder_stack
 
 
 class PolicyTransformer(nn.Module):
@@ -23,10 +23,7 @@ class PolicyTransformer(nn.Module):
         self.time = TimestepMLP(w)
         self.observation = nn.Sequential(nn.Linear(config.obs_dim, w), nn.SiLU(), nn.Linear(w, w))
         self.position = nn.Parameter(torch.randn(1, config.horizon + 2, w) * 0.02)
-        layer = nn.TransformerEncoderLayer(
-            w, config.heads, config.ff_mult * w, config.dropout, activation="gelu", batch_first=True, norm_first=True
-        )
-        self.encoder = nn.TransformerEncoder(layer, config.layers, enable_nested_tensor=False)
+        self.encoder = encoder_stack(w, config.heads, config.ff_mult, config.dropout, config.layers)
         self.norm = nn.LayerNorm(w)
         self.output = nn.Linear(w, config.dim)
 

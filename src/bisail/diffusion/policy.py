@@ -15,7 +15,7 @@ import torch
 
 from bisail.core.errors import CheckpointError, ShapeError
 from bisail.core.normalizer import MotionNormalizer
-from bisail.diffusion.checkpoint import load_checkpoint, load_state_into, save_checkpoint
+from bisail.diffusion.checkpoint import load_checkpoint, load_state_into, read_shared, save_checkpoint
 from bisail.diffusion.configuration_policy import PolicyConfig
 from bisail.diffusion.modeling_policy import PolicyTransformer
 from bisail.diffusion.prior import PriorSample
@@ -106,14 +106,14 @@ class TaskPolicy:
     @classmethod
     def load(cls, directory: str | Path, device: str | torch.device = "cpu") -> TaskPolicy:
         weights, cfg = load_checkpoint(directory, KIND)
-        try:
-            config = PolicyConfig.from_dict(cfg["network"])
-            schedule = NoiseSchedule.from_dict(cfg["schedule"])
-            normalizer = MotionNormalizer.from_dict(cfg["normalizer"])
-            task, embodiment = str(cfg["task"]), str(cfg["embodiment"])
-            obs_mean, obs_std = weights.pop("obs_mean"), weights.pop("obs_std")
-        except KeyError as exc:
-            raise CheckpointError(f"{directory}: checkpoint lacks {exc}") from None
+        schedule, normalizer, embodiment = read_shared(cfg, directory)
+        missing = [k for k in ("network", "task") if k not in cfg] + [
+            k for k in ("obs_mean", "obs_std") if k not in weights
+        ]
+        if missing:
+            raise CheckpointError(f"{directory}: checkpoint lacks {', '.join(missing)}")
+        config, task = PolicyConfig.from_dict(cfg["network"]), str(cfg["task"])
+        obs_mean, obs_std = weights.pop("obs_mean"), weights.pop("obs_std")
         network = PolicyTransformer(config)
         load_state_into(network, weights, Path(directory))
         return cls(

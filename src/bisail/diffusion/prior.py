@@ -10,7 +10,7 @@ import torch
 
 from bisail.core.errors import CheckpointError
 from bisail.core.normalizer import MotionNormalizer
-from bisail.diffusion.checkpoint import load_checkpoint, load_state_into, save_checkpoint
+from bisail.diffusion.checkpoint import load_checkpoint, load_state_into, read_shared, save_checkpoint
 from bisail.diffusion.configuration_bmp import BMPConfig
 from bisail.diffusion.networks import build_network
 from bisail.diffusion.schedule import NoiseSchedule
@@ -82,13 +82,10 @@ class MotionPrior:
     @classmethod
     def load(cls, directory: str | Path, device: str | torch.device = "cpu") -> MotionPrior:
         weights, cfg = load_checkpoint(directory, KIND)
-        try:
-            config = BMPConfig.from_dict(cfg["network"])
-            schedule = NoiseSchedule.from_dict(cfg["schedule"])
-            normalizer = MotionNormalizer.from_dict(cfg["normalizer"])
-            embodiment = str(cfg["embodiment"])
-        except KeyError as exc:
-            raise CheckpointError(f"{directory}: config.json lacks {exc}") from None
+        schedule, normalizer, embodiment = read_shared(cfg, directory)
+        if "network" not in cfg:
+            raise CheckpointError(f"{directory}: config.json lacks 'network'")
+        config = BMPConfig.from_dict(cfg["network"])
         network = build_network(config)
         load_state_into(network, weights, Path(directory))
         return cls(network.to(device), config, schedule, normalizer, embodiment, cfg.get("meta", {}))

@@ -87,14 +87,10 @@ class StayInRegion(_Term):
     when: Literal["end", "all"] = "all"
 
 
-class Offset(_Term):
-    """Move ``point`` by ``distance`` along ``direction`` relative to the original motion."""
+class _Directed(_Term):
+    """A term with a ``direction``: a named one or a non-zero vector."""
 
-    kind: Literal["offset"] = "offset"
-    point: str
     direction: Direction
-    distance: float = Field(ge=-1, le=1, description="Metres along direction (negative: opposite).")
-    when: Literal["end", "all"] = "end"
 
     @field_validator("direction")
     @classmethod
@@ -102,19 +98,22 @@ class Offset(_Term):
         return _nonzero(v)
 
 
-class Orientation(_Term):
+class Offset(_Directed):
+    """Move ``point`` by ``distance`` along ``direction`` relative to the original motion."""
+
+    kind: Literal["offset"] = "offset"
+    point: str
+    distance: float = Field(ge=-1, le=1, description="Metres along direction (negative: opposite).")
+    when: Literal["end", "all"] = "end"
+
+
+class Orientation(_Directed):
     """Point the end effector's ``axis`` along ``direction``."""
 
     kind: Literal["orientation"] = "orientation"
     arm: Arm
     axis: Literal["x", "y", "z"] = Field("z", description="End-effector axis; z is the approach axis.")
-    direction: Direction
     when: Literal["end", "all"] = "end"
-
-    @field_validator("direction")
-    @classmethod
-    def _unit(cls, v: Any) -> Any:
-        return _nonzero(v)
 
 
 class Gripper(_Term):
