@@ -119,6 +119,47 @@ def _stays_over(ex: Execution, scene: Scene, a: dict[str, Any], _: Execution | N
     return np.all(inside | ~low, axis=1)
 
 
+def cut_positions(ex: Execution, scene: Scene, depth: float = 0.006) -> list[np.ndarray]:
+    """Per motion, the y positions (m) of the through-cuts: maximal runs of states where the knife's
+    edge is within ``depth`` of the board and over the carrot."""
+    edge = ex.point("knife.edge")
+    body = scene.regions["carrot.body"]
+    low = edge[..., 2] <= scene.keypoints["board.top"][2] + depth
+    over = np.all((edge[..., :2] >= body[0, :2]) & (edge[..., :2] <= body[1, :2]), axis=-1)
+    out = []
+    for through, y in zip(low & over, edge[..., 1], strict=True):
+        runs, current = [], []
+        for k, t in enumerate(through):
+            if t:
+                current.append(y[k])
+            elif current:
+                runs.append(float(np.mean(current)))
+                current = []
+        if current:
+            runs.append(float(np.mean(current)))
+        out.append(np.array(runs))
+    return out
+
+
+@_register("cuts")
+def _cuts(ex: Execution, scene: Scene, a: dict[str, Any], _: Execution | None) -> np.ndarray:
+    """At least ``count`` through-cuts, neighbours ``spacing`` [min, max] apart, each ``hand`` (2.5 cm)
+    from the holding hand and ``end`` (1 cm) from the carrot's tip, all within ``within`` [lo, hi] of
+    the carrot's centre along y when given."""
+    hand_y, tip_y, mid_y = (scene.keypoints[k][1] for k in ("hand.left", "carrot.tip", "carrot.center"))
+    lo_sp, hi_sp = a.get("spacing", [0.015, 1.0])
+    ok = []
+    for ys in cut_positions(ex, scene):
+        ys = np.sort(ys)
+        gaps = np.diff(ys)
+        good = len(ys) >= a.get("count", 2) and np.all((gaps >= lo_sp) & (gaps <= hi_sp))
+        good &= bool(np.all(hand_y - ys >= a.get("hand", 0.025)) and np.all(ys - tip_y >= a.get("end", 0.01)))
+        if "within" in a:
+            good &= bool(np.all((ys - mid_y >= a["within"][0]) & (ys - mid_y <= a["within"][1])))
+        ok.append(good)
+    return np.array(ok, dtype=bool)
+
+
 @_register("gripper")
 def _gripper(ex: Execution, scene: Scene, a: dict[str, Any], _: Execution | None) -> np.ndarray:
     """The gripper ends open (>= 0.8) or closed (<= 0.2)."""
