@@ -98,42 +98,58 @@ def task_demo(
 @task_app.command("eval")
 def task_eval(
     task: Annotated[str | None, typer.Argument(help="A task (default: every task).")] = None,
-    policy: Annotated[str, typer.Option(help="'scripted' or a task-policy checkpoint folder.")] = "scripted",
+    policy: Annotated[
+        str,
+        typer.Option(
+            help="DP to score beside the scripted skill: 'auto' (models/policies/TASK if present), "
+            "'none', or a checkpoint folder (one task)."
+        ),
+    ] = "auto",
     variation: VariationOpt = None,
-    seeds: Annotated[int, typer.Option(min=1, help="Seeds for the nominal success rate.")] = 50,
+    seeds: Annotated[int, typer.Option(min=1, help="Seeds for the nominal success rates.")] = 50,
     variation_seeds: Annotated[int, typer.Option(min=1, help="Seeds per variation.")] = 10,
     json_path: JsonOpt = None,
 ) -> None:
-    """Nominal success of a skill, and how often the unadapted skill meets each variation's intent."""
+    """Nominal success of the scripted skill and of the task's diffusion policy, and how often the
+    unadapted skill meets each variation's intent."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
+    from bisail.core.errors import TaskError
     from bisail.eval.task_eval import evaluate_task, scripted
     from bisail.tasks import TASKS, get_task
 
     names = [task] if task else list(TASKS)
     tasks = [get_task(n) for n in names]  # unknown names fail here, before any work
-    skill = scripted if policy == "scripted" else _policy_skill(Path(policy))
+    if policy not in ("auto", "none") and len(names) != 1:
+        raise TaskError("--policy PATH scores one task's policy: name the task too")
+    policies = {
+        n: (Path(policy) if policy not in ("auto", "none") else Path("models/policies") / n)
+        for n in names
+        if policy != "none" and (policy != "auto" or (Path("models/policies") / n / "config.json").is_file())
+    }
+    skills = {n: _policy_skill(path) for n, path in policies.items()}  # a bad checkpoint fails before any work
     results = {}
     columns = (TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn())
     with Progress(*columns, console=console, transient=True) as bar:
         for t in tasks:
             job = bar.add_task(t.name, total=None)
+            show = lambda done, total, job=job: bar.update(job, completed=done, total=total)  # noqa: E731
             results[t.name] = evaluate_task(
-                t,
-                skill,
-                seeds,
-                variation_seeds,
-                [variation] if variation else None,
-                lambda done, total, job=job: bar.update(job, completed=done, total=total),
+                t, scripted, seeds, variation_seeds, [variation] if variation else None, show
             )
-    table = Table(title=f"tasks: {policy} skill, {seeds} seeds nominal, {variation_seeds} per variation")
-    for col in ("task", "success", "unadapted IA object", "environment", "preference", "adapted IA"):
+            if t.name in policies:
+                bar.update(job, description=f"{t.name} policy", completed=0)
+                dp = evaluate_task(t, skills[t.name], seeds, variation_seeds, [], show)
+                results[t.name]["policy_success"] = dp["success"]
+                results[t.name]["policy"] = str(policies[t.name])
+    table = Table(title=f"tasks: {seeds} seeds nominal, {variation_seeds} per variation (unadapted = scripted skill)")
+    for col in ("task", "scripted", "DP", "unadapted IA object", "environment", "preference", "adapted IA"):
         table.add_column(col, justify="left" if col == "task" else "right")
     for name, r in results.items():
         adapted = np.mean([v["adapted_ia"] for v in r["variations"].values()]) if r["variations"] else float("nan")
         pct = lambda key, r=r: f"{100 * r[key]:.0f}%" if key in r else ""  # noqa: E731
         cells = [pct(f"unadapted_ia_{k}") for k in ("object", "environment", "preference")]
-        table.add_row(name, pct("success"), *cells, f"{100 * adapted:.0f}%")
+        table.add_row(name, pct("success"), pct("policy_success") or "-", *cells, f"{100 * adapted:.0f}%")
     console.print(table)
     if variation or len(names) == 1:
         detail = Table(title="per variation")
@@ -148,7 +164,7 @@ def task_eval(
         rows = {name: {k: v for k, v in r.items() if k != "variations"} for name, r in results.items()}
         for name, r in results.items():
             rows.update({f"{name}/{vn}": v for vn, v in r["variations"].items()})
-        write_json(json_path, {"rows": rows, "policy": policy})
+        write_json(json_path, {"rows": rows})
         console.print(f"wrote {json_path}")
 
 
