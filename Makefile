@@ -21,6 +21,8 @@ demo: $(STAMP)
 	$(BIN)/bisail robot render aloha --out out/aloha.png
 	$(BIN)/bisail robot render dual_panda --out out/dual_panda.png
 	$(BIN)/bisail prior sample --checkpoint models/aloha-prior --n 32
+	$(BIN)/bisail task list
+	$(BIN)/bisail task show bowl_shelve --variation vase_in_path --out out/bowl_shelve.png
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q
