@@ -153,8 +153,8 @@ def test_pass_above_orientation_gripper_and_coverage():
     grip = Objective.parse({"coordination": "uni_r", "terms": [{"kind": "gripper", "arm": "right", "state": "closed"}]})
     assert reward(grip, low, scene).item() == pytest.approx(-0.25)
     # Coverage: the 8 x 8 grid over the pad (x 0.2..0.4, y -0.1..0.1) has cells 2.5 cm apart; a
-    # straight pass along y = 0.0125 at the pad's height, radius 0.013, covers one row: 8 of 64 cells.
-    wipe = _poses(_line([0.2, 0.0125, 0.04], [0.4, 0.0125, 0.04]), _line([0.0, -0.2, 0.2], [0.0, -0.2, 0.2]))
+    # straight pass along y = 0.0125, 1 cm above the pad, radius 0.013, covers one row: 8 of 64 cells.
+    wipe = _poses(_line([0.2, 0.0125, 0.01], [0.4, 0.0125, 0.01]), _line([0.0, -0.2, 0.2], [0.0, -0.2, 0.2]))
     cover = Objective.parse(
         {"coordination": "uni_l", "terms": [{"kind": "coverage", "point": "left", "region": "pad", "radius": 0.013}]}
     )

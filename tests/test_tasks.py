@@ -107,3 +107,17 @@ def test_task_cli_bad_input_is_one_line(tmp_path):
     missing = run_cli("task", "eval", "bowl_shelve", "--policy", str(tmp_path / "none"), "--seeds", "1",
                       "--variation", "top_shelf", "--variation-seeds", "1")  # fmt: skip
     assert_one_line_error(missing, "none")
+
+
+@pytest.mark.parametrize("name", [n for n in TASK_NAMES if TASKS[n].category == "asym"])
+def test_asym_failures_fail_the_task_predicate(name):
+    task = get_task(name)
+    scene = task.scene(4)
+    good = task.demo(scene, np.random.default_rng(4))
+    miss = good.clone()
+    miss[:, :, 12] += 0.03  # the tool works 3 cm above where it should: nothing wiped, cut or stirred
+    drop = good.clone()
+    drop[:, :, 2] += torch.linspace(0.0, 0.05, 16)  # the holding hand lifts away
+    out = task.success(task.execute(torch.cat([good, miss, drop]), scene), scene)
+    assert out.ok.tolist() == [True, False, False], out.reasons
+    assert any("moved" in r for r in out.reasons[2])

@@ -127,7 +127,7 @@ class Gripper(_Term):
 
 class Coverage(_Term):
     """Sweep ``point`` over ``region``'s footprint (wiping): the share of a grid of cells over the
-    region's x-y within ``radius`` of the path while the point is within ``height`` above it."""
+    region's x-y within ``radius`` of the path while the point is within ``height`` above its floor."""
 
     kind: Literal["coverage"] = "coverage"
     point: str

@@ -130,7 +130,7 @@ def term_reward(term, poses: BimanualPoses, scene: Scene, original: BimanualPose
 def coverage_share(path: torch.Tensor, region, term: Coverage, cells: int = 8) -> torch.Tensor:
     """Share ``(B,)`` of a ``cells x cells`` grid over the region's x-y that the path ``(B, N, 3)``
     (densified 4x by linear interpolation) passes within ``radius`` of, at most ``height`` above the
-    region's top."""
+    region's floor (the surface)."""
     box = torch.as_tensor(region, dtype=path.dtype, device=path.device)
     u = (torch.arange(cells, dtype=path.dtype, device=path.device) + 0.5) / cells
     gx, gy = box[0, 0] + u * (box[1, 0] - box[0, 0]), box[0, 1] + u * (box[1, 1] - box[0, 1])
@@ -138,7 +138,7 @@ def coverage_share(path: torch.Tensor, region, term: Coverage, cells: int = 8) -
     w = torch.linspace(0, 1, 5, dtype=path.dtype, device=path.device)[:-1]
     dense = (path[:, :-1, None] * (1 - w[:, None]) + path[:, 1:, None] * w[:, None]).reshape(len(path), -1, 3)
     dense = torch.cat([dense, path[:, -1:]], dim=1)  # (B, T, 3)
-    low = (dense[..., 2] >= box[0, 2] - 0.01) & (dense[..., 2] <= box[1, 2] + term.height)  # (B, T)
+    low = (dense[..., 2] >= box[0, 2] - 0.01) & (dense[..., 2] <= box[0, 2] + term.height)  # (B, T)
     d = torch.cdist(grid[None].expand(len(path), -1, -1), dense[..., :2])  # (B, C, T)
     d = torch.where(low[:, None, :], d, torch.full_like(d, float("inf")))
     return (d.amin(dim=-1) <= term.radius).to(path.dtype).mean(dim=-1)

@@ -95,13 +95,13 @@ def _arm_still(ex: Execution, scene: Scene, a: dict[str, Any], nominal: Executio
 @_register("covers")
 def _covers(ex: Execution, scene: Scene, a: dict[str, Any], _: Execution | None) -> np.ndarray:
     """Wiping: at least ``share`` of a 10 x 10 grid over the region's x-y has the point pass within
-    ``radius`` while no higher than ``height`` above the region's top."""
+    ``radius`` while no higher than ``height`` above the region's floor (the surface)."""
     box = _box(scene, a["region"])
     u = (np.arange(10) + 0.5) / 10
     gx, gy = np.meshgrid(box[0, 0] + u * (box[1, 0] - box[0, 0]), box[0, 1] + u * (box[1, 1] - box[0, 1]))
     cells = np.stack([gx.ravel(), gy.ravel()], -1)  # (100, 2)
     p = ex.point(a["point"])  # (B, T, 3)
-    low = p[..., 2] <= box[1, 2] + a.get("height", 0.03)
+    low = p[..., 2] <= box[0, 2] + a.get("height", 0.03)
     d = np.linalg.norm(cells[None, :, None] - p[:, None, :, :2], axis=-1)  # (B, 100, T)
     d = np.where(low[:, None], d, np.inf)
     return (d.min(axis=-1) <= a.get("radius", 0.03)).mean(axis=-1) >= a["share"]
