@@ -68,3 +68,19 @@ def test_policy_round_trip_and_composability(policy, tmp_path):
     with pytest.raises(CheckpointError, match=r"expected 'bisail\.task_policy'"):
         other.save(tmp_path / "prior")
         TaskPolicy.load(tmp_path / "prior")
+
+
+def test_the_shipped_bowl_shelve_policy_composes_with_the_prior_and_does_the_task():
+    import numpy as np
+
+    from bisail.tasks import get_task
+
+    policy = TaskPolicy.load("models/policies/bowl_shelve")
+    policy.check_composable(MotionPrior.load("models/aloha-prior"))
+    task = get_task("bowl_shelve")
+    ok = []
+    for seed in range(200, 206):  # scenes it never saw (its demos come from seeds 0-149)
+        scene = task.scene(seed)
+        motion = policy.sample(task.observation(scene), generator=torch.Generator().manual_seed(seed)).motion
+        ok.append(task.success(task.execute(motion.float(), scene), scene).ok[0])
+    assert np.mean(ok) >= 5 / 6
