@@ -87,3 +87,15 @@ def read_shared(config: dict[str, Any], directory: str | Path) -> tuple[Any, Any
         return schedule, normalizer, str(config["embodiment"])
     except KeyError as exc:
         raise CheckpointError(f"{directory}: config.json lacks {exc}") from None
+
+
+def write_shared(model: Any) -> dict[str, Any]:
+    """The fields ``read_shared`` reads, from a model with ``embodiment``, ``config``, ``schedule``,
+    ``normalizer`` and ``meta``."""
+    return {
+        "embodiment": model.embodiment,
+        "network": model.config.to_dict(),
+        "schedule": model.schedule.to_dict(),
+        "normalizer": model.normalizer.to_dict(),
+        "meta": model.meta,
+    }

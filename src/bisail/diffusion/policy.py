@@ -15,7 +15,7 @@ import torch
 
 from bisail.core.errors import CheckpointError, ShapeError
 from bisail.core.normalizer import MotionNormalizer
-from bisail.diffusion.checkpoint import load_checkpoint, load_state_into, read_shared, save_checkpoint
+from bisail.diffusion.checkpoint import load_checkpoint, load_state_into, read_shared, save_checkpoint, write_shared
 from bisail.diffusion.configuration_policy import PolicyConfig
 from bisail.diffusion.modeling_policy import PolicyTransformer
 from bisail.diffusion.prior import PriorSample
@@ -92,15 +92,7 @@ class TaskPolicy:
         return save_checkpoint(
             directory,
             weights,
-            {
-                "kind": KIND,
-                "task": self.task,
-                "embodiment": self.embodiment,
-                "network": self.config.to_dict(),
-                "schedule": self.schedule.to_dict(),
-                "normalizer": self.normalizer.to_dict(),
-                "meta": self.meta,
-            },
+            {"kind": KIND, "task": self.task, **write_shared(self)},
         )
 
     @classmethod

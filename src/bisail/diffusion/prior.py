@@ -10,7 +10,7 @@ import torch
 
 from bisail.core.errors import CheckpointError
 from bisail.core.normalizer import MotionNormalizer
-from bisail.diffusion.checkpoint import load_checkpoint, load_state_into, read_shared, save_checkpoint
+from bisail.diffusion.checkpoint import load_checkpoint, load_state_into, read_shared, save_checkpoint, write_shared
 from bisail.diffusion.configuration_bmp import BMPConfig
 from bisail.diffusion.networks import build_network
 from bisail.diffusion.schedule import NoiseSchedule
@@ -69,14 +69,7 @@ class MotionPrior:
         return save_checkpoint(
             directory,
             self.network.state_dict(),
-            {
-                "kind": KIND,
-                "embodiment": self.embodiment,
-                "network": self.config.to_dict(),
-                "schedule": self.schedule.to_dict(),
-                "normalizer": self.normalizer.to_dict(),
-                "meta": self.meta,
-            },
+            {"kind": KIND, **write_shared(self)},
         )
 
     @classmethod

@@ -280,6 +280,12 @@ def no_collisions(execution: Execution) -> Outcome:
     return Outcome(np.array([not r for r in reasons]), reasons)
 
 
+def holder_still(execution: Execution, scene: Scene, tol: float = 0.01) -> Outcome:
+    """Asym tasks: the holding (left) hand stays within ``tol`` of its start."""
+    moved = np.linalg.norm(execution.pos[:, :, 0] - scene.start.pos[0], axis=-1).max(axis=1)
+    return Outcome.check(moved < tol, "the holding hand moved")
+
+
 def grasp_kept(execution: Execution, scene: Scene, pos_tol: float = 0.01, rot_tol: float = 0.05) -> Outcome:
     """Sym tasks: the right gripper's pose seen from the left stays the start's (1 cm, 0.05 rad)."""
     rel0_rot = scene.start.rot[0].T @ scene.start.rot[1]

@@ -14,7 +14,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from bisail.tasks.base import Keyframe, KitchenTask, Layout, Outcome
+from bisail.tasks.base import Keyframe, KitchenTask, Layout, Outcome, holder_still
 from bisail.tasks.carry import object_in_hand
 from bisail.tasks.execution import Execution
 from bisail.tasks.layout import DOWN, add_obstacles, held_point
@@ -95,7 +95,4 @@ class PlateWiping(KitchenTask):
         spec = {"kind": "covers", "point": "sponge.bottom", "region": "plate.surface", "share": 0.4, "radius": 0.03,
                 "height": 0.015}  # fmt: skip
         wiped = intent_holds(spec, execution, scene)
-        still = np.linalg.norm(execution.pos[:, :, 0] - scene.start.pos[0], axis=-1).max(axis=1) < 0.01
-        return Outcome.combine(
-            Outcome.check(wiped, "less than 40% of the plate wiped"), Outcome.check(still, "the holding hand moved")
-        )
+        return Outcome.combine(Outcome.check(wiped, "less than 40% of the plate wiped"), holder_still(execution, scene))

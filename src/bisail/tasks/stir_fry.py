@@ -14,7 +14,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from bisail.tasks.base import Keyframe, KitchenTask, Layout, Outcome
+from bisail.tasks.base import Keyframe, KitchenTask, Layout, Outcome, holder_still
 from bisail.tasks.carry import object_in_hand
 from bisail.tasks.execution import Execution
 from bisail.tasks.layout import DOWN, SIDE_APPROACH, add_obstacles, held_point
@@ -94,7 +94,6 @@ class StirFry(KitchenTask):
         spec = {"kind": "covers", "point": "spatula.tip", "region": "pan.surface", "share": 0.4, "radius": 0.03,
                 "height": 0.015}  # fmt: skip
         stirred = intent_holds(spec, execution, scene)
-        still = np.linalg.norm(execution.pos[:, :, 0] - scene.start.pos[0], axis=-1).max(axis=1) < 0.01
         return Outcome.combine(
-            Outcome.check(stirred, "less than 40% of the pan stirred"), Outcome.check(still, "the holding hand moved")
+            Outcome.check(stirred, "less than 40% of the pan stirred"), holder_still(execution, scene)
         )

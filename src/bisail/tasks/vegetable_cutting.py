@@ -14,7 +14,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from bisail.tasks.base import Keyframe, KitchenTask, Layout, Outcome
+from bisail.tasks.base import Keyframe, KitchenTask, Layout, Outcome, holder_still
 from bisail.tasks.carry import object_in_hand
 from bisail.tasks.execution import Execution
 from bisail.tasks.layout import DOWN, add_obstacles, held_point
@@ -98,8 +98,6 @@ class VegetableCutting(KitchenTask):
 
     def goal_reached(self, execution: Execution, scene: Scene) -> Outcome:
         cut = intent_holds({"kind": "cuts", "count": 2, "spacing": [0.015, 1.0]}, execution, scene)
-        still = np.linalg.norm(execution.pos[:, :, 0] - scene.start.pos[0], axis=-1).max(axis=1) < 0.01
         return Outcome.combine(
-            Outcome.check(cut, "fewer than two clean cuts through the carrot"),
-            Outcome.check(still, "the holding hand moved"),
+            Outcome.check(cut, "fewer than two clean cuts through the carrot"), holder_still(execution, scene)
         )
