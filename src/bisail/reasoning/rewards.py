@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import torch
 
 from bisail.core.errors import ObjectiveError
@@ -24,6 +25,7 @@ from bisail.reasoning.objective import (
     Orientation,
     PassAbove,
     Reach,
+    RewardTerm,
     StayInRegion,
 )
 from bisail.tasks.scene import SIDE_NAMES, Scene, SceneObject
@@ -82,7 +84,7 @@ def _over_time(cost: torch.Tensor, when: str) -> torch.Tensor:
     return cost[:, -1] if when == "end" else cost.min(dim=1).values if when == "any" else cost.mean(dim=1)
 
 
-def term_reward(term, poses: BimanualPoses, scene: Scene, original: BimanualPoses | None) -> torch.Tensor:
+def term_reward(term: RewardTerm, poses: BimanualPoses, scene: Scene, original: BimanualPoses | None) -> torch.Tensor:
     """One term's contribution ``(B,)``."""
     if isinstance(term, Reach):
         d = target_distance(term.target, point_path(term.point, poses, scene), scene)
@@ -127,7 +129,7 @@ def term_reward(term, poses: BimanualPoses, scene: Scene, original: BimanualPose
     raise ObjectiveError(f"objective: no reward for term kind {getattr(term, 'kind', type(term).__name__)!r}")
 
 
-def coverage_share(path: torch.Tensor, region, term: Coverage, cells: int = 8) -> torch.Tensor:
+def coverage_share(path: torch.Tensor, region: np.ndarray, term: Coverage, cells: int = 8) -> torch.Tensor:
     """Share ``(B,)`` of a ``cells x cells`` grid over the region's x-y that the path ``(B, N, 3)``
     (densified 4x by linear interpolation) passes within ``radius`` of, at most ``height`` above the
     region's floor (the surface)."""
