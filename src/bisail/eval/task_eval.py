@@ -46,13 +46,16 @@ def evaluate_task(
         if on_progress:
             on_progress(done, total)
     result: dict[str, Any] = {"success": float(np.mean(ok)), "seeds": seeds, "variations": {}}
+    unadapted: dict[int, torch.Tensor] = {}  # the skill's motion per seed, shared by every variation
     for name in names:
         var = task.variation(name)
         assert var is not None
         ia, ta, adapted_ia = [], [], []
         for seed in range(variation_seeds):
-            nominal_scene, scene = task.scene(seed), task.scene(seed, name)
-            motions = torch.cat([skill(task, nominal_scene, seed), task.adapted_demo(scene, name)])
+            if seed not in unadapted:
+                unadapted[seed] = skill(task, task.scene(seed), seed)
+            scene = task.scene(seed, name)
+            motions = torch.cat([unadapted[seed], task.adapted_demo(scene, name)])
             ex = task.execute(motions, scene)
             intent = intent_holds(var.intent, ex, scene)
             ia.append(intent[0])
