@@ -49,6 +49,16 @@ def check_motion(motion: torch.Tensor, name: str = "motion") -> torch.Tensor:
     return motion
 
 
+def valid_rotations(motion: torch.Tensor, floor: float = 0.2) -> torch.Tensor:
+    """``(B,)``: a motion ``(B, N, 20)`` is finite and every step's rot6d columns of both arms are
+    neither tiny nor near parallel (so Gram-Schmidt gives a well-defined rotation)."""
+    per_arm = arms(motion)[..., ROT6D]
+    a1, a2 = per_arm[..., :3], per_arm[..., 3:]
+    n1 = a1.norm(dim=-1)
+    ok = (n1 > floor) & (torch.linalg.cross(a1, a2, dim=-1).norm(dim=-1) > floor * n1)
+    return ok.flatten(1).all(dim=1) & torch.isfinite(motion).flatten(1).all(dim=1)
+
+
 def arms(motion: torch.Tensor) -> torch.Tensor:
     """View a motion ``(B, N, 20)`` as ``(B, N, 2, 10)``: one row of channels per arm."""
     return motion.reshape(*motion.shape[:-1], 2, ARM_DIM)

@@ -16,7 +16,7 @@ import numpy as np
 import torch
 
 from bisail.core.errors import ShapeError
-from bisail.core.motion import HORIZON, MOTION_DIM, decode
+from bisail.core.motion import HORIZON, MOTION_DIM, decode, valid_rotations
 from bisail.core.rotations import so3_exp, so3_log
 from bisail.embodiment import DualArm
 from bisail.embodiment.ik import IKSettings
@@ -62,6 +62,9 @@ def absolute_poses(motion: torch.Tensor, scene: Scene) -> tuple[np.ndarray, np.n
         raise ShapeError(f"motion: expected (B, {HORIZON}, {MOTION_DIM}), got {tuple(motion.shape)}")
     if not torch.isfinite(motion).all():
         raise ShapeError("motion: contains NaN or infinite values; expected a finite motion to execute")
+    bad = torch.nonzero(~valid_rotations(motion)).flatten().tolist()
+    if bad:
+        raise ShapeError(f"motion {bad[0]}: degenerate rotation channels (rot6d columns tiny or parallel)")
     b = len(motion)
     m = motion.double()
     start_pos = torch.as_tensor(scene.start.pos).expand(b, 2, 3)

@@ -186,6 +186,24 @@ variations:
         - {kind: reach, point: bowl.center, target: shelf.lower.left, when: end, weight: 2.0}
         - {kind: offset, point: bowl.center, direction: left, distance: 0.1}
     adapted: {offset: [0.0, 0.1, 0.0]}
+  right_side:
+    kind: preference
+    description: the user wants the bowl on the right side of the lower shelf
+    feedback:
+      - put it on the right side of the shelf
+      - a bit more to the right please
+      - place the bowl on the right part of the lower shelf
+      - shift it right, the left side is for plates
+      - set it down further right
+    coordination: sym
+    intent: {kind: ends_in, point: bowl.center, region: shelf.lower.right}
+    objective:
+      coordination: sym
+      rationale: the same board, its right part
+      terms:
+        - {kind: reach, point: bowl.center, target: shelf.lower.right, when: end, weight: 2.0}
+        - {kind: offset, point: bowl.center, direction: right, distance: 0.1}
+    adapted: {offset: [0.0, -0.1, 0.0]}
   carry_higher:
     kind: preference
     description: the user wants the bowl lifted higher while it is carried

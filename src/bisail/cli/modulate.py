@@ -1,0 +1,205 @@
+"""``bisail adapt`` and ``bisail bench modulation``: online motion modulation (paper Sec. IV-C)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Annotated
+
+import numpy as np
+import typer
+from rich.table import Table
+
+from bisail.cli.common import JsonOpt, app, bench_app, console, write_json
+
+TaskOpt = Annotated[str, typer.Option("--task", help="A task name (bisail task list).")]
+PriorOpt = Annotated[Path, typer.Option(help="The motion prior checkpoint.")]
+PolicyOpt = Annotated[
+    str, typer.Option(help="The task policy: 'auto' (models/policies/TASK if it exists), 'none', or a checkpoint.")
+]
+
+
+def _models(task: str, prior: Path, policy: str):
+    from bisail.core.errors import CheckpointError
+    from bisail.diffusion import MotionPrior
+    from bisail.diffusion.policy import TaskPolicy
+
+    base = MotionPrior.load(prior)
+    path = Path("models/policies") / task if policy == "auto" else None if policy == "none" else Path(policy)
+    if path is None or (policy == "auto" and not (path / "config.json").is_file()):
+        if policy == "auto":
+            console.print(f"[yellow]no task policy for {task} in {path}: composing the prior and the coordination "
+                          "energy only; the original motion is the scripted skill[/yellow]")  # fmt: skip
+        return base, None
+    pol = TaskPolicy.load(path)
+    if pol.task != task:
+        raise CheckpointError(f"{path}: a policy for {pol.task!r}, not {task!r}")
+    return base, pol
+
+
+def _config(method: str, overrides: list[str]):
+    from bisail.core.errors import ConfigError
+    from bisail.modulation import ModulationConfig, method_config
+
+    base = ModulationConfig()
+    changes = {}
+    for item in overrides:
+        key, sep, value = item.partition("=")
+        if not sep or key not in base.to_dict():
+            raise ConfigError(f"--set {item!r}: expected KEY=VALUE with KEY one of {', '.join(base.to_dict())}")
+        try:
+            changes[key] = json.loads(value)
+        except json.JSONDecodeError:
+            changes[key] = value
+    return method_config(method, base.with_(**changes))
+
+
+SetOpt = Annotated[list[str] | None, typer.Option("--set", help="Override a ModulationConfig field: KEY=VALUE.")]
+
+
+@app.command("adapt")
+def adapt_cmd(
+    task: TaskOpt = "bowl_shelve",
+    variation: Annotated[str | None, typer.Option(help="A variation of the task (its objective and scene).")] = None,
+    objective: Annotated[Path | None, typer.Option(help="An Objective JSON file instead of the annotated one.")] = None,
+    seed: Annotated[int, typer.Option(help="Scene seed (object poses) and sampler seed.")] = 0,
+    method: Annotated[str, typer.Option(help="bmm or a baseline (bisail bench modulation lists them).")] = "bmm",
+    prior: PriorOpt = Path("models/aloha-prior"),
+    policy: PolicyOpt = "auto",
+    out: Annotated[Path, typer.Option(help="Folder for the video, the plot and report.json.")] = Path("out/adapt"),
+    video: Annotated[bool, typer.Option(help="Render original vs adapted (headless MuJoCo).")] = True,
+    overrides: SetOpt = None,
+) -> None:
+    """Adapt the task's skill to an objective: modulate, execute in the simulator, report the outcome."""
+    import torch
+
+    from bisail.core.errors import ObjectiveError, TaskError
+    from bisail.core.motion import decode
+    from bisail.eval.bench_modulation import BenchSetup, original_motion
+    from bisail.eval.modulation_plots import plot_population
+    from bisail.modulation import adapt, coordination_error
+    from bisail.reasoning.objective import Objective
+    from bisail.reasoning.rewards import reward
+    from bisail.tasks import get_task
+    from bisail.tasks.predicates import intent_holds
+
+    t = get_task(task)
+    var = t.variation(variation)
+    if objective is not None:
+        if not objective.is_file():
+            raise ObjectiveError(f"{objective}: objective file not found")
+        goal = Objective.parse(objective.read_text(), source=str(objective))
+    elif var is not None:
+        goal = Objective.parse(var.objective, source=f"{task}/{variation} objective")
+    else:
+        raise TaskError("adapt needs --variation (its annotated objective) or --objective FILE")
+    config = _config(method, overrides or [])
+    base, pol = _models(task, prior, policy)
+    scene = t.scene(seed, variation)
+    setup = BenchSetup(t, base, pol, (method,), (), 0, config)
+    original = original_motion(setup, scene, seed)
+    result = adapt(base, pol, goal, scene, config=config, observation=t.observation(scene), original=original,
+                   seed=seed)  # fmt: skip
+    ex = t.execute(torch.cat([result.motion, original]), scene)
+    task_ok = t.success(ex, scene)
+    intent = intent_holds(var.intent, ex, scene) if var is not None else None
+    pos_err, rot_err = coordination_error(goal.coordination, _poses(ex, 0), _poses(ex, 1), config.hold_other)
+    sp = torch.as_tensor(scene.start.pos, dtype=torch.float32)[None]
+    sr = torch.as_tensor(scene.start.rot, dtype=torch.float32)[None]
+    orig_poses = decode(original, sp, sr)
+    orig_reward = float(reward(goal, orig_poses, scene, orig_poses)[0])
+
+    table = Table(title=f"{task} / {variation or 'custom objective'} (seed {seed}, {method})")
+    for col in ("", "original", "adapted"):
+        table.add_column(col, justify="right" if col else "left")
+    table.add_row("reward", f"{orig_reward:.4f}", f"{result.reward:.4f}")
+    if intent is not None:
+        table.add_row("intent (IA)", str(bool(intent[1])), str(bool(intent[0])))
+    table.add_row("task (TA)", str(bool(task_ok.ok[1])), str(bool(task_ok.ok[0])))
+    table.add_row(f"coordination {goal.coordination} (CS)", "-", f"{pos_err[0] * 100:.2f} cm / {rot_err[0]:.3f} rad")
+    console.print(table)
+    if not task_ok.ok[0]:
+        console.print("task predicate: " + "; ".join(task_ok.reasons[0]))
+    times = " ".join(f"{k} {1000 * v:.0f} ms" for k, v in result.timings.items())
+    console.print(f"timings: {times}; network calls {result.calls}")
+
+    out.mkdir(parents=True, exist_ok=True)
+    plot = plot_population(result, scene, out / "population.png", f"{task} / {variation or objective} — {method}")
+    report = {
+        "task": task, "variation": variation, "seed": seed, "method": method, "objective": goal.model_dump(),
+        "config": config.to_dict(), **result.summary(), "original_reward": orig_reward,
+        "intent": None if intent is None else bool(intent[0]), "task_success": bool(task_ok.ok[0]),
+        "task_reasons": task_ok.reasons[0], "coordination_error": [float(pos_err[0]), float(rot_err[0])],
+        "motion": result.motion[0].tolist(), "original": original[0].tolist(),
+    }  # fmt: skip
+    write_json(out / "report.json", report)
+    console.print(f"wrote {plot} and {out / 'report.json'}")
+    if video:
+        from bisail.tasks.render import render_states, save_video
+
+        robot = t.robot_for(scene)
+        frames = [render_states(robot, scene, ex.q[i], ex.grip[i], width=480, height=360) for i in (1, 0)]
+        path = save_video(np.concatenate(frames, axis=2), out / "original_vs_adapted.mp4")
+        console.print(f"wrote {path} (left: original, right: adapted)")
+
+
+def _poses(ex, i: int):
+    import torch
+
+    from bisail.core.motion import BimanualPoses
+
+    return BimanualPoses(*(torch.as_tensor(a[i : i + 1]) for a in (ex.pos, ex.rot, ex.grip)))
+
+
+@bench_app.command("modulation")
+def bench_modulation_cmd(
+    task: TaskOpt = "bowl_shelve",
+    quick: Annotated[bool, typer.Option(help="3 trials per objective instead of 20 (minutes here).")] = False,
+    trials: Annotated[int | None, typer.Option(min=1, help="Override the trials per objective.")] = None,
+    methods: Annotated[str | None, typer.Option(help="Comma-separated rows (default: all).")] = None,
+    variations: Annotated[str | None, typer.Option(help="Comma-separated objectives (default: all).")] = None,
+    prior: PriorOpt = Path("models/aloha-prior"),
+    policy: PolicyOpt = "auto",
+    work: Annotated[Path, typer.Option(help="Per-unit results (resumable).")] = Path("runs/bench-modulation"),
+    overrides: SetOpt = None,
+    json_path: JsonOpt = None,
+) -> None:
+    """Paper Table III: BMM and its ablations (post-hoc ranking, CEM, MPPI, no MCMC, classifier
+    guidance, no prior score) on the task's annotated objectives: IA / TA / CS with spread over trial
+    seeds, median latency with its breakdown, and network calls."""
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
+
+    from bisail.core.errors import ConfigError
+    from bisail.eval.bench_modulation import FULL_TRIALS, QUICK_TRIALS, BenchSetup, run_bench
+    from bisail.modulation import METHOD_TITLES, METHODS
+    from bisail.tasks import get_task
+
+    t = get_task(task)
+    rows = tuple(methods.split(",")) if methods else tuple(METHODS)
+    names = tuple(variations.split(",")) if variations else tuple(t.variations)
+    for m in rows:
+        if m not in METHODS:
+            raise ConfigError(f"--methods: unknown row {m!r} (expected some of {', '.join(METHODS)})")
+    for v in names:
+        t.variation(v)
+    base, pol = _models(task, prior, policy)
+    config = _config("bmm", overrides or [])
+    setup = BenchSetup(t, base, pol, rows, names, trials or (QUICK_TRIALS if quick else FULL_TRIALS), config)
+    columns = (TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn())
+    with Progress(*columns, console=console) as bar:
+        job = bar.add_task(f"{task}: {len(names)} objectives x {setup.trials} trials x {len(rows)} methods")
+        result = run_bench(setup, work / task, on_progress=lambda k, n: bar.update(job, completed=k, total=n))
+    table = Table(
+        title=f"Table III on {task}: {len(names)} objectives x {setup.trials} trials (mean ± std over trials)"
+    )
+    for col in ("method", "IA %", "TA %", "CS %", "all 3 %", "latency ms", "prior", "policy", "energy", "reward",
+                "calls"):  # fmt: skip
+        table.add_column(col, justify="left" if col == "method" else "right")
+    for m, row in result["rows"].items():
+        cells = [f"{row[k]:.1f} ± {row[k + '_std']:.1f}" for k in ("IA", "TA", "CS", "ALL")]
+        parts = [f"{row[p + '_ms']:.0f}" for p in ("prior", "policy", "energy", "reward")]
+        table.add_row(METHOD_TITLES[m], *cells, f"{row['latency_ms']:.0f}", *parts, f"{row['calls']:.0f}")
+    console.print(table)
+    if json_path:
+        write_json(json_path, result)
+        console.print(f"wrote {json_path}")

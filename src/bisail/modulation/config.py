@@ -1,0 +1,102 @@
+"""``ModulationConfig``: every constant of the search and the sampler, and the baselines as presets.
+
+Defaults (how they were chosen is in the README, "Modulation defaults"): the paper's M = 32, K = 4,
+J = 4 and 10 sampling levels; ``zeta``, ``mu``, the guidance and step-size scales from a sweep of
+``bisail bench modulation --quick`` on BowlShelve.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass, replace
+from typing import Any, Literal
+
+from bisail.core.errors import ConfigError
+
+Search = Literal["diffusion", "cem", "mppi", "posthoc"]
+Sampler = Literal["mcmc", "guidance", "prior"]
+
+
+@dataclass(frozen=True)
+class ModulationConfig:
+    population: int = 32  # M
+    iterations: int = 4  # K
+    mcmc_steps: int = 4  # J: Langevin moves per level, the last one advancing to the next level
+    sample_steps: int = 10  # DDIM levels of the shared schedule
+    zeta: float = 10.0  # elite softmax temperature, per unit of the reward's spread (rewards are standardised)
+    mu: int = 4  # levels of the truncated chain: noise the elites to level 10 - mu, denoise mu levels
+    mu_final: int | None = 1  # mu shrinks linearly to this over the rounds (coarse to fine); None: fixed mu
+    search: Search = "diffusion"  # how the population mutates: truncated diffusion, CEM, MPPI, or not at all
+    sampler: Sampler = "mcmc"  # inside each denoising level: compositional MCMC, guided DDIM, prior-only DDIM
+    prior_weight: float = 0.5  # w_phi and w_theta of s = w_phi s_prior + w_theta s_policy - g grad c
+    policy_weight: float = 0.5
+    guidance: float = 0.3  # g, on the energy c / (1 - ab_t) (see search.Modulator.score_fn)
+    step_scale: float = 0.3  # Langevin step gamma_k = step_scale * beta_k (the level's effective beta)
+    hold_other: bool = True  # uni_l / uni_r: keep the other arm on its original motion (ours; not the paper's)
+    cem_elites: float = 0.25  # CEM: share of the population refitted
+    mppi_sigma: float = 0.1  # MPPI / CEM floor: std of the Gaussian mutations (normalised units)
+
+    def validate(self) -> ModulationConfig:
+        checks = [
+            (self.population >= 2, "population must be >= 2"),
+            (self.iterations >= 0, "iterations must be >= 0"),
+            (self.mcmc_steps >= 1, "mcmc_steps must be >= 1"),
+            (1 <= self.mu <= self.sample_steps, f"mu must be in [1, sample_steps={self.sample_steps}]"),
+            (self.mu_final is None or 1 <= self.mu_final <= self.mu, "mu_final must be in [1, mu]"),
+            (self.zeta >= 0, "zeta must be >= 0"),
+            (self.prior_weight >= 0 and self.policy_weight >= 0, "prior and policy weights must be >= 0"),
+            (self.guidance >= 0 and self.step_scale > 0, "guidance must be >= 0 and step_scale > 0"),
+            (0 < self.cem_elites <= 1 and self.mppi_sigma > 0, "cem_elites must be in (0, 1], mppi_sigma > 0"),
+            (self.search in ("diffusion", "cem", "mppi", "posthoc"), f"unknown search {self.search!r}"),
+            (self.sampler in ("mcmc", "guidance", "prior"), f"unknown sampler {self.sampler!r}"),
+        ]
+        for ok, message in checks:
+            if not ok:
+                raise ConfigError(f"modulation config: {message}")
+        return self
+
+    def mu_at(self, k: int) -> int:
+        """Truncation depth of round ``k`` (0-based)."""
+        if self.mu_final is None or self.iterations <= 1:
+            return self.mu
+        return round(self.mu + (self.mu_final - self.mu) * k / (self.iterations - 1))
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+    def with_(self, **changes: Any) -> ModulationConfig:
+        try:
+            return replace(self, **changes).validate()
+        except TypeError as exc:
+            raise ConfigError(f"modulation config: {exc}") from None
+
+
+# Paper Sec. V-D, Table III: each baseline is BMM with one piece swapped.
+METHODS: dict[str, dict[str, Any]] = {
+    "posthoc": {"search": "posthoc"},  # rank prior samples (same network budget), no mutation, no composition
+    "cem": {"search": "cem"},  # Gaussian mutations refitted to the elites instead of diffusion mutations
+    "mppi": {"search": "mppi"},  # reward-weighted mean plus fixed Gaussian mutations
+    "no_mcmc": {"sampler": "prior"},  # truncated denoising by the prior alone
+    "cg": {"sampler": "guidance"},  # one guided step per level instead of MCMC, at BMM's g
+    "cg300": {"sampler": "guidance", "guidance": 300.0},  # the paper's g values (in our energy's units)
+    "cg500": {"sampler": "guidance", "guidance": 500.0},
+    "no_prior_noise": {"prior_weight": 0.0, "policy_weight": 1.0},  # MCMC without the prior's score
+    "bmm": {},
+}
+METHOD_TITLES = {
+    "posthoc": "Post-hoc ranking",
+    "cem": "BMM (w/ CEM)",
+    "mppi": "BMM (w/ MPPI)",
+    "no_mcmc": "BMM (w/o MCMC)",
+    "cg": "BMM (w/ CG, same g)",
+    "cg300": "BMM (w/ CG, g=300)",
+    "cg500": "BMM (w/ CG, g=500)",
+    "no_prior_noise": "BMM (w/o BMP noise)",
+    "bmm": "BMM (ours)",
+}
+
+
+def method_config(name: str, base: ModulationConfig | None = None) -> ModulationConfig:
+    """The config of a Table III row (``METHODS``), on top of ``base``."""
+    if name not in METHODS:
+        raise ConfigError(f"modulation: unknown method {name!r} (expected one of {', '.join(METHODS)})")
+    return (base or ModulationConfig()).with_(**METHODS[name])

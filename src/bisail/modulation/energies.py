@@ -1,0 +1,86 @@
+"""Coordination energies (DESIGN.md, "Coordination energies"; paper Eq. 25).
+
+Each energy is an SE(3) log residual between the two arms' poses, squared and summed over the 16
+steps, on absolute poses (world frame, metres and radians). It is differentiable (autograd through
+``decode`` and ``se3_log``); modulation evaluates it on the Tweedie estimate ``x0_hat`` of a noised
+motion. The same residual on an *executed* trajectory gives the benchmark's coordination metric (CS).
+
+- ``sym``: the right gripper seen from the left keeps the start's relative pose.
+- ``asym_l`` / ``asym_r``: the non-dominant arm (right / left), seen from the dominant one, stays on
+  the original motion's relative trajectory (time-indexed), measured in the dominant arm's frame.
+- ``uni_l`` / ``uni_r``: the paper adds none; with ``hold_other`` (our default) the arm that is not
+  adapted stays on its original motion.
+- ``uncoord_bi``: none.
+"""
+
+from __future__ import annotations
+
+import torch
+
+from bisail.core.errors import ObjectiveError
+from bisail.core.motion import BimanualPoses
+from bisail.core.rotations import make_pose, pose_inverse, se3_log
+
+CATEGORIES = ("uni_l", "uni_r", "uncoord_bi", "asym_l", "asym_r", "sym")
+
+
+def _poses(p: BimanualPoses, arm: int) -> torch.Tensor:
+    """``(B, N, 4, 4)`` homogeneous poses of one arm."""
+    return make_pose(p.pos[:, :, arm], p.rot[:, :, arm])
+
+
+def has_energy(category: str, hold_other: bool = True) -> bool:
+    """Whether ``category`` adds a coordination energy."""
+    return category != "uncoord_bi" and not (category.startswith("uni") and not hold_other)
+
+
+def coordination_residual(
+    category: str, poses: BimanualPoses, original: BimanualPoses | None, hold_other: bool = True
+) -> torch.Tensor | None:
+    """Per-step twists ``(B, N, 6)`` ``[v | w]`` whose zero means the category's coordination holds,
+    or ``None`` for a category without an energy. ``original`` (batch 1 or B) is the unadapted motion;
+    ``sym`` uses only its first step (the start), the others its whole trajectory."""
+    if category not in CATEGORIES:
+        raise ObjectiveError(f"coordination: unknown category {category!r} (expected one of {', '.join(CATEGORIES)})")
+    if not has_energy(category, hold_other):
+        return None
+    if original is None:
+        raise ObjectiveError(f"coordination {category!r}: the energy needs the original motion")
+    batch = poses.pos.shape[0]
+    ref = BimanualPoses(*(x.to(poses.pos).expand(batch, *x.shape[1:]) for x in original))
+    if category in ("uni_l", "uni_r"):
+        other = 1 if category == "uni_l" else 0  # the arm that should not move
+        return se3_log(pose_inverse(_poses(ref, other)) @ _poses(poses, other))
+    dominant = 1 if category == "asym_r" else 0  # sym measures the right arm in the left's frame
+    rel = pose_inverse(_poses(poses, dominant)) @ _poses(poses, 1 - dominant)  # (B, N, 4, 4)
+    ref_rel = pose_inverse(_poses(ref, dominant)) @ _poses(ref, 1 - dominant)
+    if category == "sym":
+        ref_rel = ref_rel[:, :1]  # the start's relative pose, at every step
+    return se3_log(rel @ pose_inverse(ref_rel))
+
+
+def coordination_energy(
+    category: str,
+    poses: BimanualPoses,
+    original: BimanualPoses | None,
+    hold_other: bool = True,
+    length: float = 1.0,
+) -> torch.Tensor:
+    """``c(tau) (B,)``: the squared residual summed over steps (zeros for categories without one),
+    its translation measured in units of ``length`` metres (rotation in radians)."""
+    residual = coordination_residual(category, poses, original, hold_other)
+    if residual is None:
+        return torch.zeros(poses.pos.shape[0], dtype=poses.pos.dtype, device=poses.pos.device)
+    scaled = torch.cat([residual[..., :3] / length, residual[..., 3:]], dim=-1)
+    return (scaled * scaled).sum(dim=(-1, -2))
+
+
+def coordination_error(
+    category: str, poses: BimanualPoses, original: BimanualPoses | None, hold_other: bool = True
+) -> tuple[torch.Tensor, torch.Tensor]:
+    """Worst-step translation (m) and rotation (rad) of the residual, each ``(B,)`` (zeros without one)."""
+    residual = coordination_residual(category, poses, original, hold_other)
+    if residual is None:
+        zero = torch.zeros(poses.pos.shape[0], dtype=poses.pos.dtype, device=poses.pos.device)
+        return zero, zero
+    return residual[..., :3].norm(dim=-1).amax(dim=1), residual[..., 3:].norm(dim=-1).amax(dim=1)

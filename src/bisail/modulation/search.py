@@ -1,0 +1,331 @@
+"""Online bimanual motion modulation (paper Sec. IV-C, Algorithm 1): ``adapt``.
+
+A population of ``M`` motions from the prior is scored by the Objective's reward; ``M`` elites are
+resampled from ``softmax(zeta R)``, forward-diffused ``mu`` levels and denoised those levels by the
+compositional sampler on ``w_phi s_prior + w_theta s_policy - g grad c`` (``LevelSampler``); after
+``K`` rounds the best motion of the last population is returned with its reward, its coordination
+residual, the whole population and where the time went. Baselines swap the search (CEM, MPPI,
+post-hoc ranking) or the sampler's score (``ModulationConfig``, ``METHODS``).
+
+Everything is batched over the population: one network call per level and move for all ``M``.
+Motions are normalised ``(M, 16, 20)`` inside; ``Adaptation.motion`` is in the relative Motion layout.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections import defaultdict
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+import torch
+
+from bisail.core.errors import ConfigError, ObjectiveError, ShapeError
+from bisail.core.motion import HORIZON, MOTION_DIM, BimanualPoses, decode, encode, valid_rotations
+from bisail.diffusion.prior import MotionPrior
+from bisail.diffusion.schedule import NoiseSchedule
+from bisail.modulation.config import ModulationConfig
+from bisail.modulation.energies import coordination_energy, has_energy
+from bisail.modulation.sampler import LevelSampler, ScoreFn
+from bisail.reasoning.objective import Objective, Offset
+from bisail.reasoning.rewards import reward
+from bisail.tasks.scene import Scene, StartState
+
+
+@dataclass
+class Adaptation:
+    """The result of one ``adapt``: the chosen ``motion (1, 16, 20)`` (relative layout), its ``reward``
+    and coordination ``residual`` (the energy c), the last population ``candidates (M, 16, 20)`` with
+    ``candidate_rewards (M,)``, the best and mean reward after each round (``history``), seconds spent
+    per part (``timings``: prior, policy, energy, reward, total) and batched network calls (``calls``)."""
+
+    motion: torch.Tensor
+    reward: float
+    residual: float
+    candidates: torch.Tensor
+    candidate_rewards: torch.Tensor
+    original: torch.Tensor
+    history: list[dict[str, float]] = field(default_factory=list)
+    timings: dict[str, float] = field(default_factory=dict)
+    calls: dict[str, int] = field(default_factory=dict)
+
+    def summary(self) -> dict[str, Any]:
+        return {
+            "reward": self.reward,
+            "residual": self.residual,
+            "history": self.history,
+            "timings": self.timings,
+            "calls": self.calls,
+        }
+
+
+class _Clock:
+    """Accumulated wall time and call counts per part."""
+
+    def __init__(self) -> None:
+        self.seconds: dict[str, float] = defaultdict(float)
+        self.calls: dict[str, int] = defaultdict(int)
+
+    def run(self, part: str, fn: Callable[..., torch.Tensor], *args: Any) -> torch.Tensor:
+        t0 = time.perf_counter()
+        out = fn(*args)
+        self.seconds[part] += time.perf_counter() - t0
+        self.calls[part] += 1
+        return out
+
+
+INVALID = -1e6  # the reward of a motion that cannot be executed (NaN, degenerate rotation channels)
+
+
+def stand_still(start: StartState) -> torch.Tensor:
+    """The motion that stays at the start pose, ``(1, 16, 20)`` (relative layout)."""
+    pos = torch.as_tensor(start.pos, dtype=torch.float32).expand(1, HORIZON, 2, 3)
+    rot = torch.as_tensor(start.rot, dtype=torch.float32).expand(1, HORIZON, 2, 3, 3)
+    grip = torch.as_tensor(start.grip, dtype=torch.float32).expand(1, HORIZON, 2)
+    return encode(BimanualPoses(pos, rot, grip))
+
+
+class Modulator:
+    """The state one ``adapt`` shares between its parts: models, the start, scores and rewards."""
+
+    def __init__(
+        self,
+        prior: MotionPrior,
+        policy: Any | None,
+        objective: Objective,
+        scene: Scene,
+        start: StartState,
+        config: ModulationConfig,
+        observation: np.ndarray | None,
+        original: torch.Tensor | None,
+        generator: torch.Generator,
+    ) -> None:
+        self.prior, self.policy, self.objective, self.scene, self.config = prior, policy, objective, scene, config
+        self.schedule: NoiseSchedule = prior.schedule
+        self.gen, self.clock = generator, _Clock()
+        m = config.population
+        self.start_pos = torch.as_tensor(start.pos, dtype=torch.float32)[None]
+        self.start_rot = torch.as_tensor(start.rot, dtype=torch.float32)[None]
+        self.cond, self.observation = None, observation
+        if policy is not None:
+            if observation is None:
+                raise ConfigError("adapt: a task policy needs the scene's observation")
+            self.cond = policy.condition(observation).expand(m, -1)
+        if original is None:
+            original = self._policy_motion() if policy is not None else stand_still(start)
+        self.original = original
+        self.original_poses = self.decode(prior.normalizer.transform(original))
+        self.category = objective.coordination
+        # Residual translations in the normaliser's units (its half-span of positions), so that
+        # translation and rotation are equally stiff in the space the sampler moves in.
+        span = prior.normalizer.high - prior.normalizer.low
+        self.length = float(span[[0, 1, 2, 10, 11, 12]].mean() / 2)
+
+    # -- conversions ------------------------------------------------------------------------------
+
+    def decode(self, x: torch.Tensor) -> BimanualPoses:
+        """Normalised motions ``(B, 16, 20)`` -> absolute poses from the start."""
+        b = len(x)
+        return decode(
+            self.prior.normalizer.inverse(x), self.start_pos.expand(b, 2, 3), self.start_rot.expand(b, 2, 3, 3)
+        )
+
+    def _policy_motion(self) -> torch.Tensor:
+        return self.policy.sample(self.observation, n=1, generator=self.gen).motion.float()
+
+    # -- scores -----------------------------------------------------------------------------------
+
+    def _eps(self, x: torch.Tensor, t: int, with_prior: bool, with_policy: bool) -> torch.Tensor:
+        tt = torch.full((len(x),), t, dtype=torch.long)
+        total, weight = torch.zeros_like(x), 0.0
+        with torch.no_grad():
+            if with_prior and self.config.prior_weight > 0:
+                total = total + self.config.prior_weight * self.clock.run("prior", self.prior.eps, x, tt)
+                weight += self.config.prior_weight
+            if with_policy and self.policy is not None and self.config.policy_weight > 0:
+                cond = self.cond[: len(x)]
+                total = total + self.config.policy_weight * self.clock.run("policy", self.policy.eps, x, tt, cond)
+                weight += self.config.policy_weight
+        return total, weight
+
+    def energy_grad(self, x: torch.Tensor, eps_mix: torch.Tensor, t: int) -> torch.Tensor:
+        """``grad_x c(x0_hat(x))`` with ``x0_hat`` from the (detached) mixed noise prediction."""
+        t0 = time.perf_counter()
+        ab = float(self.schedule.alphas_cumprod[t])
+        with torch.enable_grad():
+            x0 = ((x - math.sqrt(1 - ab) * eps_mix) / math.sqrt(ab)).detach().requires_grad_(True)
+            c = coordination_energy(
+                self.category, self.decode(x0), self.original_poses, self.config.hold_other, self.length
+            )
+            (grad,) = torch.autograd.grad(c.sum(), x0)
+        self.clock.seconds["energy"] += time.perf_counter() - t0
+        self.clock.calls["energy"] += 1
+        return grad / math.sqrt(ab)
+
+    def score_fn(self, with_prior: bool = True, with_policy: bool = True, with_energy: bool = True) -> ScoreFn:
+        """The composed score ``(x_t, t) -> w_phi s_prior + w_theta s_policy - g grad c``."""
+        needs_energy = with_energy and self.config.guidance > 0 and has_energy(self.category, self.config.hold_other)
+
+        def score(x: torch.Tensor, t: int) -> torch.Tensor:
+            eps, weight = self._eps(x, t, with_prior, with_policy)
+            s = self.schedule.score(eps, torch.full((len(x),), t, dtype=torch.long))
+            if needs_energy:
+                # The energy at level t is c / (1 - ab_t), on the scores' 1 / sigma_t^2 scale, so one g
+                # contracts the residual alike at every level (README, "Modulation defaults").
+                sigma2 = 1 - float(self.schedule.alphas_cumprod[t])
+                s = s - self.config.guidance / sigma2 * self.energy_grad(x, eps / max(weight, 1e-8), t)
+            return s
+
+        return score
+
+    # -- rewards ----------------------------------------------------------------------------------
+
+    def rewards(self, x: torch.Tensor) -> torch.Tensor:
+        """Reward ``(B,)`` of normalised clean motions."""
+
+        def run() -> torch.Tensor:
+            r = reward(self.objective, self.decode(x), self.scene, self.original_poses).float()
+            return torch.where(valid_rotations(x), torch.nan_to_num(r, nan=INVALID, neginf=INVALID), INVALID)
+
+        return self.clock.run("reward", run)
+
+    def residuals(self, x: torch.Tensor) -> torch.Tensor:
+        with torch.no_grad():
+            return coordination_energy(
+                self.category, self.decode(x), self.original_poses, self.config.hold_other, self.length
+            )
+
+
+# -- the searches -------------------------------------------------------------------------------------
+
+
+def _prior_samples(mod: Modulator, n: int) -> torch.Tensor:
+    noise = torch.randn((n, HORIZON, MOTION_DIM), generator=mod.gen)
+    with torch.no_grad():
+        return mod.schedule.sample(
+            lambda x, t: mod.clock.run("prior", mod.prior.eps, x, t), noise, mod.config.sample_steps
+        )
+
+
+def _standardised(r: torch.Tensor) -> torch.Tensor:
+    return (r - r.mean()) / (r.std() + 1e-8)
+
+
+def level_sampler(mod: Modulator) -> LevelSampler:
+    """The sampler of ``mod.config.sampler``: compositional MCMC, one guided step, or the prior alone."""
+    cfg = mod.config
+    if cfg.sampler == "prior":
+        score, moves = mod.score_fn(with_policy=False, with_energy=False), 1
+    else:
+        score, moves = mod.score_fn(), cfg.mcmc_steps if cfg.sampler == "mcmc" else 1
+    return LevelSampler(mod.schedule, score, cfg.sample_steps, moves, cfg.step_scale, mod.gen)
+
+
+def diffusion_mutation(
+    x: torch.Tensor, r: torch.Tensor, sampler: LevelSampler, config: ModulationConfig, k: int, gen: torch.Generator
+) -> torch.Tensor:
+    """Alg. 1 lines 4-16: resample ``M`` elites from ``softmax(zeta R)``, forward-diffuse them to level
+    ``steps - mu``, denoise with ``sampler``. ``x (M, ...)``, ``r (M,)`` -> the next population."""
+    q = torch.softmax(config.zeta * _standardised(r), dim=0)
+    elites = x[torch.multinomial(q, len(x), replacement=True, generator=gen)]
+    start = config.sample_steps - config.mu_at(k)
+    with torch.no_grad():
+        noised = sampler.schedule.noise_to_level(elites, start, gen, config.sample_steps)
+    return sampler.denoise(noised, start)
+
+
+def gaussian_mutation(x: torch.Tensor, r: torch.Tensor, config: ModulationConfig, gen: torch.Generator) -> torch.Tensor:
+    """CEM (a diagonal Gaussian refitted to the top ``cem_elites``) or MPPI (the reward-weighted mean
+    plus ``mppi_sigma`` noise): the baselines' mutations, in the normalised space."""
+    noise = torch.randn(x.shape, generator=gen, dtype=x.dtype)
+    if config.search == "cem":
+        top = x[torch.topk(r, max(2, round(config.cem_elites * len(x)))).indices]
+        return top.mean(0) + top.std(0).clamp_min(config.mppi_sigma * 0.1) * noise
+    w = torch.softmax(config.zeta * _standardised(r), dim=0).reshape(-1, *([1] * (x.ndim - 1)))
+    return (w * x).sum(0) + config.mppi_sigma * noise
+
+
+def search(
+    x: torch.Tensor,
+    rewards: Callable[[torch.Tensor], torch.Tensor],
+    mutate: Callable[[torch.Tensor, torch.Tensor, int], torch.Tensor],
+    iterations: int,
+) -> tuple[torch.Tensor, torch.Tensor, list[dict[str, float]]]:
+    """``iterations`` rounds of score-and-mutate from the population ``x``; returns the last population,
+    its rewards and the best and mean reward of every population (``iterations + 1`` entries)."""
+    r = rewards(x)
+    history = [{"best": float(r.max()), "mean": float(r.mean())}]
+    for k in range(iterations):
+        x = mutate(x, r, k)
+        r = rewards(x)
+        history.append({"best": float(r.max()), "mean": float(r.mean())})
+    return x, r, history
+
+
+def adapt(
+    prior: MotionPrior,
+    policy: Any | None,
+    objective: Objective,
+    scene: Scene,
+    start: StartState | None = None,
+    config: ModulationConfig | None = None,
+    *,
+    observation: np.ndarray | None = None,
+    original: torch.Tensor | None = None,
+    seed: int = 0,
+) -> Adaptation:
+    """Modulate a motion for ``objective`` in ``scene`` from ``start`` (default ``scene.start``).
+
+    ``policy`` (a ``TaskPolicy`` or None) is conditioned on ``observation (O,)``; ``original (1, 16,
+    20)`` is the unadapted motion (default: one policy sample, or standing still without a policy)
+    that offset terms and the asym / uni energies refer to. See the module docstring.
+    """
+    config = (config or ModulationConfig()).validate()
+    start = start or scene.start
+    for name, value in (("position", start.pos), ("rotation", start.rot), ("gripper", start.grip)):
+        if not np.all(np.isfinite(value)):
+            raise ShapeError(f"start {name}: contains NaN or infinite values; expected a finite start pose")
+    if (prior.config.horizon, prior.config.dim) != (HORIZON, MOTION_DIM):
+        raise ConfigError(f"adapt: the prior models ({prior.config.horizon}, {prior.config.dim}) motions, not (16, 20)")
+    if policy is not None:
+        policy.check_composable(prior)
+    objective.check(scene)
+    if original is not None:
+        original = original.float()
+        if original.shape != (1, HORIZON, MOTION_DIM) or not torch.isfinite(original).all():
+            raise ShapeError(f"original motion: expected a finite (1, 16, 20), got {tuple(original.shape)}")
+    if any(isinstance(t, Offset) for t in objective.terms) and original is None and policy is None:
+        raise ObjectiveError("objective: offset terms need the original motion (pass original= or a policy)")
+    t_start = time.perf_counter()
+    mod = Modulator(prior, policy, objective, scene, start, config, observation, original,
+                    torch.Generator().manual_seed(seed))  # fmt: skip
+    if config.search == "posthoc":  # as many prior samples as the search scores in all its rounds
+        x, r, history = search(_prior_samples(mod, config.population * (config.iterations + 1)), mod.rewards, None, 0)
+    else:
+        sampler = level_sampler(mod)
+
+        def mutate(x: torch.Tensor, r: torch.Tensor, k: int) -> torch.Tensor:
+            if config.search == "diffusion":
+                return diffusion_mutation(x, r, sampler, config, k, mod.gen)
+            return gaussian_mutation(x, r, config, mod.gen)
+
+        x, r, history = search(_prior_samples(mod, config.population), mod.rewards, mutate, config.iterations)
+    best = int(torch.argmax(r))
+    residual = float(mod.residuals(x[best : best + 1])[0])
+    motions = prior.normalizer.inverse(x).detach()
+    timings = {k: float(v) for k, v in mod.clock.seconds.items()}
+    timings["total"] = time.perf_counter() - t_start
+    return Adaptation(
+        motion=motions[best : best + 1],
+        reward=float(r[best]),
+        residual=residual,
+        candidates=motions,
+        candidate_rewards=r.detach(),
+        original=mod.original,
+        history=history,
+        timings=timings,
+        calls={k: v for k, v in mod.clock.calls.items() if k in ("prior", "policy")},
+    )

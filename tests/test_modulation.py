@@ -1,0 +1,264 @@
+"""Modulation: the compositional sampler on closed-form Gaussians, the search on a known reward, the
+coordination energies (pinocchio's SE(3) log, finite differences), and ``adapt``'s contract."""
+
+import math
+
+import numpy as np
+import pinocchio as pin
+import pytest
+import torch
+
+from bisail.core import CheckpointError
+from bisail.core.errors import ObjectiveError, ShapeError
+from bisail.core.motion import BimanualPoses, decode
+from bisail.core.normalizer import MotionNormalizer
+from bisail.core.rotations import make_pose, se3_exp
+from bisail.diffusion import BMPConfig, MotionPrior, NoiseSchedule
+from bisail.diffusion.configuration_policy import PolicyConfig
+from bisail.diffusion.modeling_policy import PolicyTransformer
+from bisail.diffusion.policy import TaskPolicy
+from bisail.diffusion.schedule import ScheduleConfig
+from bisail.modulation import METHODS, LevelSampler, ModulationConfig, adapt, coordination_energy, method_config
+from bisail.modulation.energies import coordination_residual
+from bisail.modulation.search import diffusion_mutation, search
+from bisail.reasoning.objective import Objective
+
+# -- the sampler on two Gaussian "denoisers" ---------------------------------------------------------
+
+M1, V1 = torch.tensor([0.6, -0.2]), torch.tensor([0.09, 0.25])
+M2, V2 = torch.tensor([-0.3, 0.4]), torch.tensor([0.16, 0.04])
+
+
+def _gaussian_score(schedule: NoiseSchedule, mean: torch.Tensor, var: torch.Tensor):
+    """The exact score of N(mean, var) diffused to timestep t: N(sqrt(ab) mean, ab var + 1 - ab)."""
+
+    def score(x: torch.Tensor, t: int) -> torch.Tensor:
+        ab = float(schedule.alphas_cumprod[t])
+        return -(x - math.sqrt(ab) * mean) / (ab * var + 1 - ab)
+
+    return score
+
+
+def _sample(moves: int, n: int = 4000) -> torch.Tensor:
+    schedule = NoiseSchedule(ScheduleConfig(sample_steps=100, clip_sample=False))
+    s1, s2 = _gaussian_score(schedule, M1, V1), _gaussian_score(schedule, M2, V2)
+    gen = torch.Generator().manual_seed(0)
+    sampler = LevelSampler(schedule, lambda x, t: s1(x, t) + s2(x, t), 100, moves, 2.0, gen)
+    return sampler.denoise(torch.randn(n, 1, 2, generator=gen), 0)[:, 0]
+
+
+def test_mcmc_composition_samples_the_product_and_guided_denoising_does_not():
+    precision = 1 / V1 + 1 / V2
+    mean, var = (M1 / V1 + M2 / V2) / precision, 1 / precision  # N(m1, v1) N(m2, v2), normalised
+    mcmc = _sample(moves=10)
+    torch.testing.assert_close(mcmc.mean(0), mean, atol=0.015, rtol=0)
+    torch.testing.assert_close(mcmc.var(0), var, atol=0, rtol=0.1)
+    summed = _sample(moves=1)  # reverse diffusion on the summed scores (classifier-guidance style)
+    assert (summed.mean(0) - mean).abs().max() > 0.04
+    assert (summed.var(0) / var).max() < 0.5  # it collapses: the sum of noised scores is not the product's
+
+
+def test_the_search_climbs_a_known_reward_monotonically_in_expectation():
+    """Prior N(0, 2^2) in 1-D (closed-form diffused score), reward -(x - 1.5)^2."""
+    schedule = NoiseSchedule(ScheduleConfig(clip_sample=False))
+    config = ModulationConfig(population=32, iterations=4, mu=2, mu_final=None, zeta=3.0)
+    gen = torch.Generator().manual_seed(0)
+    sampler = LevelSampler(schedule, _gaussian_score(schedule, torch.zeros(1), torch.full((1,), 4.0)), 10, 4, 0.3, gen)
+    mutate = lambda x, r, k: diffusion_mutation(x, r, sampler, config, k, gen)  # noqa: E731
+    runs = [search(2 * torch.randn(32, 1, 1, generator=gen), lambda x: -((x[:, 0, 0] - 1.5) ** 2), mutate, 4)[2]
+            for _ in range(200)]  # fmt: skip
+    mean = np.array([[h["mean"] for h in run] for run in runs]).mean(0)
+    best = np.array([[h["best"] for h in run] for run in runs]).mean(0)
+    assert np.all(np.diff(mean) > 0), mean
+    assert best[-1] > best[0] and mean[-1] > -0.6 and mean[0] < -3.0  # E[-(x - 1.5)^2] = -6.25 under the prior
+
+
+# -- coordination energies --------------------------------------------------------------------------
+
+
+def _random_poses(batch: int, steps: int, seed: int) -> tuple[torch.Tensor, torch.Tensor]:
+    """Random poses ``(B, N, 4, 4)`` of one arm."""
+    g = torch.Generator().manual_seed(seed)
+    return se3_exp(torch.randn(batch, steps, 6, generator=g, dtype=torch.float64) * 0.4)
+
+
+def _bimanual(left: torch.Tensor, right: torch.Tensor) -> BimanualPoses:
+    pos = torch.stack([left[..., :3, 3], right[..., :3, 3]], dim=2)
+    rot = torch.stack([left[..., :3, :3], right[..., :3, :3]], dim=2)
+    return BimanualPoses(pos, rot, torch.ones(pos.shape[:3], dtype=pos.dtype))
+
+
+def test_energies_vanish_exactly_when_the_category_coordination_holds():
+    moves = _random_poses(3, 16, 0)  # a rigid motion of the world, applied to both arms
+    left0, right0 = _random_poses(3, 1, 1), _random_poses(3, 1, 2)
+    original = _bimanual(
+        torch.cat([left0, _random_poses(3, 15, 3)], 1), torch.cat([right0, _random_poses(3, 15, 4)], 1)
+    )
+    rigid = _bimanual(moves @ left0, moves @ right0)
+    start = _bimanual(left0.expand(3, 16, 4, 4), right0.expand(3, 16, 4, 4))
+    assert coordination_energy("sym", rigid, start).max() < 1e-10
+    other = _bimanual(moves @ left0, _random_poses(3, 16, 5))
+    assert coordination_energy("sym", other, start).min() > 1e-2
+    # asym_r: the left, seen from the (freely moving) right, keeps the original's relative trajectory
+    o_l, o_r = (make_pose(original.pos[:, :, a], original.rot[:, :, a]) for a in (0, 1))
+    new_r = _random_poses(3, 16, 6)
+    follows = _bimanual(new_r @ torch.linalg.inv(o_r) @ o_l, new_r)
+    assert coordination_energy("asym_r", follows, original).max() < 1e-10
+    # asym_l holds the same relation measured in the left's frame: it vanishes too, and off the relation
+    # both are positive
+    assert coordination_energy("asym_l", follows, original).max() < 1e-10
+    assert min(float(coordination_energy(c, other, original).min()) for c in ("asym_l", "asym_r")) > 1e-2
+    # uni_r: only the right changes; the left stays on the original
+    assert coordination_energy("uni_r", _bimanual(o_l, new_r), original).max() < 1e-10
+    assert coordination_energy("uni_r", _bimanual(new_r, new_r), original).min() > 1e-2
+    assert coordination_energy("uni_r", _bimanual(new_r, new_r), original, hold_other=False).abs().max() == 0
+    assert coordination_energy("uncoord_bi", other, original).abs().max() == 0
+
+
+def test_the_sym_residual_is_pinocchio_log6_of_the_relative_pose_error():
+    left, right = _random_poses(2, 16, 7), _random_poses(2, 16, 8)
+    poses = _bimanual(left, right)
+    residual = coordination_residual("sym", poses, poses)
+    for b in range(2):
+        ref = pin.SE3((torch.linalg.inv(left[b, 0]) @ right[b, 0]).numpy())
+        for n in (0, 5, 15):
+            rel = pin.SE3((torch.linalg.inv(left[b, n]) @ right[b, n]).numpy())
+            expected = pin.log6(rel * ref.inverse()).vector
+            np.testing.assert_allclose(residual[b, n].numpy(), expected, atol=1e-9)
+
+
+def test_energy_gradient_through_decode_matches_finite_differences():
+    g = torch.Generator().manual_seed(9)
+    start_pos = torch.randn(2, 2, 3, generator=g, dtype=torch.float64) * 0.2
+    start_rot = se3_exp(torch.randn(2, 2, 6, generator=g, dtype=torch.float64))[..., :3, :3]
+    motion = torch.zeros(2, 16, 20, dtype=torch.float64)
+    motion[..., [3, 7, 13, 17]] = 1.0
+    motion = (motion + 0.1 * torch.randn(motion.shape, generator=g, dtype=torch.float64)).requires_grad_(True)
+    original = decode(motion.detach()[:1] * 0.5, start_pos[:1], start_rot[:1])
+    for category in ("sym", "asym_l", "uni_l"):
+        fn = lambda m: coordination_energy(category, decode(m, start_pos, start_rot), original, length=0.3)  # noqa: B023, E731
+        assert torch.autograd.gradcheck(fn, (motion,), eps=1e-6, atol=1e-5)
+
+
+# -- adapt ------------------------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def bowl():
+    from bisail.tasks import get_task
+
+    task = get_task("bowl_shelve")
+    scene = task.scene(0, "carry_higher")
+    normalizer = MotionNormalizer(torch.full((20,), -0.3), torch.full((20,), 0.3))
+    prior = MotionPrior.create(BMPConfig(width=32, layers=1, heads=2), NoiseSchedule(), normalizer, "aloha")
+    objective = Objective.parse(task.variations["carry_higher"].objective)
+    return task, scene, prior, objective
+
+
+def _policy(prior: MotionPrior, normalizer: MotionNormalizer | None = None) -> TaskPolicy:
+    config = PolicyConfig(obs_dim=14, width=32, layers=1, heads=2)
+    return TaskPolicy(PolicyTransformer(config), config, prior.schedule, normalizer or prior.normalizer,
+                      torch.zeros(14), torch.ones(14), "bowl_shelve", "aloha")  # fmt: skip
+
+
+def test_adapt_returns_the_best_of_the_last_population_with_its_report(bowl):
+    task, scene, prior, objective = bowl
+    policy = _policy(prior)
+    result = adapt(prior, policy, objective, scene, observation=task.observation(scene), seed=1)
+    assert result.motion.shape == (1, 16, 20) and result.candidates.shape == (32, 16, 20)
+    assert result.reward == pytest.approx(float(result.candidate_rewards.max()))
+    assert len(result.history) == 5 and result.residual >= 0
+    # network calls by hand: 10 levels for the first population, then mu = 4, 3, 2, 1 levels of J = 4
+    assert result.calls == {"prior": 10 + 4 * (4 + 3 + 2 + 1), "policy": 4 * (4 + 3 + 2 + 1)}
+    assert {"prior", "policy", "energy", "reward", "total"} <= set(result.timings)
+    again = adapt(prior, policy, objective, scene, observation=task.observation(scene), seed=1)
+    assert torch.equal(result.motion, again.motion)  # seeded
+
+
+@pytest.mark.parametrize("method", list(METHODS))
+def test_every_baseline_runs_and_returns_a_finite_motion(bowl, method):
+    _, scene, prior, objective = bowl
+    result = adapt(prior, None, objective, scene, config=method_config(method, ModulationConfig(population=8)))
+    assert torch.isfinite(result.motion).all() and math.isfinite(result.reward)
+
+
+def test_adapt_refuses_bad_inputs_with_a_named_reason(bowl):
+    from dataclasses import replace
+
+    task, scene, prior, objective = bowl
+    bad_start = replace(scene.start, pos=np.full((2, 3), np.nan))
+    with pytest.raises(ShapeError, match="start position: contains NaN"):
+        adapt(prior, None, objective, scene, bad_start)
+    unknown = Objective.parse({"coordination": "sym", "terms": [{"kind": "reach", "point": "bowl.center",
+                                                                 "target": "shelf.middle.center"}]})  # fmt: skip
+    with pytest.raises(ObjectiveError, match=r"unknown name 'shelf.middle.center'"):
+        adapt(prior, None, unknown, scene)
+    foreign = _policy(prior, MotionNormalizer(torch.full((20,), -0.5), torch.full((20,), 0.5)))
+    with pytest.raises(CheckpointError, match="different normalisers"):
+        adapt(prior, foreign, objective, scene, observation=task.observation(scene))
+    with pytest.raises(ShapeError, match="original motion"):
+        adapt(prior, None, objective, scene, original=torch.full((1, 16, 20), float("nan")))
+
+
+# -- with the shipped models, the benchmark and the command ------------------------------------------
+
+
+def test_compositional_mcmc_keeps_the_grasp_that_prior_only_denoising_loses():
+    """With the shipped prior and BowlShelve policy, the sym energy inside MCMC holds the two grippers'
+    relative pose; the same search with prior-only denoising (w/o MCMC) does not."""
+    from bisail.diffusion.policy import TaskPolicy
+    from bisail.tasks import get_task
+
+    prior, policy = MotionPrior.load("models/aloha-prior"), TaskPolicy.load("models/policies/bowl_shelve")
+    task = get_task("bowl_shelve")
+    objective = Objective.parse(task.variations["lamp_above"].objective)
+    residual = {"bmm": [], "no_mcmc": []}
+    for seed in range(2):
+        scene = task.scene(seed, "lamp_above")
+        for method in residual:
+            result = adapt(prior, policy, objective, scene, config=method_config(method),
+                           observation=task.observation(scene), seed=seed)  # fmt: skip
+            residual[method].append(result.residual)
+    assert max(residual["bmm"]) < 0.2 * min(residual["no_mcmc"]), residual
+
+
+def test_bench_unit_scores_every_method_and_resumes_from_its_cache(bowl, tmp_path):
+    from bisail.eval.bench_modulation import BenchSetup, run_bench
+
+    task, _, prior, _ = bowl
+    setup = BenchSetup(task, prior, None, ("posthoc", "bmm"), ("lamp_above",), 1, ModulationConfig(population=8))
+    first = run_bench(setup, tmp_path)
+    assert set(first["rows"]) == {"posthoc", "bmm"}
+    for row in first["rows"].values():
+        assert all(0 <= row[k] <= 100 for k in ("IA", "TA", "CS")) and row["latency_ms"] > 0
+    cached = next(tmp_path.rglob("lamp_above-0.json"))
+    stamp = cached.stat().st_mtime_ns
+    again = run_bench(setup, tmp_path)
+    assert cached.stat().st_mtime_ns == stamp and again["rows"] == first["rows"]  # nothing recomputed
+
+
+def test_the_adapt_command_reports_and_writes_its_files(tmp_path):
+    from clitools import assert_one_line_error, run_cli
+
+    out = tmp_path / "result"
+    proc = run_cli("adapt", "--task", "bowl_shelve", "--variation", "lamp_above", "--no-video", "--out", str(out))
+    assert proc.returncode == 0, proc.stderr
+    assert "intent (IA)" in proc.stdout and "timings" in proc.stdout
+    import json
+
+    report = json.loads((out / "report.json").read_text())
+    assert len(report["motion"]) == 16 and (out / "population.png").stat().st_size > 10_000
+    assert_one_line_error(run_cli("adapt", "--task", "bowl_shelve", "--objective", str(tmp_path / "no.json")),
+                          "no.json", "not found")  # fmt: skip
+    bad = tmp_path / "bad.json"
+    bad.write_text('{"coordination": "sym", "terms": [{"kind": "teleport"}]}')
+    assert_one_line_error(run_cli("adapt", "--task", "bowl_shelve", "--objective", str(bad)), "terms.0")
+    assert_one_line_error(run_cli("adapt", "--task", "bowl_shelve", "--variation", "lamp_above", "--set", "mu=99"),
+                          "mu must be in")  # fmt: skip
+
+
+def test_execution_refuses_a_motion_with_degenerate_rotations(bowl):
+    task, scene, _, _ = bowl
+    motion = torch.zeros(1, 16, 20)
+    with pytest.raises(ShapeError, match="degenerate rotation channels"):
+        task.execute(motion, scene)
