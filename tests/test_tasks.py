@@ -121,3 +121,20 @@ def test_asym_failures_fail_the_task_predicate(name):
     out = task.success(task.execute(torch.cat([good, miss, drop]), scene), scene)
     assert out.ok.tolist() == [True, False, False], out.reasons
     assert any("moved" in r for r in out.reasons[2])
+
+
+def test_steak_flight_is_simulated_physics():
+    """SteakFlip's steak is a free body: lifted without a roll it rides on the blade (friction) and
+    lands nowhere new; rolled, it leaves the blade and ends upside down in the pan."""
+    task = get_task("steak_flip")
+    scene = task.scene(3)
+    lift_only = task.demo(scene, np.random.default_rng(0), noise=0.0, plan={"roll": 0.0})
+    flip = task.demo(scene, np.random.default_rng(0), noise=0.0)
+    ex = task.execute(torch.cat([lift_only, flip]), scene)
+    outcome = task.success(ex, scene)
+    assert not outcome.ok[0] and "the steak is not turned over" in outcome.reasons[0]
+    assert outcome.ok[1], outcome.reasons[1]
+    blade_carried = ex.pos[0, -1, 1] + ex.rot[0, -1, 1] @ scene.held_points["steak.center"].offset
+    np.testing.assert_allclose(ex.held["steak.center"][0, -1], blade_carried, atol=0.003)
+    top = scene.meta["top"] + scene.meta["steak_half"][2]
+    assert abs(ex.held["steak.center"][1, -1, 2] - top) < 0.002  # resting on the pan, upside down

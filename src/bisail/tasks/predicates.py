@@ -73,8 +73,9 @@ def _min_height(ex: Execution, scene: Scene, a: dict[str, Any], _: Execution | N
 
 @_register("max_height")
 def _max_height(ex: Execution, scene: Scene, a: dict[str, Any], _: Execution | None) -> np.ndarray:
-    """The point never goes above ``height``."""
-    return ex.point(a["point"])[..., 2].max(axis=1) <= a["height"]
+    """The point never goes above ``height`` (m, world z; above keypoint ``above`` if given)."""
+    ceiling = a["height"] + (scene.keypoints[a["above"]][2] if "above" in a else 0.0)
+    return ex.point(a["point"])[..., 2].max(axis=1) <= ceiling
 
 
 @_register("height_above")
@@ -158,6 +159,14 @@ def _cuts(ex: Execution, scene: Scene, a: dict[str, Any], _: Execution | None) -
             good &= bool(np.all((ys - mid_y >= a["within"][0]) & (ys - mid_y <= a["within"][1])))
         ok.append(good)
     return np.array(ok, dtype=bool)
+
+
+@_register("flipped")
+def _flipped(ex: Execution, scene: Scene, a: dict[str, Any], _: Execution | None) -> np.ndarray:
+    """A free object ends upside down: its top face's normal (``<object>.top - <object>.center``)
+    points down by more than ``cos`` (default 0.7) at the last state."""
+    up = ex.point(f"{a['object']}.top")[:, -1] - ex.point(f"{a['object']}.center")[:, -1]
+    return up[:, 2] / np.maximum(np.linalg.norm(up, axis=-1), 1e-9) <= -a.get("cos", 0.7)
 
 
 @_register("gripper")

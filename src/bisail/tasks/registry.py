@@ -9,11 +9,12 @@ from bisail.tasks.base import KitchenTask
 from bisail.tasks.bowl_shelve import BowlShelve
 from bisail.tasks.plate_wiping import PlateWiping
 from bisail.tasks.pot_place import PotPlace
+from bisail.tasks.steak_flip import SteakFlip
 from bisail.tasks.stir_fry import StirFry
 from bisail.tasks.vegetable_cutting import VegetableCutting
 
 TASKS: dict[str, type[KitchenTask]] = {
-    cls.name: cls for cls in (BowlShelve, PotPlace, PlateWiping, VegetableCutting, StirFry)
+    cls.name: cls for cls in (BowlShelve, PotPlace, PlateWiping, VegetableCutting, StirFry, SteakFlip)
 }
 
 

@@ -1,0 +1,148 @@
+"""SteakFlip (asym): the left hand holds a pan by its handle, the right flips a steak with a spatula.
+
+Scene: a pan (a flat cylinder with a handle along +y; bodies of the left gripper, which pinches the
+handle's end) held above the table; a spatula (handle along +y and a flat blade) pinched at its
+handle's end by the right gripper, approaching along +y, with the steak resting on the blade (it was
+scooped up before this chunk). The chunk: lift the blade, roll the wrist ~150 degrees about the
+handle's axis so the steak tips over the blade's edge, turns and drops back into the pan, then lift
+away. The steak is a free body: its flight is simulated with MuJoCo physics (``tasks.physics``) along
+the executed motion, the tools welded to the executed end-effector poses. Success: the steak ends
+upside down, resting on the pan with its centre at least 2 cm inside the rim, no unintended contact,
+the holding hand still.
+"""
+
+from __future__ import annotations
+
+from typing import Any, ClassVar
+
+import numpy as np
+import torch
+
+from bisail.core.rotations import so3_exp
+from bisail.tasks.base import Keyframe, KitchenTask, Layout, Outcome, holder_still
+from bisail.tasks.carry import object_in_hand
+from bisail.tasks.execution import Execution
+from bisail.tasks.layout import SIDE_APPROACH, add_obstacles, held_point
+from bisail.tasks.physics import FreeObject, simulate
+from bisail.tasks.predicates import intent_holds
+from bisail.tasks.scene import Scene, SceneObject
+
+IRON, WOOD, STEEL, MEAT = (0.2, 0.2, 0.22, 1.0), (0.6, 0.45, 0.3, 1.0), (0.75, 0.75, 0.78, 1.0), (0.55, 0.22, 0.18, 1.0)
+PAN_HALF = 0.01
+HANDLE_HALF = (0.012, 0.06, 0.008)
+BLADE_HALF = (0.045, 0.04, 0.003)
+STICK_HALF = (0.006, 0.07, 0.005)
+STEAK_HALF = (0.035, 0.04, 0.009)
+SIDES = {"left": (1, 1.0), "right": (1, -1.0), "near": (0, -1.0), "far": (0, 1.0)}
+
+
+class SteakFlip(KitchenTask):
+    name: ClassVar[str] = "steak_flip"
+    category: ClassVar[str] = "asym"
+    coordination: ClassVar[str] = "asym_l"
+    description: ClassVar[str] = "the left hand holds a pan by its handle, the right flips a steak with a spatula"
+    allowed_contacts: ClassVar[tuple[tuple[str, str], ...]] = (
+        ("spatula.blade", "pan"), ("steak", "pan"), ("steak", "left_hand"),
+    )  # fmt: skip
+    observation_keypoints: ClassVar[tuple[str, ...]] = ("pan.center",)
+
+    def layout(self, rng: np.random.Generator, changes: dict[str, Any]) -> Layout:
+        radius = changes.get("pan_radius", 0.11)
+        steak_half = (changes.get("steak_half_length", STEAK_HALF[0]), STEAK_HALF[1],
+                      changes.get("steak_half_height", STEAK_HALF[2]))  # fmt: skip
+        c = np.array([0.17, 0.0, 0.1]) + rng.uniform(-1.0, 1.0, 3) * [0.015, 0.015, 0.01]
+        top = c[2] + PAN_HALF
+        handle = c + np.array([0.0, radius + HANDLE_HALF[1], 0.0])
+        grip = handle + np.array([0.0, HANDLE_HALF[1] - 0.02, 0.0])
+        blade = np.array([c[0] - 0.03, c[1], top + 0.05])
+        stick = blade - np.array([0.0, BLADE_HALF[1] + STICK_HALF[1], 0.0])
+        site = stick - np.array([0.0, STICK_HALF[1] - 0.02, 0.0])  # pinching the handle's end
+        steak = blade + np.array([0.0, 0.0, BLADE_HALF[2] + steak_half[2] + 0.0005])
+        # The right hand holds the spatula's handle turned 60 degrees about it, so that the flip's roll
+        # stays inside the wrist's range.
+        turned = SIDE_APPROACH[1] @ so3_exp(torch.tensor([0.0, 0.0, -np.pi / 3])).numpy()
+        pos, rot = np.stack([grip, site]), np.stack([SIDE_APPROACH[0], turned])
+        held = lambda name, shape, size, at, arm, rgba: SceneObject(  # noqa: E731
+            name, shape, size, at, rgba=rgba, role="held", holder=arm, grasp=object_in_hand(pos[arm], rot[arm], at)
+        )
+        objects = {
+            "pan": held("pan", "cylinder", (radius, PAN_HALF), c, 0, IRON),
+            "pan.handle": held("pan.handle", "box", HANDLE_HALF, handle, 0, IRON),
+            "spatula.handle": held("spatula.handle", "box", STICK_HALF, stick, 1, WOOD),
+            "spatula.blade": held("spatula.blade", "box", BLADE_HALF, blade, 1, STEEL),
+            # In the kinematic model the steak rides on the blade (for pictures and the start state);
+            # its flight after the roll is simulated by physics in ``execute``.
+            "steak": held("steak", "box", steak_half, steak, 1, MEAT),
+        }
+        inner = radius - 0.02
+        surface = np.array([[c[0] - inner, c[1] - inner, top], [c[0] + inner, c[1] + inner, top + 0.04]])
+        low = surface.copy()
+        low[1, 2] = top + 0.09
+        regions = {"pan.surface": surface, "pan.low": low}
+        for name, (axis, sign) in SIDES.items():
+            box = surface.copy()
+            box[0 if sign > 0 else 1, axis] = c[axis] + sign * 0.02
+            regions[f"pan.{name}"] = box
+        keypoints = {
+            "pan.center": np.array([c[0], c[1], top]),
+            "pan.above": np.array([c[0], c[1], top + 0.18]),
+            "pan.handle_end": grip.copy(),
+            "steak.start": steak.copy(),
+        }
+        points = {
+            "spatula.center": held_point(1, site, rot[1], blade),
+            "spatula.tip": held_point(1, site, rot[1], blade + np.array([0.0, BLADE_HALF[1], 0.0])),
+            "spatula.edge": held_point(1, site, rot[1], blade + np.array([BLADE_HALF[0], 0.0, 0.0])),
+            "steak.center": held_point(1, site, rot[1], steak),
+            "steak.top": held_point(1, site, rot[1], steak + np.array([0.0, 0.0, steak_half[2]])),
+        }
+        layout = Layout(objects, keypoints, regions, points, pos, rot, np.array([0.0, 0.0]))
+        layout.meta.update(top=top, radius=radius, steak_half=steak_half)
+        add_obstacles(layout, changes.get("obstacles", []))
+        return layout
+
+    def keyframes(self, scene: Scene, rng: np.random.Generator, noise: float, plan: dict[str, Any]) -> list[Keyframe]:
+        lift = plan.get("lift", 0.06) + noise * rng.normal(0.0, 0.004)
+        roll = np.radians(plan.get("roll", 150.0) + noise * rng.normal(0.0, 4.0))
+        shift = np.array([plan.get("dx", 0.0), plan.get("dy", 0.0), 0.0]) + noise * rng.normal(0.0, 0.003, 3) * [
+            1,
+            1,
+            0,
+        ]
+        start_pos, start_rot = scene.start.pos, scene.start.rot
+        up = start_pos.copy()
+        up[1] += shift + np.array([0.0, 0.0, lift])
+        rolled = start_rot.copy()
+        axis = np.array([0.0, 0.0, 1.0])  # the approach axis: the spatula's handle
+        rolled[1] = start_rot[1] @ so3_exp(torch.as_tensor(axis * roll)).numpy()
+        away = up.copy()
+        away[1, 2] += plan.get("away", 0.04)
+        return [
+            Keyframe(0.3, up, start_rot, scene.start.grip),
+            Keyframe(0.6, up, rolled, scene.start.grip),
+            Keyframe(0.75, up, rolled, scene.start.grip),
+            Keyframe(1.0, away, rolled, scene.start.grip),
+        ]
+
+    def execute(self, motion: Any, scene: Scene) -> Execution:
+        """Kinematic tracking, then the steak's flight by physics: ``held["steak.center"]`` and
+        ``held["steak.top"]`` become the simulated steak's (the last state after it has landed)."""
+        ex = super().execute(motion, scene)
+        half = scene.meta["steak_half"]
+        steak = FreeObject("steak", half, 0.2, scene.objects["steak"].pos, np.eye(3))
+        traj = simulate(scene, ex, (steak,))
+        ex.held["steak.center"] = traj.pos["steak"]
+        ex.held["steak.top"] = traj.pos["steak"] + traj.rot["steak"][..., :, 2] * half[2]
+        return ex
+
+    def goal_reached(self, execution: Execution, scene: Scene) -> Outcome:
+        flipped = intent_holds({"kind": "flipped", "object": "steak"}, execution, scene)
+        centre = execution.held["steak.center"][:, -1]
+        c, top = scene.keypoints["pan.center"], scene.meta["top"]
+        inside = np.linalg.norm(centre[:, :2] - c[:2], axis=-1) <= scene.meta["radius"] - 0.02
+        resting = np.abs(centre[:, 2] - (top + scene.meta["steak_half"][2])) <= 0.01
+        return Outcome.combine(
+            Outcome.check(flipped, "the steak is not turned over"),
+            Outcome.check(inside & resting, "the steak did not land in the pan"),
+            holder_still(execution, scene),
+        )
