@@ -21,7 +21,6 @@ from bisail.tasks.execution import Execution
 from bisail.tasks.scene import Scene, SceneObject
 
 TIMESTEP = 0.002
-DEBUG = False
 
 
 @dataclass(frozen=True)
@@ -139,8 +138,6 @@ def simulate(
             if k == t - 1:
                 for _ in range(int(settle / TIMESTEP)):
                     mujoco.mj_step(model, data)
-            if DEBUG:
-                print(k, data.geom_xpos[model.geom("pan").id].round(3), data.xpos[list(ids.values())[0]].round(3), data.ncon)
             for n, bid in ids.items():
                 pos[n][i, k] = data.xpos[bid]
                 rot[n][i, k] = data.xmat[bid].reshape(3, 3)
