@@ -243,7 +243,7 @@ def test_the_adapt_command_reports_and_writes_its_files(tmp_path):
     out = tmp_path / "result"
     proc = run_cli("adapt", "--task", "bowl_shelve", "--variation", "lamp_above", "--no-video", "--out", str(out))
     assert proc.returncode == 0, proc.stderr
-    assert "intent (IA)" in proc.stdout and "timings" in proc.stdout
+    assert "intent (IA" in proc.stdout and "timings" in proc.stdout
     import json
 
     report = json.loads((out / "report.json").read_text())

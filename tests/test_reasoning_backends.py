@@ -228,3 +228,30 @@ def test_unusable_replies_are_retried_with_the_reason_then_handed_to_the_fallbac
     with Replay([(200, _completion(bad), 0.0)] * 2) as server:
         with pytest.raises(BackendError, match="no usable objective"):
             ask_objective(_backend(server), MESSAGES, attempts=2)
+
+
+def test_esa_cot_messages_and_the_llm_rows_of_table_one():
+    from bisail.eval.bench_reasoning import bench_reasoning
+    from bisail.reasoning.esa_cot import messages
+    from bisail.tasks import get_task
+
+    scene = get_task("bowl_shelve").scene(0, "vase_in_path")
+    msgs = messages("mind the vase", scene, "carry a bowl", "esa_cot", image_png=b"\x89PNG fake")
+    assert msgs[0]["role"] == "system" and "augmentation:" in msgs[0]["content"] and "vase" in msgs[0]["content"]
+    assert len(msgs) == 1 + 2 * 20 + 1  # system, 20 demonstrations as user/assistant turns, the request
+    assert json.loads(msgs[2]["content"])["objective"]["terms"]  # a demonstration answer is an objective
+    assert msgs[-1]["content"][1]["image_url"]["url"].startswith("data:image/png;base64,")
+    assert "intent:" not in messages("x", scene, "c", "no_intent")[0]["content"]
+
+    class Canned:  # an endpoint that always answers the same valid objective
+        name = "canned"
+
+        def complete(self, conversation, schema=None):
+            return json.dumps(GOOD["objective"])
+
+    rows = bench_reasoning(Canned(), ("few_shot",))["rows"]
+    assert set(rows) == {"offline", "offline (held-out paraphrases)", "canned: few_shot"}
+    # the canned answer names BowlShelve's shelf: executable in BowlShelve scenes only (the other tasks
+    # refuse its names, twice, and count 0), and never the whole annotated objective of any item
+    canned = rows["canned: few_shot"]
+    assert canned["RA"] == 0 and 10 < canned["ER"] < 25

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import sys
 
-from bisail.cli import modulate, prior, robot, tasks  # noqa: F401  (register their commands)
+from bisail.cli import modulate, prior, reasoning, robot, tasks  # noqa: F401  (register their commands)
 from bisail.cli.common import app
 from bisail.core.errors import BisailError
 

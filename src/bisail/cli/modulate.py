@@ -60,78 +60,117 @@ SetOpt = Annotated[list[str] | None, typer.Option("--set", help="Override a Modu
 @app.command("adapt")
 def adapt_cmd(
     task: TaskOpt = "bowl_shelve",
-    variation: Annotated[str | None, typer.Option(help="A variation of the task (its objective and scene).")] = None,
+    variation: Annotated[
+        str | None, typer.Option(help="A variation of the task (its scene; its objective without --feedback).")
+    ] = None,
+    feedback: Annotated[
+        str | None, typer.Option(help="What the person says: reason -> modulate -> execute -> reflect.")
+    ] = None,
     objective: Annotated[Path | None, typer.Option(help="An Objective JSON file instead of the annotated one.")] = None,
     seed: Annotated[int, typer.Option(help="Scene seed (object poses) and sampler seed.")] = 0,
     method: Annotated[str, typer.Option(help="bmm or a baseline (bisail bench modulation lists them).")] = "bmm",
+    backend: Annotated[str, typer.Option(help="Reasoning backend for --feedback: offline or openai.")] = "offline",
+    model: Annotated[str | None, typer.Option(help="LLM model (or BISAIL_LLM_MODEL).")] = None,
+    base_url: Annotated[str | None, typer.Option(help="LLM endpoint (or BISAIL_LLM_BASE_URL).")] = None,
+    retries: Annotated[int, typer.Option(min=0, help="Reflection rounds after the first, with --feedback.")] = 3,
     prior: PriorOpt = Path("models/aloha-prior"),
     policy: PolicyOpt = "auto",
     out: Annotated[Path, typer.Option(help="Folder for the video, the plot and report.json.")] = Path("out/adapt"),
     video: Annotated[bool, typer.Option(help="Render original vs adapted (headless MuJoCo).")] = True,
     overrides: SetOpt = None,
 ) -> None:
-    """Adapt the task's skill to an objective: modulate, execute in the simulator, report the outcome."""
+    """Adapt the task's skill: to what a person says (--feedback: reason, modulate, execute, reflect,
+    up to --retries more rounds), to a variation's annotated objective, or to an Objective file."""
     import torch
 
+    from bisail.cli.reasoning import make_backend, print_reasoning
     from bisail.core.errors import ObjectiveError, TaskError
     from bisail.core.motion import decode
     from bisail.eval.bench_modulation import BenchSetup, original_motion
     from bisail.eval.modulation_plots import plot_population
     from bisail.modulation import adapt, coordination_error
+    from bisail.reasoning.esa_cot import reason
     from bisail.reasoning.objective import Objective
+    from bisail.reasoning.reflection import reflect
     from bisail.reasoning.rewards import reward
     from bisail.tasks import get_task
     from bisail.tasks.predicates import intent_holds
 
     t = get_task(task)
     var = t.variation(variation)
-    if objective is not None:
+    scene = t.scene(seed, variation)
+    steps: dict[str, str] = {}
+    if feedback is not None:
+        reasoning, log = reason(feedback, scene, make_backend(backend, model, base_url))
+        print_reasoning(reasoning, log)
+        goal, steps = reasoning.objective, reasoning.steps
+    elif objective is not None:
         if not objective.is_file():
             raise ObjectiveError(f"{objective}: objective file not found")
         goal = Objective.parse(objective.read_text(), source=str(objective))
     elif var is not None:
         goal = Objective.parse(var.objective, source=f"{task}/{variation} objective")
     else:
-        raise TaskError("adapt needs --variation (its annotated objective) or --objective FILE")
+        raise TaskError("adapt needs --feedback TEXT, --variation (its annotated objective) or --objective FILE")
     config = _config(method, overrides or [])
     base, pol = _models(task, prior, policy)
-    scene = t.scene(seed, variation)
     setup = BenchSetup(t, base, pol, (method,), (), 0, config)
     original = original_motion(setup, scene, seed)
-    result = adapt(base, pol, goal, scene, config=config, observation=t.observation(scene), original=original,
-                   seed=seed)  # fmt: skip
-    ex = t.execute(torch.cat([result.motion, original]), scene)
-    task_ok = t.success(ex, scene)
-    intent = intent_holds(var.intent, ex, scene) if var is not None else None
-    pos_err, rot_err = coordination_error(goal.coordination, _poses(ex, 0), _poses(ex, 1), config.hold_other)
     sp = torch.as_tensor(scene.start.pos, dtype=torch.float32)[None]
     sr = torch.as_tensor(scene.start.rot, dtype=torch.float32)[None]
     orig_poses = decode(original, sp, sr)
-    orig_reward = float(reward(goal, orig_poses, scene, orig_poses)[0])
-
-    table = Table(title=f"{task} / {variation or 'custom objective'} (seed {seed}, {method})")
-    for col in ("", "original", "adapted"):
-        table.add_column(col, justify="right" if col else "left")
-    table.add_row("reward", f"{orig_reward:.4f}", f"{result.reward:.4f}")
-    if intent is not None:
-        table.add_row("intent (IA)", str(bool(intent[1])), str(bool(intent[0])))
-    table.add_row("task (TA)", str(bool(task_ok.ok[1])), str(bool(task_ok.ok[0])))
-    table.add_row(f"coordination {goal.coordination} (CS)", "-", f"{pos_err[0] * 100:.2f} cm / {rot_err[0]:.3f} rad")
-    console.print(table)
-    if not task_ok.ok[0]:
-        console.print("task predicate: " + "; ".join(task_ok.reasons[0]))
-    times = " ".join(f"{k} {1000 * v:.0f} ms" for k, v in result.timings.items())
-    console.print(f"timings: {times}; network calls {result.calls}")
+    rounds = []
+    for k in range(1 + (retries if feedback is not None else 0)):
+        result = adapt(base, pol, goal, scene, config=config, observation=t.observation(scene), original=original,
+                       seed=seed + k)  # fmt: skip
+        ex = t.execute(torch.cat([result.motion, original]), scene)
+        task_ok = t.success(ex, scene)
+        intent = intent_holds(var.intent, ex, scene) if var is not None else None
+        pos_err, rot_err = coordination_error(goal.coordination, _poses(ex, 0), _poses(ex, 1), config.hold_other)
+        orig_reward = float(reward(goal, orig_poses, scene, orig_poses)[0])
+        table = Table(title=f"{task} / {variation or 'nominal scene'} (seed {seed}, {method}) — round {k + 1}")
+        for col in ("", "original", "adapted"):
+            table.add_column(col, justify="right" if col else "left")
+        table.add_row("reward", f"{orig_reward:.4f}", f"{result.reward:.4f}")
+        if intent is not None:
+            table.add_row("intent (IA, ground truth)", str(bool(intent[1])), str(bool(intent[0])))
+        table.add_row("task (TA)", str(bool(task_ok.ok[1])), str(bool(task_ok.ok[0])))
+        table.add_row(
+            f"coordination {goal.coordination} (CS)", "-", f"{pos_err[0] * 100:.2f} cm / {rot_err[0]:.3f} rad"
+        )
+        console.print(table)
+        if not task_ok.ok[0]:
+            console.print("task predicate: " + "; ".join(task_ok.reasons[0]))
+        times = " ".join(f"{name} {1000 * v:.0f} ms" for name, v in result.timings.items())
+        console.print(f"timings: {times}; network calls {result.calls}")
+        entry = {"objective": goal.model_dump(), **result.summary(), "original_reward": orig_reward,
+                 "intent": None if intent is None else bool(intent[0]), "task_success": bool(task_ok.ok[0]),
+                 "task_reasons": task_ok.reasons[0], "coordination_error": [float(pos_err[0]), float(rot_err[0])],
+                 "motion": result.motion[0].tolist()}  # fmt: skip
+        rounds.append(entry)
+        if feedback is None:
+            break
+        verdict = reflect(goal, ex, bool(task_ok.ok[0]), task_ok.reasons[0], scene, _poses(ex, 1))
+        entry["reflection"] = {"success": verdict.success, "fired": verdict.fired, "unmet": verdict.unmet}
+        console.print(
+            f"reflection: delta = {int(verdict.success)}"
+            + (f"; unmet: {', '.join(verdict.unmet)}" if verdict.unmet else "")
+        )
+        for rule in verdict.fired:
+            console.print(f"  rule: {rule}")
+        if verdict.success or not verdict.fired or k == retries:
+            if not verdict.success:
+                console.print("stopping: " + ("no rule applies" if not verdict.fired else f"{retries} retries used"))
+            break
+        goal = verdict.objective
 
     out.mkdir(parents=True, exist_ok=True)
-    plot = plot_population(result, scene, out / "population.png", f"{task} / {variation or objective} — {method}")
-    report = {
-        "task": task, "variation": variation, "seed": seed, "method": method, "objective": goal.model_dump(),
-        "config": config.to_dict(), **result.summary(), "original_reward": orig_reward,
-        "intent": None if intent is None else bool(intent[0]), "task_success": bool(task_ok.ok[0]),
-        "task_reasons": task_ok.reasons[0], "coordination_error": [float(pos_err[0]), float(rot_err[0])],
-        "motion": result.motion[0].tolist(), "original": original[0].tolist(),
-    }  # fmt: skip
+    plot = plot_population(
+        result, scene, out / "population.png", f"{task} / {variation or feedback or objective} — {method}"
+    )
+    report = {"task": task, "variation": variation, "seed": seed, "method": method, "feedback": feedback,
+              "reasoning": steps, "config": config.to_dict(), "rounds": rounds, **rounds[-1],
+              "original": original[0].tolist()}  # fmt: skip
     write_json(out / "report.json", report)
     console.print(f"wrote {plot} and {out / 'report.json'}")
     if video:

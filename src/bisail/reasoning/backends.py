@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 from typing import Any, Protocol
 
 from bisail.core.errors import BisailError, ConfigError
-from bisail.reasoning.reply import ReasonedObjective, parse_reply
+from bisail.reasoning.reply import parse_reply
 
 Message = dict[str, Any]
 
@@ -126,8 +126,8 @@ def ask_objective(
     scene: Any | None = None,
     schema: dict[str, Any] | None = None,
     attempts: int = 2,
-    on_failure: Callable[[str], ReasonedObjective] | None = None,
-) -> tuple[ReasonedObjective, list[str]]:
+    on_failure: Callable[[str], Any] | None = None,
+) -> tuple[Any, list[str]]:
     """Ask until a reply validates (``attempts`` replies at most, each retry told what was wrong);
     returns the objective and a log. Without a valid reply: ``on_failure(reason)`` if given (the log
     says so), else the last reason as a ``BisailError``."""

@@ -19,7 +19,7 @@ from bisail.reasoning.objective import Objective
 
 MAX_REPLY_CHARS = 1_000_000
 MAX_DEPTH = 32
-STEPS = ("intent", "context", "augmentation")  # the ESA-CoT steps before the objective
+STEPS = ("intent", "context", "augmentation", "reasoning")  # the steps before the objective (CoT: "reasoning")
 
 
 class ReplyError(ObjectiveError):

@@ -1,0 +1,60 @@
+# Held-out paraphrases for the offline reasoner, written after its lexicon and never used to tune it:
+# RA on these (bisail bench reasoning, row "offline (held-out paraphrases)") measures how far the
+# parser generalises beyond the variation dataset's own phrasings.
+items:
+  - {task: bowl_shelve, variation: tall_bowl, feedback: "that bowl is a lot deeper, you'll crush its bottom on the board"}
+  - {task: bowl_shelve, variation: short_bowl, feedback: "lower, it's dropping from too high"}
+  - {task: bowl_shelve, variation: ladle_in_bowl, feedback: "with the ladle in it, it only fits on the top shelf"}
+  - {task: bowl_shelve, variation: vase_in_path, feedback: "please carry it over the vase"}
+  - {task: bowl_shelve, variation: lamp_above, feedback: "the lamp is low, go underneath it"}
+  - {task: bowl_shelve, variation: cup_on_shelf, feedback: "stop short, there's a mug at the back"}
+  - {task: bowl_shelve, variation: top_shelf, feedback: "top shelf please"}
+  - {task: bowl_shelve, variation: left_side, feedback: "a bit to the left"}
+  - {task: bowl_shelve, variation: right_side, feedback: "put the bowl more to the right"}
+  - {task: bowl_shelve, variation: carry_higher, feedback: "raise it higher as you move"}
+  - {task: pot_place, variation: tall_pot, feedback: "this is a taller pot, don't bang it on the stove"}
+  - {task: pot_place, variation: short_pot, feedback: "set it all the way down, don't let it drop"}
+  - {task: pot_place, variation: full_pot, feedback: "it's full, don't spill it"}
+  - {task: pot_place, variation: kettle_in_path, feedback: "lift it over the kettle"}
+  - {task: pot_place, variation: pan_on_burner, feedback: "that burner is occupied, use the other one"}
+  - {task: pot_place, variation: range_hood, feedback: "careful, the hood is right above you"}
+  - {task: pot_place, variation: right_burner, feedback: "the right burner please"}
+  - {task: pot_place, variation: back_of_burner, feedback: "move it further back"}
+  - {task: pot_place, variation: carry_higher, feedback: "carry it higher"}
+  - {task: plate_wiping, variation: big_plate, feedback: "wipe the whole plate, it's a big one"}
+  - {task: plate_wiping, variation: small_plate, feedback: "don't go off the edge of the plate"}
+  - {task: plate_wiping, variation: long_platter, feedback: "clean the full length of the platter"}
+  - {task: plate_wiping, variation: faucet_above, feedback: "the tap is in the way, stick to the near half"}
+  - {task: plate_wiping, variation: cup_on_plate, feedback: "go around the cup, do the right side"}
+  - {task: plate_wiping, variation: knife_on_plate, feedback: "leave the knife, clean the left"}
+  - {task: plate_wiping, variation: left_half, feedback: "just the left side"}
+  - {task: plate_wiping, variation: right_half, feedback: "the right half only"}
+  - {task: plate_wiping, variation: far_half, feedback: "clean the far side of the plate"}
+  - {task: vegetable_cutting, variation: thick_carrot, feedback: "cut all the way down to the board"}
+  - {task: vegetable_cutting, variation: thin_carrot, feedback: "stop before the board, it's thin"}
+  - {task: vegetable_cutting, variation: short_carrot, feedback: "it's a short carrot, keep the cuts on it"}
+  - {task: vegetable_cutting, variation: jar_beside, feedback: "watch out for the jar"}
+  - {task: vegetable_cutting, variation: second_carrot, feedback: "keep away from the other carrot"}
+  - {task: vegetable_cutting, variation: peeler_on_board, feedback: "the peeler is in the way"}
+  - {task: vegetable_cutting, variation: thin_slices, feedback: "thinner slices please"}
+  - {task: vegetable_cutting, variation: thick_slices, feedback: "make thicker slices"}
+  - {task: vegetable_cutting, variation: near_tip, feedback: "slice near the tip"}
+  - {task: stir_fry, variation: big_pan, feedback: "stir the whole pan"}
+  - {task: stir_fry, variation: small_pan, feedback: "keep it inside the pan, it's small"}
+  - {task: stir_fry, variation: more_food, feedback: "there's more food, stay on top"}
+  - {task: stir_fry, variation: lid_far, feedback: "avoid the lid, stir near me"}
+  - {task: stir_fry, variation: egg_left, feedback: "keep off the egg, stir the right half"}
+  - {task: stir_fry, variation: tongs_right, feedback: "avoid the tongs, do the left half"}
+  - {task: stir_fry, variation: left_side, feedback: "only the left side please"}
+  - {task: stir_fry, variation: right_side, feedback: "stir on the right"}
+  - {task: stir_fry, variation: near_side, feedback: "stir the front half"}
+  - {task: steak_flip, variation: small_pan, feedback: "the pan is small, land it in the middle"}
+  - {task: steak_flip, variation: big_steak, feedback: "it's long, flip it further back"}
+  - {task: steak_flip, variation: thick_steak, feedback: "it's thick, go higher before flipping"}
+  - {task: steak_flip, variation: hood_above, feedback: "watch out for the hood"}
+  - {task: steak_flip, variation: shaker_in_pan, feedback: "don't land it on the shaker"}
+  - {task: steak_flip, variation: sauce_spot, feedback: "avoid the sauce, flip it left"}
+  - {task: steak_flip, variation: near_side, feedback: "flip it toward me"}
+  - {task: steak_flip, variation: left_side, feedback: "flip it to the left"}
+  - {task: steak_flip, variation: right_side, feedback: "flip it to the right half"}
+  - {task: steak_flip, variation: keep_low, feedback: "keep the spatula low"}

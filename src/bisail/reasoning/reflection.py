@@ -1,0 +1,79 @@
+"""Closed-loop reflection (paper Sec. IV-D), the offline backend's explicit rules.
+
+After execution, ``reflect`` looks at the executed motion, the task predicate's verdict and the
+objective's terms measured on the *executed* poses, and returns a refined objective with a success
+flag delta and the rules that fired:
+
+- a collision with a scene object that no term keeps away from adds a keep-away term for it
+  ("collision -> keep away"); one that a term already avoids counts as that term's missed margin;
+- a keep-away term whose margin the execution missed widens it by half ("missed margin -> widen");
+- a reach term whose target the execution missed doubles its weight and halves its tolerance
+  ("unmet target -> tighten").
+
+delta = 1 when the task predicate holds and every term is met (its cost within 5 mm or 0.05).
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from typing import Any
+
+import torch
+
+from bisail.core.motion import BimanualPoses
+from bisail.reasoning.objective import KeepAway, Objective, Reach
+from bisail.reasoning.rewards import term_reward
+
+MET = 0.005
+
+
+@dataclass
+class Reflection:
+    objective: Objective
+    success: bool
+    fired: list[str] = field(default_factory=list)
+    unmet: list[str] = field(default_factory=list)
+
+
+def executed_poses(execution: Any, i: int = 0) -> BimanualPoses:
+    return BimanualPoses(*(torch.as_tensor(a[i : i + 1]) for a in (execution.pos, execution.rot, execution.grip)))
+
+
+def reflect(
+    objective: Objective, execution: Any, task_ok: bool, reasons: list[str], scene: Any, original: BimanualPoses
+) -> Reflection:
+    """Refine ``objective`` after one execution (motion 0 of ``execution``); see the module docstring."""
+    poses = executed_poses(execution)
+    terms = list(objective.terms)
+    fired, unmet = [], []
+    for k, term in enumerate(terms):
+        cost = -float(term_reward(term, poses, scene, original)[0]) / term.weight
+        if cost <= MET or term.kind == "coverage":
+            continue
+        unmet.append(f"{term.kind} {getattr(term, 'target', None) or getattr(term, 'obstacle', None) or ''}".strip())
+        if isinstance(term, KeepAway):
+            terms[k] = term.model_copy(update={"margin": min(1.0, term.margin * 1.5)})
+            fired.append(
+                f"missed margin -> widen: keep_away {term.obstacle} margin {term.margin:.3f} -> {terms[k].margin:.3f}"
+            )
+        elif isinstance(term, Reach):
+            terms[k] = term.model_copy(update={"weight": min(100.0, term.weight * 2), "tolerance": term.tolerance / 2})
+            fired.append(f"unmet target -> tighten: reach {term.target} weight {term.weight:g} -> {terms[k].weight:g}")
+    hit = set()
+    kept_away = {t.obstacle for t in terms if isinstance(t, KeepAway)}
+    for reason in reasons:
+        m = re.search(r"contact (\S+) - (\S+)", reason)
+        if not m:
+            continue
+        for name in m.groups():
+            if name in scene.objects and scene.objects[name].holder is None and name not in hit:
+                hit.add(name)
+                if name in kept_away:
+                    continue  # its margin is widened above
+                point = next((p for p in scene.held_points), "right")
+                terms.append(KeepAway(point=point, obstacle=name, margin=0.05, weight=2.0))
+                fired.append(f"collision -> keep away: {name} (from {point}, 5 cm)")
+    refined = objective.model_copy(update={"terms": terms[:16]})
+    success = task_ok and not unmet and not hit
+    return Reflection(Objective.model_validate(refined.model_dump()), success, fired, unmet)
