@@ -100,8 +100,12 @@ def adapt_cmd(
     var = t.variation(variation)
     scene = t.scene(seed, variation)
     steps: dict[str, str] = {}
+    config = _config(method, overrides or [])
+    base, pol = _models(task, prior, policy)
+    setup = BenchSetup(t, base, pol, (method,), (), 0, config)
+    original = original_motion(setup, scene, seed)
     if feedback is not None:
-        reasoning, log = reason(feedback, scene, make_backend(backend, model, base_url))
+        reasoning, log = reason(feedback, scene, make_backend(backend, model, base_url), motion=original)
         print_reasoning(reasoning, log)
         goal, steps = reasoning.objective, reasoning.steps
     elif objective is not None:
@@ -112,10 +116,6 @@ def adapt_cmd(
         goal = Objective.parse(var.objective, source=f"{task}/{variation} objective")
     else:
         raise TaskError("adapt needs --feedback TEXT, --variation (its annotated objective) or --objective FILE")
-    config = _config(method, overrides or [])
-    base, pol = _models(task, prior, policy)
-    setup = BenchSetup(t, base, pol, (method,), (), 0, config)
-    original = original_motion(setup, scene, seed)
     sp = torch.as_tensor(scene.start.pos, dtype=torch.float32)[None]
     sr = torch.as_tensor(scene.start.rot, dtype=torch.float32)[None]
     orig_poses = decode(original, sp, sr)

@@ -54,6 +54,36 @@ def scene_summary(scene: Any) -> dict[str, str]:
     }
 
 
+def scene_image(scene: Any, width: int = 640, height: int = 480) -> bytes:
+    """A PNG of the scene at its start state (what the LLM is shown)."""
+    import io
+
+    from PIL import Image
+
+    from bisail.tasks import get_task
+    from bisail.tasks.render import render_states
+
+    robot = get_task(scene.task, scene.embodiment).robot_for(scene)
+    frame = render_states(robot, scene, scene.start.q[None], scene.start.grip[None], width, height)[0]
+    buffer = io.BytesIO()
+    Image.fromarray(frame).save(buffer, format="PNG")
+    return buffer.getvalue()
+
+
+def motion_summary(motion: Any, scene: Any) -> str:
+    """One line on a relative motion ``(1, 16, 20)``: where each hand goes from the start."""
+    import torch
+
+    from bisail.core.motion import decode
+
+    pos = torch.as_tensor(scene.start.pos, dtype=torch.float32)[None]
+    rot = torch.as_tensor(scene.start.rot, dtype=torch.float32)[None]
+    p = decode(motion.float(), pos, rot).pos[0].numpy()  # (16, 2, 3)
+    parts = [f"{side} hand from {_fmt(p[0, a])} to {_fmt(p[-1, a])} (highest z {p[:, a, 2].max():.2f})"
+             for a, side in enumerate(("left", "right"))]  # fmt: skip
+    return "; ".join(parts)
+
+
 def _answer(item: ReasoningItem, steps: tuple[str, ...]) -> str:
     body: dict[str, Any] = {k: item.chain[k] for k in steps if k in item.chain}
     if "reasoning" in steps:
@@ -108,17 +138,22 @@ def reason(
     image_png: bytes | None = None,
     fallback: bool = True,
     perception: Any | None = None,
+    motion: Any | None = None,
 ) -> tuple[Reasoning, list[str]]:
     """Feedback -> (Reasoning, log). ``backend`` None: the offline reasoner. With a backend whose
     replies stay unusable, the offline reasoner answers if ``fallback`` (the log says so).
-    ``perception`` (a ``Perception``) adds perceived keypoints to the embodied augmentation."""
+    ``perception`` (a ``Perception``) adds perceived keypoints to the embodied augmentation; an LLM is
+    also shown the rendered scene (unless ``image_png`` is given) and ``motion`` (the current motion
+    ``(1, 16, 20)``) summarised."""
     offline = OfflineReasoner()
     perceived = perception.keypoints(scene) if perception is not None else {}
     if backend is None:
         log = ["offline: grounded in the scene"] + ([f"perception: {len(perceived)} keypoints"] if perceived else [])
         return offline.reason(feedback, scene, perceived=perceived), log
     context = offline.data["tasks"].get(scene.task, {}).get("context", scene.task)
-    msgs = messages(feedback, scene, context, variant, image_png=image_png, perceived=perceived)
+    image_png = image_png if image_png is not None else scene_image(scene)
+    summary = motion_summary(motion, scene) if motion is not None else "the task's nominal skill"
+    msgs = messages(feedback, scene, context, variant, image_png=image_png, motion=summary, perceived=perceived)
     on_failure = (lambda reason: offline.reason(feedback, scene)) if fallback else None
     result, log = ask_objective(backend, msgs, scene, objective_json_schema(), on_failure=on_failure)
     if isinstance(result, Reasoning):
