@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Any
 
 import numpy as np
@@ -35,6 +36,18 @@ def side_grasp(
 def held_point(arm: int, ee_pos: np.ndarray, ee_rot: np.ndarray, world: np.ndarray) -> HeldPoint:
     """The world point ``world (3,)``, fixed in arm ``arm``'s end-effector frame at ``(ee_pos, ee_rot)``."""
     return HeldPoint(arm, ee_rot.T @ (np.asarray(world, dtype=np.float64) - ee_pos))
+
+
+def holding(pos: np.ndarray, rot: np.ndarray) -> Callable[..., SceneObject]:
+    """A maker of held objects for the start end-effector poses ``pos (2, 3)``, ``rot (2, 3, 3)``:
+    ``held(name, shape, size, at, arm, rgba)`` is an upright object at ``at`` in arm ``arm``'s hand."""
+    from bisail.tasks.carry import object_in_hand
+
+    def held(name: str, shape: str, size: tuple, at: np.ndarray, arm: int, rgba: tuple) -> SceneObject:
+        grasp = object_in_hand(pos[arm], rot[arm], at)
+        return SceneObject(name, shape, size, at, rgba=rgba, role="held", holder=arm, grasp=grasp)  # type: ignore[arg-type]
+
+    return held
 
 
 def add_obstacles(layout: Any, specs: list[dict[str, Any]]) -> None:

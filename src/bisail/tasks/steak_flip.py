@@ -20,12 +20,11 @@ import torch
 
 from bisail.core.rotations import so3_exp
 from bisail.tasks.base import Keyframe, KitchenTask, Layout, Outcome, holder_still
-from bisail.tasks.carry import object_in_hand
 from bisail.tasks.execution import Execution
-from bisail.tasks.layout import SIDE_APPROACH, add_obstacles, held_point
+from bisail.tasks.layout import SIDE_APPROACH, add_obstacles, held_point, holding
 from bisail.tasks.physics import FreeObject, simulate
 from bisail.tasks.predicates import intent_holds
-from bisail.tasks.scene import Scene, SceneObject
+from bisail.tasks.scene import Scene
 
 IRON, WOOD, STEEL, MEAT = (0.2, 0.2, 0.22, 1.0), (0.6, 0.45, 0.3, 1.0), (0.75, 0.75, 0.78, 1.0), (0.55, 0.22, 0.18, 1.0)
 PAN_HALF = 0.01
@@ -62,9 +61,7 @@ class SteakFlip(KitchenTask):
         # stays inside the wrist's range.
         turned = SIDE_APPROACH[1] @ so3_exp(torch.tensor([0.0, 0.0, -np.pi / 3])).numpy()
         pos, rot = np.stack([grip, site]), np.stack([SIDE_APPROACH[0], turned])
-        held = lambda name, shape, size, at, arm, rgba: SceneObject(  # noqa: E731
-            name, shape, size, at, rgba=rgba, role="held", holder=arm, grasp=object_in_hand(pos[arm], rot[arm], at)
-        )
+        held = holding(pos, rot)
         objects = {
             "pan": held("pan", "cylinder", (radius, PAN_HALF), c, 0, IRON),
             "pan.handle": held("pan.handle", "box", HANDLE_HALF, handle, 0, IRON),

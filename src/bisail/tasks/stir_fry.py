@@ -15,11 +15,10 @@ from typing import Any, ClassVar
 import numpy as np
 
 from bisail.tasks.base import Keyframe, KitchenTask, Layout, Outcome, holder_still
-from bisail.tasks.carry import object_in_hand
 from bisail.tasks.execution import Execution
-from bisail.tasks.layout import DOWN, SIDE_APPROACH, add_obstacles, held_point
+from bisail.tasks.layout import DOWN, SIDE_APPROACH, add_obstacles, held_point, holding
 from bisail.tasks.predicates import intent_holds
-from bisail.tasks.scene import Scene, SceneObject
+from bisail.tasks.scene import Scene
 
 IRON, FOOD, WOOD = (0.2, 0.2, 0.22, 1.0), (0.85, 0.65, 0.3, 1.0), (0.6, 0.45, 0.3, 1.0)
 HANDLE_HALF = (0.012, 0.06, 0.008)
@@ -49,9 +48,7 @@ class StirFry(KitchenTask):
         stick = site - np.array([0.0, 0.0, 0.02 + STICK_HALF[2]])
         blade = site - np.array([0.0, 0.0, TIP_BELOW_SITE - BLADE_HALF[2]])
         pos, rot = np.stack([grip, site]), np.stack([SIDE_APPROACH[0], DOWN[1]])
-        held = lambda name, shape, size, at, arm, rgba: SceneObject(  # noqa: E731
-            name, shape, size, at, rgba=rgba, role="held", holder=arm, grasp=object_in_hand(pos[arm], rot[arm], at)
-        )
+        held = holding(pos, rot)
         objects = {
             "pan": held("pan", "cylinder", (radius, half), pan, 0, FOOD),
             "pan.handle": held("pan.handle", "box", HANDLE_HALF, handle, 0, IRON),
