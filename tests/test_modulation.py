@@ -9,7 +9,7 @@ import pytest
 import torch
 
 from bisail.core import CheckpointError
-from bisail.core.errors import ObjectiveError, ShapeError
+from bisail.core.errors import ConfigError, ObjectiveError, ShapeError
 from bisail.core.motion import BimanualPoses, decode
 from bisail.core.normalizer import MotionNormalizer
 from bisail.core.rotations import make_pose, se3_exp
@@ -177,8 +177,14 @@ def test_adapt_returns_the_best_of_the_last_population_with_its_report(bowl):
 
 @pytest.mark.parametrize("method", list(METHODS))
 def test_every_baseline_runs_and_returns_a_finite_motion(bowl, method):
-    _, scene, prior, objective = bowl
-    result = adapt(prior, None, objective, scene, config=method_config(method, ModulationConfig(population=8)))
+    task, scene, prior, objective = bowl
+    config = method_config(method, ModulationConfig(population=8))
+    if method == "no_prior_noise":  # the policy alone: refused without one, run with one
+        with pytest.raises(ConfigError, match="needs a task policy"):
+            adapt(prior, None, objective, scene, config=config)
+        result = adapt(prior, _policy(prior), objective, scene, config=config, observation=task.observation(scene))
+    else:
+        result = adapt(prior, None, objective, scene, config=config)
     assert torch.isfinite(result.motion).all() and math.isfinite(result.reward)
 
 

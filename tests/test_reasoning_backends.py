@@ -255,3 +255,35 @@ def test_esa_cot_messages_and_the_llm_rows_of_table_one():
     # refuse its names, twice, and count 0), and never the whole annotated objective of any item
     canned = rows["canned: few_shot"]
     assert canned["RA"] == 0 and 10 < canned["ER"] < 25
+
+
+def test_review_regressions_truncated_replies_units_schema_and_markup(tmp_path):
+    import time as clock
+
+    from bisail.reasoning.esa_cot import answer_schema
+    from bisail.reasoning.offline import _amount
+
+    start = clock.perf_counter()
+    with pytest.raises(ObjectiveError, match="no complete JSON object"):
+        parse_reply('{"a": "' + "{" * 200_000)  # truncated inside a string full of braces: not quadratic
+    assert clock.perf_counter() - start < 5
+    assert _amount(" move it 5 mm left ") == pytest.approx(0.005)
+    assert _amount(" 3 cm ") == pytest.approx(0.03) and _amount(" 0.1 m ") == pytest.approx(0.1)
+    schema = answer_schema("esa_cot")  # the steps are allowed beside the objective in structured output
+    assert schema["required"] == ["intent", "context", "augmentation", "objective"] and "$defs" in schema
+    import jsonschema
+
+    jsonschema.validate(GOOD, schema)
+    from clitools import run_cli
+
+    proc = run_cli("reason", "--task", "bowl_shelve", "--feedback", "a bit higher [/b] please [bold]x")
+    assert proc.returncode == 0 and "Traceback" not in proc.stderr, proc.stderr
+
+
+def test_the_openai_key_only_goes_to_openai(monkeypatch):
+    monkeypatch.setenv("OPENAI_API_KEY", KEY)
+    monkeypatch.delenv("BISAIL_LLM_API_KEY", raising=False)
+    assert OpenAIBackend.from_env(model="m").api_key == KEY
+    assert OpenAIBackend.from_env(model="m", base_url="http://127.0.0.1:8000/v1").api_key == "none"
+    monkeypatch.setenv("BISAIL_LLM_API_KEY", "local-key")
+    assert OpenAIBackend.from_env(model="m", base_url="http://127.0.0.1:8000/v1").api_key == "local-key"

@@ -134,8 +134,10 @@ def test_rendered_perception_finds_the_scene_keypoints_within_1_cm():
     from bisail.reasoning.perception import RenderedPerception, back_project
 
     perception = RenderedPerception()
-    cases = [("bowl_shelve", "vase_in_path", {"shelf.top.top": "shelf.top.center", "vase.top": "vase.top"}),
-             ("pot_place", "kettle_in_path", {"kettle.top": "kettle.top", "burner.right.top": "burner.right"})]  # fmt: skip
+    cases = [
+        ("bowl_shelve", "vase_in_path", {"shelf.top.top": "shelf.top.center", "vase.top": "vase.top"}),
+        ("pot_place", "kettle_in_path", {"kettle.top": "kettle.top", "burner.right.top": "burner.right"}),
+    ]
     for task, variation, pairs in cases:
         scene = _scene(task, variation)
         seen = perception.keypoints(scene)

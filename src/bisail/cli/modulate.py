@@ -8,6 +8,7 @@ from typing import Annotated
 
 import numpy as np
 import typer
+from rich.markup import escape
 from rich.table import Table
 
 from bisail.cli.common import JsonOpt, app, bench_app, console, write_json
@@ -140,7 +141,7 @@ def adapt_cmd(
         )
         console.print(table)
         if not task_ok.ok[0]:
-            console.print("task predicate: " + "; ".join(task_ok.reasons[0]))
+            console.print("task predicate: " + escape("; ".join(task_ok.reasons[0])))
         times = " ".join(f"{name} {1000 * v:.0f} ms" for name, v in result.timings.items())
         console.print(f"timings: {times}; network calls {result.calls}")
         entry = {"objective": goal.model_dump(), **result.summary(), "original_reward": orig_reward,
@@ -154,10 +155,10 @@ def adapt_cmd(
         entry["reflection"] = {"success": verdict.success, "fired": verdict.fired, "unmet": verdict.unmet}
         console.print(
             f"reflection: delta = {int(verdict.success)}"
-            + (f"; unmet: {', '.join(verdict.unmet)}" if verdict.unmet else "")
+            + (f"; unmet: {escape(', '.join(verdict.unmet))}" if verdict.unmet else "")
         )
         for rule in verdict.fired:
-            console.print(f"  rule: {rule}")
+            console.print(f"  rule: {escape(rule)}")
         if verdict.success or not verdict.fired or k == retries:
             if not verdict.success:
                 console.print("stopping: " + ("no rule applies" if not verdict.fired else f"{retries} retries used"))

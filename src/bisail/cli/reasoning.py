@@ -6,6 +6,7 @@ import json
 from typing import Annotated
 
 import typer
+from rich.markup import escape
 from rich.table import Table
 
 from bisail.cli.common import JsonOpt, app, bench_app, console, write_json
@@ -32,12 +33,12 @@ def print_reasoning(result, log: list[str]) -> None:
     table.add_column("step", style="bold")
     table.add_column("")
     for step, text in result.steps.items():
-        table.add_row(step, text)
+        table.add_row(step, escape(text))  # words and model text are never markup
     console.print(table)
     if result.ungrounded:
-        console.print(f"words not used: {', '.join(result.ungrounded)}")
+        console.print(f"words not used: {escape(', '.join(result.ungrounded))}")
     for line in log:
-        console.print(f"[dim]{line}[/dim]")
+        console.print(f"[dim]{escape(line)}[/dim]")
 
 
 @app.command("reason")
@@ -90,10 +91,15 @@ def bench_reasoning_cmd(
     split and held-out paraphrases) and, with --backend openai, of each prompt variant."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 
+    from bisail.core.errors import ConfigError
     from bisail.eval.bench_reasoning import bench_reasoning
+    from bisail.reasoning.esa_cot import VARIANTS
 
     llm = make_backend(backend, model, base_url)
     rows = tuple(v for v in variants.split(",") if v) if llm is not None else ()
+    unknown = [v for v in rows if v not in VARIANTS]
+    if unknown:
+        raise ConfigError(f"--variants: unknown {', '.join(unknown)} (expected some of {', '.join(VARIANTS)})")
     with Progress(TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(), console=console) as bar:
         jobs: dict[str, int] = {}
 

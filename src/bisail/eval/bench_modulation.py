@@ -52,7 +52,7 @@ class BenchSetup:
         """A short hash of everything a unit's numbers depend on except the method list."""
         policy = None if self.policy is None else self.policy.meta
         blob = json.dumps(
-            {"base": self.base.to_dict(), "tol": [self.pos_tol, self.rot_tol], "task": self.task.name,
+            {"version": 2, "base": self.base.to_dict(), "tol": [self.pos_tol, self.rot_tol], "task": self.task.name,
              "prior": self.prior.meta, "policy": policy},
             sort_keys=True, default=str,
         )  # fmt: skip

@@ -36,6 +36,15 @@ class ModulationConfig:
     mppi_sigma: float = 0.1  # MPPI / CEM floor: std of the Gaussian mutations (normalised units)
 
     def validate(self) -> ModulationConfig:
+        ints = ("population", "iterations", "mcmc_steps", "sample_steps", "mu")
+        for name in ints:
+            if not isinstance(getattr(self, name), int) or isinstance(getattr(self, name), bool):
+                raise ConfigError(f"modulation config: {name} must be an integer, got {getattr(self, name)!r}")
+        if self.mu_final is not None and not isinstance(self.mu_final, int):
+            raise ConfigError(f"modulation config: mu_final must be an integer or None, got {self.mu_final!r}")
+        for name in ("zeta", "prior_weight", "policy_weight", "guidance", "step_scale", "cem_elites", "mppi_sigma"):
+            if not isinstance(getattr(self, name), (int, float)) or isinstance(getattr(self, name), bool):
+                raise ConfigError(f"modulation config: {name} must be a number, got {getattr(self, name)!r}")
         checks = [
             (self.population >= 2, "population must be >= 2"),
             (self.iterations >= 0, "iterations must be >= 0"),
@@ -44,6 +53,7 @@ class ModulationConfig:
             (self.mu_final is None or 1 <= self.mu_final <= self.mu, "mu_final must be in [1, mu]"),
             (self.zeta >= 0, "zeta must be >= 0"),
             (self.prior_weight >= 0 and self.policy_weight >= 0, "prior and policy weights must be >= 0"),
+            (self.prior_weight + self.policy_weight > 0, "prior and policy weights must not both be 0"),
             (self.guidance >= 0 and self.step_scale > 0, "guidance must be >= 0 and step_scale > 0"),
             (0 < self.cem_elites <= 1 and self.mppi_sigma > 0, "cem_elites must be in (0, 1], mppi_sigma > 0"),
             (self.search in ("diffusion", "cem", "mppi", "posthoc"), f"unknown search {self.search!r}"),

@@ -139,6 +139,8 @@ class Modulator:
     # -- scores -----------------------------------------------------------------------------------
 
     def _eps(self, x: torch.Tensor, t: int, with_prior: bool, with_policy: bool) -> torch.Tensor:
+        """The composed noise prediction: the weighted mean of the experts that take part (a geometric
+        mixture of their densities), ``(B, N, D)``."""
         tt = torch.full((len(x),), t, dtype=torch.long)
         total, weight = torch.zeros_like(x), 0.0
         with torch.no_grad():
@@ -149,7 +151,9 @@ class Modulator:
                 cond = self.cond[: len(x)]
                 total = total + self.config.policy_weight * self.clock.run("policy", self.policy.eps, x, tt, cond)
                 weight += self.config.policy_weight
-        return total, weight
+        if weight == 0:
+            raise ConfigError("modulation: no denoiser takes part (prior_weight is 0 and there is no policy)")
+        return total / weight
 
     def energy_grad(self, x: torch.Tensor, eps_mix: torch.Tensor, t: int) -> torch.Tensor:
         """``grad_x c(x0_hat(x))`` with ``x0_hat`` from the (detached) mixed noise prediction."""
@@ -170,13 +174,13 @@ class Modulator:
         needs_energy = with_energy and self.config.guidance > 0 and has_energy(self.category, self.config.hold_other)
 
         def score(x: torch.Tensor, t: int) -> torch.Tensor:
-            eps, weight = self._eps(x, t, with_prior, with_policy)
+            eps = self._eps(x, t, with_prior, with_policy)
             s = self.schedule.score(eps, torch.full((len(x),), t, dtype=torch.long))
             if needs_energy:
                 # The energy at level t is c / (1 - ab_t), on the scores' 1 / sigma_t^2 scale, so one g
                 # contracts the residual alike at every level (README, "Modulation defaults").
                 sigma2 = 1 - float(self.schedule.alphas_cumprod[t])
-                s = s - self.config.guidance / sigma2 * self.energy_grad(x, eps / max(weight, 1e-8), t)
+                s = s - self.config.guidance / sigma2 * self.energy_grad(x, eps, t)
             return s
 
         return score
@@ -211,7 +215,12 @@ def _prior_samples(mod: Modulator, n: int) -> torch.Tensor:
 
 
 def _standardised(r: torch.Tensor) -> torch.Tensor:
-    return (r - r.mean()) / (r.std() + 1e-8)
+    """Rewards standardised over the valid candidates; invalid ones get -inf (weight 0 in a softmax)."""
+    valid = r > INVALID / 2
+    if valid.sum() < 2:
+        return torch.where(valid, torch.zeros_like(r), torch.full_like(r, -torch.inf)) if valid.any() else r * 0
+    mean, std = r[valid].mean(), r[valid].std()
+    return torch.where(valid, (r - mean) / (std + 1e-8), torch.full_like(r, -torch.inf))
 
 
 def level_sampler(mod: Modulator) -> LevelSampler:
@@ -292,6 +301,11 @@ def adapt(
         raise ConfigError(f"adapt: the prior models ({prior.config.horizon}, {prior.config.dim}) motions, not (16, 20)")
     if policy is not None:
         policy.check_composable(prior)
+    elif config.prior_weight == 0:
+        raise ConfigError("modulation: prior_weight 0 needs a task policy (no denoiser would take part)")
+    if config.sample_steps > prior.schedule.config.train_steps:
+        raise ConfigError(f"modulation: sample_steps {config.sample_steps} exceeds the schedule's "
+                          f"{prior.schedule.config.train_steps} training steps")  # fmt: skip
     objective.check(scene)
     if original is not None:
         original = original.float()

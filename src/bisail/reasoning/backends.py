@@ -2,7 +2,9 @@
 
 ``OpenAIBackend`` talks to any OpenAI-compatible chat endpoint (OpenAI, vLLM, Ollama, llama.cpp
 server, LM Studio) through the ``openai`` package: base URL, model and key from arguments or the
-environment (``BISAIL_LLM_BASE_URL``, ``BISAIL_LLM_MODEL``, ``OPENAI_API_KEY``), images as data URLs
+environment (``BISAIL_LLM_BASE_URL``, ``BISAIL_LLM_MODEL``; the key from ``OPENAI_API_KEY`` for
+OpenAI itself and from ``BISAIL_LLM_API_KEY`` for any other endpoint, so the OpenAI key never goes
+to a third party), images as data URLs
 in the messages, JSON-schema structured output with a fallback to plain text when the server refuses
 ``response_format`` (the reply parser then extracts the JSON), temperature 0.2, a timeout per request
 and bounded retries with exponential backoff on timeouts, connection errors, 429 and 5xx. The key is
@@ -66,7 +68,13 @@ class OpenAIBackend:
         base_url = base_url or os.environ.get("BISAIL_LLM_BASE_URL")
         if not model:
             raise ConfigError("openai backend: no model (pass --model or set BISAIL_LLM_MODEL)")
-        key = api_key or os.environ.get("OPENAI_API_KEY") or ("none" if base_url else "")
+        # OPENAI_API_KEY goes to OpenAI only; another endpoint gets BISAIL_LLM_API_KEY (a local server: any)
+        openai_host = base_url is None or "api.openai.com" in base_url
+        key = (
+            api_key
+            or os.environ.get("BISAIL_LLM_API_KEY")
+            or (os.environ.get("OPENAI_API_KEY", "") if openai_host else "none")
+        )
         if not key:
             raise ConfigError("openai backend: no API key (set OPENAI_API_KEY; a local server takes any value)")
         return cls(model=model, base_url=base_url, api_key=key, **kw)
@@ -81,8 +89,8 @@ class OpenAIBackend:
 
         client = self._client()
         where = self.base_url or "api.openai.com"
-        last = ""
-        for attempt in range(self.retries + 1):
+        last, attempt, switched = "", 0, False
+        while attempt <= self.retries:
             kwargs: dict[str, Any] = {"model": self.model, "messages": messages, "temperature": self.temperature}
             if schema is not None and self.structured:
                 kwargs["response_format"] = {
@@ -97,10 +105,10 @@ class OpenAIBackend:
                 self.log.append(f"attempt {attempt + 1}: ok")
                 return content
             except openai.BadRequestError as exc:
-                if "response_format" in kwargs and "response_format" in str(exc):
-                    self.structured = False  # the server does not do structured output: plain text, then extract
-                    self.log.append(f"attempt {attempt + 1}: response_format refused, retrying as text")
-                    continue
+                if "response_format" in kwargs and "response_format" in str(exc) and not switched:
+                    self.structured, switched = False, True  # no structured output here: plain text, then extract
+                    self.log.append(f"attempt {attempt + 1}: response_format refused, asking again as text")
+                    continue  # not counted as an attempt
                 raise BackendError(f"{where}: request refused (HTTP 400)") from None
             except (openai.AuthenticationError, openai.PermissionDeniedError, openai.NotFoundError) as exc:
                 raise BackendError(f"{where}: {type(exc).__name__} (HTTP {exc.status_code})") from None
@@ -117,6 +125,7 @@ class OpenAIBackend:
             self.log.append(f"attempt {attempt + 1}: {last}")
             if attempt < self.retries:
                 time.sleep(self.backoff * 2**attempt)
+            attempt += 1
         raise BackendError(f"{where}: {last}; gave up after {self.retries + 1} attempts")
 
 

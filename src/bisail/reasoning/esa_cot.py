@@ -38,6 +38,18 @@ VARIANTS = {
 }
 
 
+def answer_schema(variant: str = "esa_cot") -> dict[str, Any]:
+    """The JSON Schema of a whole answer for structured output: the variant's steps as strings and
+    the Objective (its ``$defs`` lifted to the top so its references resolve)."""
+    objective = objective_json_schema()
+    defs = objective.pop("$defs", {})
+    steps = VARIANTS[variant]
+    properties: dict[str, Any] = {step: {"type": "string"} for step in steps}
+    properties["objective"] = objective
+    return {"type": "object", "properties": properties, "required": [*steps, "objective"],
+            "additionalProperties": False, "$defs": defs}  # fmt: skip
+
+
 def _fmt(v: np.ndarray) -> str:
     return "(" + ", ".join(f"{x:.2f}" for x in np.asarray(v).ravel()) + ")"
 
@@ -154,8 +166,8 @@ def reason(
     image_png = image_png if image_png is not None else scene_image(scene)
     summary = motion_summary(motion, scene) if motion is not None else "the task's nominal skill"
     msgs = messages(feedback, scene, context, variant, image_png=image_png, motion=summary, perceived=perceived)
-    on_failure = (lambda reason: offline.reason(feedback, scene)) if fallback else None
-    result, log = ask_objective(backend, msgs, scene, objective_json_schema(), on_failure=on_failure)
+    on_failure = (lambda reason: offline.reason(feedback, scene, perceived=perceived)) if fallback else None
+    result, log = ask_objective(backend, msgs, scene, answer_schema(variant), on_failure=on_failure)
     if isinstance(result, Reasoning):
         return result, log
     steps = {**result.steps, "objective": result.objective.rationale}

@@ -86,7 +86,9 @@ def _amount(text: str) -> float | None:
     if not m:
         return None
     value, unit = float(m.group(1)), m.group(2)
-    return value / 100 if unit.startswith("c") else value / 1000 if unit.startswith("mi") else value
+    if unit.startswith("c"):
+        return value / 100
+    return value / 1000 if unit == "mm" or unit.startswith("mi") else value
 
 
 def _fill(template: Any, values: dict[str, Any]) -> Any:

@@ -69,8 +69,17 @@ def reflect(
         for name in m.groups():
             if name in scene.objects and scene.objects[name].holder is None and name not in hit:
                 hit.add(name)
-                if name in kept_away:
-                    continue  # its margin is widened above
+                if name in kept_away:  # hit although kept away: that term's margin was missed
+                    for k, term in enumerate(terms):
+                        if (
+                            isinstance(term, KeepAway)
+                            and term.obstacle == name
+                            and not any(f"keep_away {name} margin" in rule for rule in fired)
+                        ):
+                            terms[k] = term.model_copy(update={"margin": min(1.0, term.margin * 1.5)})
+                            fired.append(f"missed margin -> widen: keep_away {name} margin {term.margin:.3f} -> "
+                                         f"{terms[k].margin:.3f} (collided)")  # fmt: skip
+                    continue
                 point = next((p for p in scene.held_points), "right")
                 terms.append(KeepAway(point=point, obstacle=name, margin=0.05, weight=2.0))
                 fired.append(f"collision -> keep away: {name} (from {point}, 5 cm)")

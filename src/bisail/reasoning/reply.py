@@ -56,25 +56,18 @@ def _refuse_constant(name: str) -> Any:
     raise ReplyError(f"reply: {name} is not a number an objective may hold")
 
 
-def _first_object(text: str) -> str | None:
-    """The first balanced ``{...}`` of ``text`` (strings respected), or None."""
+def _first_object(text: str, tries: int = 64) -> Any | None:
+    """The first JSON object that parses starting at one of the first ``tries`` ``{`` of ``text``
+    (each attempt is linear, so a truncated reply costs at most ``tries`` scans), or None."""
+    decoder = json.JSONDecoder(parse_constant=_refuse_constant)
     start = text.find("{")
-    while start >= 0:
-        depth, in_string, escaped = 0, False, False
-        for i in range(start, len(text)):
-            ch = text[i]
-            if in_string:
-                escaped, in_string = (not escaped and ch == "\\"), in_string and (escaped or ch != '"')
-                continue
-            if ch == '"':
-                in_string = True
-            elif ch == "{":
-                depth += 1
-            elif ch == "}":
-                depth -= 1
-                if depth == 0:
-                    return text[start : i + 1]
-        start = text.find("{", start + 1)
+    for _ in range(tries):
+        if start < 0:
+            return None
+        try:
+            return decoder.raw_decode(text, start)[0]
+        except json.JSONDecodeError:
+            start = text.find("{", start + 1)
     return None
 
 
@@ -93,13 +86,9 @@ def extract_json(text: Any) -> dict[str, Any]:
     try:
         data = _loads(text)
     except json.JSONDecodeError:
-        block = _first_object(text)
-        if block is None:
-            raise ReplyError("reply: no JSON object found (expected the objective as JSON)") from None
-        try:
-            data = _loads(block)
-        except json.JSONDecodeError as exc:
-            raise ReplyError(f"reply: malformed JSON ({exc.msg} at column {exc.colno})") from None
+        data = _first_object(text)
+        if data is None:
+            raise ReplyError("reply: no complete JSON object found (expected the objective as JSON)") from None
     except RecursionError:  # belt and braces: _depth already bounds this
         raise ReplyError(f"reply: JSON nested deeper than {MAX_DEPTH} levels") from None
     if not isinstance(data, dict):
