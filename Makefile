@@ -23,6 +23,7 @@ demo: $(STAMP)
 	$(BIN)/bisail prior sample --checkpoint models/aloha-prior --n 32
 	$(BIN)/bisail task list
 	$(BIN)/bisail task show bowl_shelve --variation vase_in_path --out out/bowl_shelve.png
+	$(BIN)/bisail adapt --task bowl_shelve --variation lamp_above --feedback "watch out for the lamp, keep the bowl low" --out out/adapt
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q
