@@ -138,3 +138,14 @@ def test_steak_flight_is_simulated_physics():
     np.testing.assert_allclose(ex.held["steak.center"][0, -1], blade_carried, atol=0.003)
     top = scene.meta["top"] + scene.meta["steak_half"][2]
     assert abs(ex.held["steak.center"][1, -1, 2] - top) < 0.002  # resting on the pan, upside down
+
+
+@pytest.mark.parametrize("name", ["plate_wiping", "stir_fry"])
+def test_tasks_whose_geometry_allows_run_on_the_dual_franka(name):
+    """The same layouts on dual_panda: the asym tasks with the holder far from the worker fit its
+    workspace; the others' ALOHA-sized start states put the Panda's wrists into its own base."""
+    task = get_task(name, "dual_panda")
+    for seed in range(3):
+        scene = task.scene(seed)
+        outcome = task.success(task.execute(task.demo(scene, np.random.default_rng(seed)), scene), scene)
+        assert outcome.ok[0], (name, seed, outcome.reasons[0])
