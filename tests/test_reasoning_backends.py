@@ -287,3 +287,18 @@ def test_the_openai_key_only_goes_to_openai(monkeypatch):
     assert OpenAIBackend.from_env(model="m", base_url="http://127.0.0.1:8000/v1").api_key == "none"
     monkeypatch.setenv("BISAIL_LLM_API_KEY", "local-key")
     assert OpenAIBackend.from_env(model="m", base_url="http://127.0.0.1:8000/v1").api_key == "local-key"
+
+
+def test_the_reason_command_against_a_failing_endpoint_falls_back_or_fails_as_asked(monkeypatch):
+    from clitools import assert_one_line_error, run_cli
+
+    with Replay([(500, {"error": {"message": "down"}}, 0.0)] * 20) as server:
+        monkeypatch.setenv("BISAIL_LLM_BASE_URL", server.url)
+        monkeypatch.setenv("BISAIL_LLM_MODEL", "replay")
+        monkeypatch.setenv("BISAIL_LLM_API_KEY", KEY)
+        args = ("reason", "--task", "pot_place", "--feedback", "use the right burner", "--backend", "openai")
+        fell_back = run_cli(*args)
+        assert fell_back.returncode == 0, fell_back.stderr
+        assert "falling back" in fell_back.stdout and "burner.right.space" in fell_back.stdout
+        assert KEY not in fell_back.stdout + fell_back.stderr
+        assert_one_line_error(run_cli(*args, "--no-fallback"), "no usable objective")

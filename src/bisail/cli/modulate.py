@@ -74,6 +74,7 @@ def adapt_cmd(
     model: Annotated[str | None, typer.Option(help="LLM model (or BISAIL_LLM_MODEL).")] = None,
     base_url: Annotated[str | None, typer.Option(help="LLM endpoint (or BISAIL_LLM_BASE_URL).")] = None,
     retries: Annotated[int, typer.Option(min=0, help="Reflection rounds after the first, with --feedback.")] = 3,
+    fallback: Annotated[bool, typer.Option(help="Unusable LLM replies: answer offline (else fail).")] = True,
     prior: PriorOpt = Path("models/aloha-prior"),
     policy: PolicyOpt = "auto",
     out: Annotated[Path, typer.Option(help="Folder for the video, the plot and report.json.")] = Path("out/adapt"),
@@ -106,7 +107,8 @@ def adapt_cmd(
     setup = BenchSetup(t, base, pol, (method,), (), 0, config)
     original = original_motion(setup, scene, seed)
     if feedback is not None:
-        reasoning, log = reason(feedback, scene, make_backend(backend, model, base_url), motion=original)
+        llm = make_backend(backend, model, base_url)
+        reasoning, log = reason(feedback, scene, llm, fallback=fallback, motion=original)
         print_reasoning(reasoning, log)
         goal, steps = reasoning.objective, reasoning.steps
     elif objective is not None:

@@ -56,6 +56,9 @@ def reason_cmd(
     perceive: Annotated[
         bool, typer.Option(help="Add keypoints perceived from rendered RGB-D to the augmentation.")
     ] = False,
+    fallback: Annotated[
+        bool, typer.Option(help="If the LLM's replies stay unusable, answer offline (said in the log).")
+    ] = True,
     json_path: JsonOpt = None,
 ) -> None:
     """Turn feedback into an adaptation Objective: print the four reasoning steps and the Objective JSON."""
@@ -69,7 +72,8 @@ def reason_cmd(
     from bisail.reasoning.perception import RenderedPerception
 
     perception = RenderedPerception() if perceive else None
-    result, log = reason(feedback, scene, make_backend(backend, model, base_url), variant, perception=perception)
+    llm = make_backend(backend, model, base_url)
+    result, log = reason(feedback, scene, llm, variant, fallback=fallback, perception=perception)
     print_reasoning(result, log)
     console.print_json(result.objective.model_dump_json())
     if json_path:
