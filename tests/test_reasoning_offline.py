@@ -78,7 +78,7 @@ def test_what_cannot_be_grounded_is_refused_saying_what_was_understood(reasoner)
 
 
 def test_reflection_rules_fire_on_a_missed_margin_and_a_collision():
-    from bisail.reasoning.reflection import executed_poses, reflect
+    from bisail.reasoning.reflection import reflect
 
     task = get_task("bowl_shelve")
     scene = task.scene(0, "vase_in_path")
@@ -87,7 +87,7 @@ def test_reflection_rules_fire_on_a_missed_margin_and_a_collision():
     outcome = task.success(ex, scene)
     goal = Objective.parse({"coordination": "sym", "terms": [
         {"kind": "keep_away", "point": "bowl.center", "obstacle": "vase", "margin": 0.08}]})  # fmt: skip
-    verdict = reflect(goal, ex, bool(outcome.ok[0]), outcome.reasons[0], scene, executed_poses(ex))
+    verdict = reflect(goal, ex, bool(outcome.ok[0]), outcome.reasons[0], scene, ex.poses(0))
     assert not verdict.success
     assert verdict.objective.terms[0].margin == pytest.approx(0.12)
     assert any(rule.startswith("missed margin -> widen") for rule in verdict.fired)
@@ -95,7 +95,7 @@ def test_reflection_rules_fire_on_a_missed_margin_and_a_collision():
         {"kind": "reach", "point": "bowl.center", "target": "shelf.lower.space"}]})  # fmt: skip
     fine = task.execute(task.demo(task.scene(0), np.random.default_rng(0)), task.scene(0))
     ok = task.success(fine, task.scene(0))
-    assert reflect(met, fine, bool(ok.ok[0]), ok.reasons[0], task.scene(0), executed_poses(fine)).success
+    assert reflect(met, fine, bool(ok.ok[0]), ok.reasons[0], task.scene(0), fine.poses(0)).success
 
 
 def test_reason_and_bench_commands(tmp_path):

@@ -87,7 +87,6 @@ def adapt_cmd(
 
     from bisail.cli.reasoning import make_backend, print_reasoning
     from bisail.core.errors import ObjectiveError, TaskError
-    from bisail.core.motion import decode
     from bisail.eval.bench_modulation import BenchSetup, original_motion
     from bisail.eval.modulation_plots import plot_population
     from bisail.modulation import adapt, coordination_error
@@ -96,6 +95,7 @@ def adapt_cmd(
     from bisail.reasoning.reflection import reflect
     from bisail.reasoning.rewards import reward
     from bisail.tasks import get_task
+    from bisail.tasks.execution import decode_from_start
     from bisail.tasks.predicates import intent_holds
 
     t = get_task(task)
@@ -119,9 +119,7 @@ def adapt_cmd(
         goal = Objective.parse(var.objective, source=f"{task}/{variation} objective")
     else:
         raise TaskError("adapt needs --feedback TEXT, --variation (its annotated objective) or --objective FILE")
-    sp = torch.as_tensor(scene.start.pos, dtype=torch.float32)[None]
-    sr = torch.as_tensor(scene.start.rot, dtype=torch.float32)[None]
-    orig_poses = decode(original, sp, sr)
+    orig_poses = decode_from_start(original, scene.start)
     rounds = []
     for k in range(1 + (retries if feedback is not None else 0)):
         result = adapt(base, pol, goal, scene, config=config, observation=t.observation(scene), original=original,
@@ -129,7 +127,7 @@ def adapt_cmd(
         ex = t.execute(torch.cat([result.motion, original]), scene)
         task_ok = t.success(ex, scene)
         intent = intent_holds(var.intent, ex, scene) if var is not None else None
-        pos_err, rot_err = coordination_error(goal.coordination, _poses(ex, 0), _poses(ex, 1), config.hold_other)
+        pos_err, rot_err = coordination_error(goal.coordination, ex.poses(0), ex.poses(1), config.hold_other)
         orig_reward = float(reward(goal, orig_poses, scene, orig_poses)[0])
         table = Table(title=f"{task} / {variation or 'nominal scene'} (seed {seed}, {method}) — round {k + 1}")
         for col in ("", "original", "adapted"):
@@ -153,7 +151,7 @@ def adapt_cmd(
         rounds.append(entry)
         if feedback is None:
             break
-        verdict = reflect(goal, ex, bool(task_ok.ok[0]), task_ok.reasons[0], scene, _poses(ex, 1))
+        verdict = reflect(goal, ex, bool(task_ok.ok[0]), task_ok.reasons[0], scene, ex.poses(1))
         entry["reflection"] = {"success": verdict.success, "fired": verdict.fired, "unmet": verdict.unmet}
         console.print(
             f"reflection: delta = {int(verdict.success)}"
@@ -183,14 +181,6 @@ def adapt_cmd(
         frames = [render_states(robot, scene, ex.q[i], ex.grip[i], width=480, height=360) for i in (1, 0)]
         path = save_video(np.concatenate(frames, axis=2), out / "original_vs_adapted.mp4")
         console.print(f"wrote {path} (left: original, right: adapted)")
-
-
-def _poses(ex, i: int):
-    import torch
-
-    from bisail.core.motion import BimanualPoses
-
-    return BimanualPoses(*(torch.as_tensor(a[i : i + 1]) for a in (ex.pos, ex.rot, ex.grip)))
 
 
 @bench_app.command("modulation")

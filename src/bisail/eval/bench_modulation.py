@@ -25,11 +25,9 @@ import numpy as np
 import torch
 
 from bisail.core.errors import ShapeError
-from bisail.core.motion import BimanualPoses
 from bisail.modulation import METHODS, ModulationConfig, adapt, coordination_error, method_config
 from bisail.reasoning.objective import Objective
 from bisail.tasks.base import KitchenTask
-from bisail.tasks.execution import Execution
 from bisail.tasks.predicates import intent_holds
 
 QUICK_TRIALS, FULL_TRIALS = 3, 20
@@ -57,11 +55,6 @@ class BenchSetup:
             sort_keys=True, default=str,
         )  # fmt: skip
         return hashlib.sha1(blob.encode()).hexdigest()[:10]
-
-
-def _executed(ex: Execution, i: int) -> BimanualPoses:
-    to = lambda a: torch.as_tensor(a[i : i + 1])  # noqa: E731
-    return BimanualPoses(to(ex.pos), to(ex.rot), to(ex.grip))
 
 
 def original_motion(setup: BenchSetup, scene: Any, seed: int) -> torch.Tensor:
@@ -103,7 +96,7 @@ def run_unit(setup: BenchSetup, variation: str, seed: int) -> dict[str, dict[str
         k = i if ex is not None else 0
         ia = bool(intent_holds(var.intent, one, scene)[k])
         ta = bool(task.success(one, scene).ok[k])
-        pos, rot = coordination_error(objective.coordination, _executed(one, k), _executed(one, one.batch - 1),
+        pos, rot = coordination_error(objective.coordination, one.poses(k), one.poses(one.batch - 1),
                                       setup.base.hold_other)  # fmt: skip
         cs = bool(pos[0] <= setup.pos_tol and rot[0] <= setup.rot_tol)
         results[method].update(ia=float(ia), ta=float(ta), cs=float(cs), all=float(ia and ta and cs))

@@ -20,10 +20,10 @@ import torch
 import yaml
 
 from bisail.core.errors import BisailError
-from bisail.core.motion import decode
 from bisail.reasoning.dataset import ReasoningItem, reasoning_items, score, split
 from bisail.reasoning.objective import Objective
 from bisail.reasoning.rewards import reward
+from bisail.tasks.execution import decode_from_start
 
 HELDOUT = Path(__file__).parents[1] / "reasoning" / "data" / "heldout.yaml"
 
@@ -45,9 +45,7 @@ def _executable(objective: Objective, scene: Any, task: Any) -> bool:
     try:
         objective.check(scene)
         motion = task.demo(scene, np.random.default_rng(0))
-        pos = torch.as_tensor(scene.start.pos, dtype=torch.float32)[None]
-        rot = torch.as_tensor(scene.start.rot, dtype=torch.float32)[None]
-        poses = decode(motion, pos, rot)
+        poses = decode_from_start(motion, scene.start)
         return bool(torch.isfinite(reward(objective, poses, scene, poses)).all())
     except BisailError:
         return False

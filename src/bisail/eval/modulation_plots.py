@@ -7,17 +7,14 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from bisail.core.motion import decode
 from bisail.modulation import Adaptation
+from bisail.tasks.execution import decode_from_start
 from bisail.tasks.scene import Scene
 
 
 def _paths(motion: torch.Tensor, scene: Scene) -> np.ndarray:
     """World paths ``(B, 16, 3)`` of the midpoint between the two end effectors."""
-    b = len(motion)
-    pos = torch.as_tensor(scene.start.pos, dtype=motion.dtype).expand(b, 2, 3)
-    rot = torch.as_tensor(scene.start.rot, dtype=motion.dtype).expand(b, 2, 3, 3)
-    return decode(motion, pos, rot).pos.mean(dim=2).numpy()
+    return decode_from_start(motion, scene.start).pos.mean(dim=2).numpy()
 
 
 def plot_population(result: Adaptation, scene: Scene, path: str | Path, title: str = "") -> Path:

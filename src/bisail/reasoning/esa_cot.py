@@ -84,13 +84,9 @@ def scene_image(scene: Any, width: int = 640, height: int = 480) -> bytes:
 
 def motion_summary(motion: Any, scene: Any) -> str:
     """One line on a relative motion ``(1, 16, 20)``: where each hand goes from the start."""
-    import torch
+    from bisail.tasks.execution import decode_from_start
 
-    from bisail.core.motion import decode
-
-    pos = torch.as_tensor(scene.start.pos, dtype=torch.float32)[None]
-    rot = torch.as_tensor(scene.start.rot, dtype=torch.float32)[None]
-    p = decode(motion.float(), pos, rot).pos[0].numpy()  # (16, 2, 3)
+    p = decode_from_start(motion.float(), scene.start).pos[0].numpy()  # (16, 2, 3)
     parts = [f"{side} hand from {_fmt(p[0, a])} to {_fmt(p[-1, a])} (highest z {p[:, a, 2].max():.2f})"
              for a, side in enumerate(("left", "right"))]  # fmt: skip
     return "; ".join(parts)

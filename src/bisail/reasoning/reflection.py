@@ -19,8 +19,6 @@ import re
 from dataclasses import dataclass, field
 from typing import Any
 
-import torch
-
 from bisail.core.motion import BimanualPoses
 from bisail.reasoning.objective import KeepAway, Objective, Reach
 from bisail.reasoning.rewards import term_reward
@@ -36,15 +34,11 @@ class Reflection:
     unmet: list[str] = field(default_factory=list)
 
 
-def executed_poses(execution: Any, i: int = 0) -> BimanualPoses:
-    return BimanualPoses(*(torch.as_tensor(a[i : i + 1]) for a in (execution.pos, execution.rot, execution.grip)))
-
-
 def reflect(
     objective: Objective, execution: Any, task_ok: bool, reasons: list[str], scene: Any, original: BimanualPoses
 ) -> Reflection:
     """Refine ``objective`` after one execution (motion 0 of ``execution``); see the module docstring."""
-    poses = executed_poses(execution)
+    poses = execution.poses(0)
     terms = list(objective.terms)
     fired, unmet = [], []
     for k, term in enumerate(terms):

@@ -16,11 +16,11 @@ import numpy as np
 import torch
 
 from bisail.core.errors import ShapeError
-from bisail.core.motion import HORIZON, MOTION_DIM, decode, valid_rotations
+from bisail.core.motion import HORIZON, MOTION_DIM, BimanualPoses, decode, valid_rotations
 from bisail.core.rotations import so3_exp, so3_log
 from bisail.embodiment import DualArm
 from bisail.embodiment.ik import IKSettings
-from bisail.tasks.scene import Scene
+from bisail.tasks.scene import Scene, StartState
 
 TRACK_IK = IKSettings(pos_tol=5e-4, rot_tol=5e-3, max_iters=40, restarts=2)
 
@@ -48,11 +48,23 @@ class Execution:
     def batch(self) -> int:
         return len(self.q)
 
+    def poses(self, i: int) -> BimanualPoses:
+        """Motion ``i``'s achieved poses as torch ``BimanualPoses`` with batch 1 (``(1, T, 2, 3)``, ...)."""
+        return BimanualPoses(*(torch.as_tensor(a[i : i + 1]) for a in (self.pos, self.rot, self.grip)))
+
     def point(self, name: str) -> np.ndarray:
         """``(B, T, 3)`` path of ``left``, ``right`` or a held point."""
         if name in ("left", "right"):
             return self.pos[:, :, ("left", "right").index(name)]
         return self.held[name]
+
+
+def decode_from_start(motion: torch.Tensor, start: StartState) -> BimanualPoses:
+    """Relative motions ``(B, 16, 20)`` -> absolute torch poses from ``start`` (same dtype as ``motion``)."""
+    b = len(motion)
+    pos = torch.as_tensor(start.pos, dtype=motion.dtype).expand(b, 2, 3)
+    rot = torch.as_tensor(start.rot, dtype=motion.dtype).expand(b, 2, 3, 3)
+    return decode(motion, pos, rot)
 
 
 def absolute_poses(motion: torch.Tensor, scene: Scene) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -65,11 +77,7 @@ def absolute_poses(motion: torch.Tensor, scene: Scene) -> tuple[np.ndarray, np.n
     bad = torch.nonzero(~valid_rotations(motion)).flatten().tolist()
     if bad:
         raise ShapeError(f"motion {bad[0]}: degenerate rotation channels (rot6d columns tiny or parallel)")
-    b = len(motion)
-    m = motion.double()
-    start_pos = torch.as_tensor(scene.start.pos).expand(b, 2, 3)
-    start_rot = torch.as_tensor(scene.start.rot).expand(b, 2, 3, 3)
-    poses = decode(m, start_pos, start_rot)
+    poses = decode_from_start(motion.double(), scene.start)
     return poses.pos.numpy(), poses.rot.numpy(), poses.grip.clamp(0, 1).numpy()
 
 
