@@ -3,7 +3,8 @@
 ``reward(objective, poses, scene, original=None) -> (B,)`` torch, higher is better, vectorised over
 the batch (no Python loop over motions). Each primitive is a cost in metres (or a fraction for
 orientation, gripper and coverage) turned into ``-weight * cost`` (coverage adds ``weight * share``).
-Modulation treats the sum as a black box; nothing here needs to be differentiable.
+Every primitive is differentiable almost everywhere (distances to objects are signed, so a point
+inside an obstacle still has a gradient out): modulation may add the reward's gradient to its score.
 """
 
 from __future__ import annotations
@@ -49,28 +50,29 @@ def _box_distance(p: torch.Tensor, box: torch.Tensor) -> torch.Tensor:
     return (torch.clamp(box[0] - p, min=0) + torch.clamp(p - box[1], min=0)).norm(dim=-1)
 
 
-def _object_distance(p: torch.Tensor, obj: SceneObject) -> torch.Tensor:
-    """Distance from points ``(..., 3)`` to a box or cylinder at its start pose (0 inside)."""
+def object_distance(p: torch.Tensor, obj: SceneObject) -> torch.Tensor:
+    """Signed distance from points ``(..., 3)`` to a box or cylinder at its start pose: the distance
+    outside, minus the depth inside (so a point inside still has a gradient that leads out)."""
     c = torch.as_tensor(obj.pos, dtype=p.dtype, device=p.device)
     cos, sin = math.cos(obj.yaw), math.sin(obj.yaw)
     d = p - c
     local = torch.stack([cos * d[..., 0] + sin * d[..., 1], -sin * d[..., 0] + cos * d[..., 1], d[..., 2]], dim=-1)
     if obj.shape == "box":
-        half = torch.as_tensor(obj.size, dtype=p.dtype, device=p.device)
-        return torch.clamp(local.abs() - half, min=0).norm(dim=-1)
-    radial = torch.clamp(local[..., :2].norm(dim=-1) - obj.size[0], min=0)
-    vertical = torch.clamp(local[..., 2].abs() - obj.size[1], min=0)
-    return torch.hypot(radial, vertical)
+        q = local.abs() - torch.as_tensor(obj.size, dtype=p.dtype, device=p.device)
+    else:
+        q = torch.stack([local[..., :2].norm(dim=-1) - obj.size[0], local[..., 2].abs() - obj.size[1]], dim=-1)
+    return torch.clamp(q, min=0).norm(dim=-1) + torch.clamp(q.amax(dim=-1), max=0)
 
 
 def target_distance(name: str, p: torch.Tensor, scene: Scene) -> torch.Tensor:
-    """Distance ``(...)`` from points ``(..., 3)`` to a keypoint, region or object of the scene."""
+    """Distance ``(...)`` from points ``(..., 3)`` to a keypoint, region or object of the scene (signed
+    for objects: negative inside)."""
     if name in scene.keypoints:
         return (p - torch.as_tensor(scene.keypoints[name], dtype=p.dtype, device=p.device)).norm(dim=-1)
     if name in scene.regions:
         return _box_distance(p, torch.as_tensor(scene.regions[name], dtype=p.dtype, device=p.device))
     if name in scene.objects:
-        return _object_distance(p, scene.objects[name])
+        return object_distance(p, scene.objects[name])
     raise ObjectiveError(f"objective: unknown target {name!r} (expected one of {', '.join(scene.target_names())})")
 
 
