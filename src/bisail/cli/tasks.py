@@ -198,6 +198,12 @@ def train_policy_cmd(
     ] = None,
     seeds: Annotated[int, typer.Option(min=2, help="Scenes to script demos in, when making the dataset.")] = 150,
     per_seed: Annotated[int, typer.Option(min=1, help="Noisy demos per scene.")] = 4,
+    broad: Annotated[
+        float,
+        typer.Option(
+            min=0, max=1, help="Share of demos on a random plan within the task (any goal surface, carry height)."
+        ),
+    ] = 0.0,
     out: Annotated[Path | None, typer.Option(help="Checkpoint folder (default models/policies/TASK).")] = None,
     steps: Annotated[int, typer.Option(min=1, help="Optimizer steps.")] = 12000,
     batch: Annotated[int, typer.Option(min=2, help="Batch size.")] = 256,
@@ -230,7 +236,7 @@ def train_policy_cmd(
     if not demos.exists():
         with Progress(*columns, console=console) as bar:
             job = bar.add_task(f"scripting {task} demos", total=seeds)
-            made = generate_demos(t, seeds, per_seed, on_progress=lambda k: bar.update(job, completed=k))
+            made = generate_demos(t, seeds, per_seed, on_progress=lambda k: bar.update(job, completed=k), broad=broad)
         save_demos(made, demos, t.observation_names())
         console.print(f"wrote {demos}: {len(made.motion)} of {made.attempts} scripted demos succeeded")
     data = load_demos(demos)

@@ -173,6 +173,7 @@ class KitchenTask:
             regions=layout.regions,
             start=StartState(q0, layout.start_pos, layout.start_rot, layout.start_grip),
             obstacles=layout.obstacles,
+            allowed_contacts=tuple(self.allowed_contacts),
             meta={"seed": seed, "variation": variation or "nominal", **layout.meta},
         )
 
@@ -227,6 +228,12 @@ class KitchenTask:
             *self.keyframes(scene, rng, noise, plan or {}),
         ]
         return interpolate_keyframes(frames)
+
+    def broad_plan(self, scene: Scene, rng: np.random.Generator) -> dict[str, Any]:
+        """A random plan within what the task means (any goal its success predicate accepts, a carry
+        height, an approach), for demonstrations that teach a policy the task rather than one path; a
+        task without one returns ``{}`` (the nominal skill)."""
+        return {}
 
     def adapted_demo(self, scene: Scene, variation: str, rng: np.random.Generator | None = None) -> torch.Tensor:
         """The hand-made adapted motion of ``variation`` (its ``adapted`` plan), ``(1, 16, 20)``."""

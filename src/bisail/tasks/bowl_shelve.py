@@ -27,6 +27,7 @@ class BowlShelve(CarryTask):
     carried: ClassVar[str] = "bowl"
     goal_keypoint: ClassVar[str] = "shelf.lower.center"
     goal_surfaces: ClassVar[tuple[str, ...]] = ("shelf.lower", "shelf.top")
+    goal_keypoints: ClassVar[tuple[str, ...]] = ("shelf.lower.center", "shelf.top.center")
     description: ClassVar[str] = "both hands carry a bowl by its rim onto a shelf"
     allowed_contacts: ClassVar[tuple[tuple[str, str], ...]] = (("bowl", "right_hand"), ("ladle", "bowl"))
     observation_keypoints: ClassVar[tuple[str, ...]] = ("shelf.lower.center", "bowl.start")

@@ -34,6 +34,7 @@ class CarryTask(KitchenTask):
     carried: ClassVar[str]  # the held object's name; held points <carried>.center / .bottom
     goal_keypoint: ClassVar[str]  # the nominal goal surface's keypoint
     goal_surfaces: ClassVar[tuple[str, ...]]  # objects whose top is a valid place to set it down
+    goal_keypoints: ClassVar[tuple[str, ...]]  # the keypoint at the centre of each goal surface's top
     forward: ClassVar[float] = 0.09  # forward travel while lifting (m)
     lift: ClassVar[float] = 0.04
 
@@ -56,6 +57,15 @@ class CarryTask(KitchenTask):
             Keyframe(s, scene.start.pos + (centre - start), scene.start.rot, scene.start.grip)
             for s, centre in waypoints
         ]
+
+    def broad_plan(self, scene: Scene, rng: np.random.Generator) -> dict[str, Any]:
+        """Any goal surface, a point over it that keeps the object's centre 2 cm inside its footprint, and
+        a carry height between 2 and 12 cm above the start."""
+        k = int(rng.integers(len(self.goal_surfaces)))
+        box = scene.objects[self.goal_surfaces[k]].footprint()
+        half = (box[1, :2] - box[0, :2]) / 2 - 0.02
+        offset = np.array([*(rng.uniform(-1, 1, 2) * np.maximum(half, 0.0)), 0.0])
+        return {"goal": self.goal_keypoints[k], "offset": offset.tolist(), "lift": float(rng.uniform(0.02, 0.12))}
 
     def goal_reached(self, execution: Execution, scene: Scene) -> Outcome:
         centre = execution.point(f"{self.carried}.center")[:, -1]

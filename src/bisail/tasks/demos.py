@@ -38,14 +38,17 @@ def generate_demos(
     per_seed: int = 4,
     first_seed: int = 0,
     on_progress: Callable[[int], None] | None = None,
+    broad: float = 0.0,
 ) -> Demos:
     """``per_seed`` noisy scripted demos in each of ``seeds`` scenes; keeps those the task predicate
-    accepts after execution."""
+    accepts after execution. A share ``broad`` of them follows a random plan within what the task
+    means (``KitchenTask.broad_plan``) instead of the nominal one."""
     motions, obs, kept_seeds, attempts = [], [], [], 0
     for k, seed in enumerate(range(first_seed, first_seed + seeds)):
         scene = task.scene(seed)
         rng = np.random.default_rng(10_000 + seed)
-        batch = torch.cat([task.demo(scene, rng) for _ in range(per_seed)])
+        plans = [task.broad_plan(scene, rng) if rng.random() < broad else {} for _ in range(per_seed)]
+        batch = torch.cat([task.demo(scene, rng, plan=plan) for plan in plans])
         ok = task.success(task.execute(batch, scene), scene).ok
         attempts += per_seed
         motions.append(batch[ok])

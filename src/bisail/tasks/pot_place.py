@@ -27,6 +27,7 @@ class PotPlace(CarryTask):
     carried: ClassVar[str] = "pot"
     goal_keypoint: ClassVar[str] = "burner.left"
     goal_surfaces: ClassVar[tuple[str, ...]] = ("burner.left", "burner.right")
+    goal_keypoints: ClassVar[tuple[str, ...]] = ("burner.left", "burner.right")
     description: ClassVar[str] = "both hands carry a pot by its handles onto a burner"
     lift: ClassVar[float] = 0.1
     forward: ClassVar[float] = 0.12

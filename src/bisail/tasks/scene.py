@@ -92,6 +92,7 @@ class Scene:
     regions: dict[str, np.ndarray]  # name -> (2, 3) [min, max]
     start: StartState
     obstacles: tuple[str, ...] = ()  # objects nothing may touch
+    allowed_contacts: tuple[tuple[str, str], ...] = ()  # the task's intended contacts (body names, either order)
     meta: dict[str, Any] = field(default_factory=dict)
 
     def point_names(self) -> list[str]:
