@@ -162,15 +162,28 @@ def _policy(prior: MotionPrior, normalizer: MotionNormalizer | None = None) -> T
 
 
 def test_adapt_returns_the_best_of_the_last_population_with_its_report(bowl):
+    from bisail.reasoning.rewards import reward
+    from bisail.tasks.execution import decode_from_start
+
     task, scene, prior, objective = bowl
     policy = _policy(prior)
-    result = adapt(prior, policy, objective, scene, observation=task.observation(scene), seed=1)
-    assert result.motion.shape == (1, 16, 20) and result.candidates.shape == (32, 16, 20)
-    assert result.reward == pytest.approx(float(result.candidate_rewards.max()))
-    assert len(result.history) == 5 and result.residual >= 0
+    paper = adapt(prior, policy, objective, scene, config=method_config("paper"), observation=task.observation(scene),
+                  seed=1)  # fmt: skip
+    assert paper.motion.shape == (1, 16, 20) and paper.candidates.shape == (32, 16, 20)
+    assert paper.reward == pytest.approx(float(paper.candidate_rewards.max()))  # the reward's argmax
+    assert len(paper.history) == 5 and paper.residual >= 0
     # network calls by hand: 10 levels for the first population, then mu = 4, 3, 2, 1 levels of J = 4
-    assert result.calls == {"prior": 10 + 4 * (4 + 3 + 2 + 1), "policy": 4 * (4 + 3 + 2 + 1)}
-    assert {"prior", "policy", "energy", "reward", "total"} <= set(result.timings)
+    assert paper.calls == {"prior": 10 + 4 * (4 + 3 + 2 + 1), "policy": 4 * (4 + 3 + 2 + 1)}
+    assert {"prior", "policy", "energy", "reward", "total"} <= set(paper.timings)
+    result = adapt(prior, policy, objective, scene, observation=task.observation(scene), seed=1)
+    # ours: the first population composed (10 guided levels), the same rounds, and the likelihood of the near-best
+    assert result.calls["prior"] == 10 + 40 and result.calls["policy"] in (10 + 40, 10 + 40 + 2)
+    chosen = int(torch.nonzero((result.candidates == result.motion).flatten(1).all(1))[0])
+    assert result.candidate_rewards[chosen] >= result.candidate_rewards.max() - ModulationConfig().reward_tie
+    original = decode_from_start(result.original, scene.start)
+    by_hand = reward(objective, decode_from_start(result.motion, scene.start), scene, original)
+    assert result.reward == pytest.approx(float(by_hand[0]), abs=1e-4)  # the Objective's own reward
+    assert {"reward_grad", "energy"} <= set(result.timings)
     again = adapt(prior, policy, objective, scene, observation=task.observation(scene), seed=1)
     assert torch.equal(result.motion, again.motion)  # seeded
 
@@ -268,3 +281,22 @@ def test_execution_refuses_a_motion_with_degenerate_rotations(bowl):
     motion = torch.zeros(1, 16, 20)
     with pytest.raises(ShapeError, match="degenerate rotation channels"):
         task.execute(motion, scene)
+
+
+def test_the_diagnosis_accounts_for_the_chosen_motion_and_tasks_combine_by_their_mean(bowl, tmp_path):
+    from bisail.eval.bench_modulation import DIAGNOSIS, BenchSetup, combine_tasks, run_bench, run_diagnosis
+
+    task, _, prior, _ = bowl
+    setup = BenchSetup(task, prior, None, ("bmm",), ("lamp_above",), 1, ModulationConfig(population=6))
+    found = run_diagnosis(setup, tmp_path)
+    row = found["rows"]["lamp_above"]
+    assert set(DIAGNOSIS) <= set(row) and all(0 <= row[k] <= 100 for k in DIAGNOSIS)
+    assert row["ALL"] <= row["oracle"] and (row["oracle"] == 0) == (row["final_ALL"] == 0)
+    assert row["ALL"] <= min(row["IA"], row["TA"], row["CS"])
+    # the chosen motion's verdict is Table III's for the same unit
+    table = run_bench(setup, tmp_path / "t3")["rows"]["bmm"]
+    assert (table["IA"], table["TA"], table["CS"]) == (row["IA"], row["TA"], row["CS"])
+    a = {"rows": {"bmm": {"ALL": 10.0, "IA": 50.0}}}
+    b = {"rows": {"bmm": {"ALL": 30.0, "IA": 70.0}}}
+    both = combine_tasks({"x": a, "y": b}, 3, {})
+    assert both["rows"]["all/bmm"] == {"ALL": 20.0, "IA": 60.0} and both["rows"]["y/bmm"]["IA"] == 70.0

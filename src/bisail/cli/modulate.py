@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import json
 from pathlib import Path
 from typing import Annotated
@@ -13,7 +14,7 @@ from rich.table import Table
 
 from bisail.cli.common import JsonOpt, app, bench_app, console, write_json
 
-TaskOpt = Annotated[str, typer.Option("--task", help="A task name (bisail task list).")]
+TaskOpt = Annotated[str, typer.Option("--task", help="A task name (bisail task list); 'all' for bench modulation.")]
 PriorOpt = Annotated[Path, typer.Option(help="The motion prior checkpoint.")]
 PolicyOpt = Annotated[
     str, typer.Option(help="The task policy: 'auto' (models/policies/TASK if it exists), 'none', or a checkpoint.")
@@ -194,6 +195,9 @@ def bench_modulation_cmd(
     policy: PolicyOpt = "auto",
     work: Annotated[Path, typer.Option(help="Per-unit results (resumable).")] = Path("runs/bench-modulation"),
     overrides: SetOpt = None,
+    diagnose: Annotated[
+        bool, typer.Option(help="Where the first method's adaptations are lost: populations, oracle, hand-made.")
+    ] = False,
     json_path: JsonOpt = None,
 ) -> None:
     """Paper Table III: BMM and its ablations (post-hoc ranking, CEM, MPPI, no MCMC, classifier
@@ -202,36 +206,98 @@ def bench_modulation_cmd(
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
     from bisail.core.errors import ConfigError
-    from bisail.eval.bench_modulation import FULL_TRIALS, QUICK_TRIALS, BenchSetup, run_bench
-    from bisail.modulation import METHOD_TITLES, METHODS
-    from bisail.tasks import get_task
+    from bisail.eval.bench_modulation import FULL_TRIALS, QUICK_TRIALS, BenchSetup, combine_tasks, run_bench
+    from bisail.modulation import METHODS
+    from bisail.tasks import TASKS, get_task
 
-    t = get_task(task)
-    rows = tuple(methods.split(",")) if methods else tuple(METHODS)
-    names = tuple(variations.split(",")) if variations else tuple(t.variations)
+    tasks = tuple(TASKS) if task == "all" else (task,)
+    rows = tuple(methods.split(",")) if methods else ("bmm",) if diagnose else tuple(METHODS)
     for m in rows:
         if m not in METHODS:
             raise ConfigError(f"--methods: unknown row {m!r} (expected some of {', '.join(METHODS)})")
-    for v in names:
-        t.variation(v)
-    base, pol = _models(task, prior, policy)
+    if variations and len(tasks) > 1:
+        raise ConfigError("--variations: name one task with --task, not all")
     config = _config("bmm", overrides or [])
-    setup = BenchSetup(t, base, pol, rows, names, trials or (QUICK_TRIALS if quick else FULL_TRIALS), config)
+    n_trials = trials or (QUICK_TRIALS if quick else FULL_TRIALS)
+    setups = []
+    for name in tasks:
+        t = get_task(name)
+        names = tuple(variations.split(",")) if variations else tuple(t.variations)
+        for v in names:
+            t.variation(v)
+        base, pol = _models(name, prior, policy)
+        setups.append(BenchSetup(t, base, pol, rows, names, n_trials, config))
     columns = (TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn())
-    with Progress(*columns, console=console) as bar:
-        job = bar.add_task(f"{task}: {len(names)} objectives x {setup.trials} trials x {len(rows)} methods")
-        result = run_bench(setup, work / task, on_progress=lambda k, n: bar.update(job, completed=k, total=n))
-    table = Table(
-        title=f"Table III on {task}: {len(names)} objectives x {setup.trials} trials (mean ± std over trials)"
-    )
+    if diagnose:
+        if len(setups) > 1:
+            raise ConfigError("--diagnose: name one task with --task")
+        _print_diagnosis(setups[0], work / task, columns, json_path)
+        return
+    results = {}
+    for setup in setups:
+        name = setup.task.name
+        with Progress(*columns, console=console) as bar:
+            job = bar.add_task(
+                f"{name}: {len(setup.variations)} objectives x {setup.trials} trials x {len(rows)} methods"
+            )
+            progress = functools.partial(_advance, bar, job)
+            results[name] = run_bench(setup, work / name, on_progress=progress)
+        _print_table3(results[name], f"Table III on {name}: {len(setup.variations)} objectives x {setup.trials} "
+                      "trials (mean ± std over trials)")  # fmt: skip
+    if len(results) == 1:
+        result = results[task]
+    else:
+        result = combine_tasks(results, n_trials, config.to_dict())
+        average = {m: result["rows"][f"all/{m}"] for m in rows}
+        _print_table3({"rows": average}, f"Table III, mean over {len(results)} tasks' objectives ({n_trials} trials)")
+    if json_path:
+        write_json(json_path, result)
+        console.print(f"wrote {json_path}")
+
+
+def _advance(bar, job, done: int, total: int) -> None:
+    bar.update(job, completed=done, total=total)
+
+
+def _print_table3(result: dict, title: str) -> None:
+    from bisail.modulation import METHOD_TITLES
+
+    table = Table(title=title)
     for col in ("method", "IA %", "TA %", "CS %", "all 3 %", "latency ms", "prior", "policy", "energy", "reward",
-                "calls"):  # fmt: skip
+                "reward grad", "calls"):  # fmt: skip
         table.add_column(col, justify="left" if col == "method" else "right")
     for m, row in result["rows"].items():
         cells = [f"{row[k]:.1f} ± {row[k + '_std']:.1f}" for k in ("IA", "TA", "CS", "ALL")]
-        parts = [f"{row[p + '_ms']:.0f}" for p in ("prior", "policy", "energy", "reward")]
+        parts = [f"{row.get(p + '_ms', 0.0):.0f}" for p in ("prior", "policy", "energy", "reward", "reward_grad")]
         table.add_row(METHOD_TITLES[m], *cells, f"{row['latency_ms']:.0f}", *parts, f"{row['calls']:.0f}")
     console.print(table)
+
+
+def _print_diagnosis(setup, work: Path, columns, json_path: Path | None) -> None:
+    from collections import Counter
+
+    from rich.progress import Progress
+
+    from bisail.eval.bench_modulation import DIAGNOSIS, run_diagnosis
+
+    name = setup.task.name
+    with Progress(*columns, console=console) as bar:
+        job = bar.add_task(f"{name}: diagnosing {setup.methods[0]} on {len(setup.variations)} objectives x "
+                           f"{setup.trials} trials")  # fmt: skip
+        result = run_diagnosis(setup, work, on_progress=lambda k, n: bar.update(job, completed=k, total=n))
+    table = Table(title=f"Where {setup.methods[0]} loses on {name} (% of units; populations: % of candidates)")
+    table.add_column("objective")
+    for key in DIAGNOSIS:
+        table.add_column(key.replace("_", " "), justify="right")
+    for variation, row in result["rows"].items():
+        table.add_row(variation, *(f"{row[k]:.0f}" for k in DIAGNOSIS), style="bold" if variation == "all" else None)
+    console.print(table)
+    for key, text in DIAGNOSIS.items():
+        console.print(f"  {key}: {text}")
+    for variation, reasons in result["reasons"].items():
+        if reasons:
+            top, _ = Counter(r.split(" at state")[0] for r in reasons).most_common(1)[0]
+            console.print(f"  {variation}: the chosen motion fails the task {len(reasons)}x, mostly: {escape(top)}")
     if json_path:
         write_json(json_path, result)
         console.print(f"wrote {json_path}")

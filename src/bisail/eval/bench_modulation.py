@@ -25,13 +25,16 @@ import numpy as np
 import torch
 
 from bisail.core.errors import ShapeError
+from bisail.core.motion import BimanualPoses, valid_rotations
 from bisail.modulation import METHODS, ModulationConfig, adapt, coordination_error, method_config
 from bisail.reasoning.objective import Objective
+from bisail.reasoning.rewards import reward
 from bisail.tasks.base import KitchenTask
+from bisail.tasks.execution import decode_from_start
 from bisail.tasks.predicates import intent_holds
 
 QUICK_TRIALS, FULL_TRIALS = 3, 20
-PARTS = ("prior", "policy", "energy", "reward")
+PARTS = ("prior", "policy", "energy", "reward", "reward_grad")
 
 
 @dataclass(frozen=True)
@@ -47,14 +50,24 @@ class BenchSetup:
     rot_tol: float = 0.05
 
     def key(self) -> str:
-        """A short hash of everything a unit's numbers depend on except the method list."""
-        policy = None if self.policy is None else self.policy.meta
+        """A short hash of everything a unit's numbers depend on except the method list (the models by
+        their weights: two checkpoints trained with the same settings must not share results)."""
+        policy = None if self.policy is None else [self.policy.meta, weights_digest(self.policy.network)]
         blob = json.dumps(
-            {"version": 2, "base": self.base.to_dict(), "tol": [self.pos_tol, self.rot_tol], "task": self.task.name,
-             "prior": self.prior.meta, "policy": policy},
+            {"version": 3, "base": self.base.to_dict(), "tol": [self.pos_tol, self.rot_tol], "task": self.task.name,
+             "prior": [self.prior.meta, weights_digest(self.prior.network)], "policy": policy},
             sort_keys=True, default=str,
         )  # fmt: skip
         return hashlib.sha1(blob.encode()).hexdigest()[:10]
+
+
+def weights_digest(network: torch.nn.Module) -> str:
+    """A short hash of a network's parameters and buffers."""
+    digest = hashlib.sha1()
+    for name, tensor in sorted(network.state_dict().items()):
+        digest.update(name.encode())
+        digest.update(tensor.detach().cpu().contiguous().numpy().tobytes())
+    return digest.hexdigest()[:12]
 
 
 def original_motion(setup: BenchSetup, scene: Any, seed: int) -> torch.Tensor:
@@ -153,6 +166,105 @@ def run_bench(
         "trials": setup.trials,
         "config": setup.base.to_dict(),
     }
+
+
+def combine_tasks(results: dict[str, dict[str, Any]], trials: int, config: dict[str, Any]) -> dict[str, Any]:
+    """Several tasks' ``run_bench`` results as one: every row as ``TASK/METHOD`` and, per method, the
+    mean of each figure over the tasks as ``all/METHOD`` (each task weighs the same)."""
+    rows = {f"{task}/{m}": row for task, r in results.items() for m, row in r["rows"].items()}
+    methods = list(next(iter(results.values()))["rows"])
+    for m in methods:
+        keys = results[next(iter(results))]["rows"][m]
+        rows[f"all/{m}"] = {k: float(np.mean([r["rows"][m][k] for r in results.values()])) for k in keys}
+    return {"rows": rows, "tasks": list(results), "trials": trials, "config": config}
+
+
+# -- the diagnosis: where a method's adaptations are lost ---------------------------------------------
+
+DIAGNOSIS = {
+    "init_IA": "initial population meets the intent",
+    "init_TA": "initial population does the task",
+    "final_IA": "final population meets the intent",
+    "final_TA": "final population does the task",
+    "final_ALL": "final population meets all three",
+    "oracle": "some final candidate meets all three",
+    "IA": "chosen motion: intent",
+    "TA": "chosen motion: task",
+    "CS": "chosen motion: coordination",
+    "ALL": "chosen motion: all three",
+    "handmade_better": "the hand-made adaptation has a higher reward than the chosen motion",
+}
+
+
+def diagnose_unit(setup: BenchSetup, variation: str, seed: int) -> dict[str, Any]:
+    """One (variation, seed) of ``setup.methods[0]``: the first and the last population, the chosen
+    motion, the hand-made adaptation and the original executed in one batch; rates in [0, 1] (keys of
+    ``DIAGNOSIS``) and the first reason the chosen motion fails the task (``reason``)."""
+    task = setup.task
+    var = task.variation(variation)
+    assert var is not None
+    objective = Objective.parse(var.objective, source=f"{task.name}/{variation} objective")
+    scene = task.scene(seed, variation)
+    original = original_motion(setup, scene, seed)
+    a = adapt(setup.prior, setup.policy, objective, scene, config=method_config(setup.methods[0], setup.base),
+              observation=task.observation(scene), original=original, seed=seed)  # fmt: skip
+    handmade = task.adapted_demo(scene, variation)
+    assert a.initial is not None
+    groups = {"init": a.initial, "final": a.candidates, "chosen": a.motion, "handmade": handmade}
+    batch = torch.cat([*groups.values(), original])
+    finite = torch.isfinite(batch).flatten(1).all(1) & valid_rotations(batch)
+    safe = torch.where(finite[:, None, None], batch, original.expand_as(batch))  # a degenerate one fails below
+    ex = task.execute(safe, scene)
+    n = ex.batch - 1
+    ia = intent_holds(var.intent, ex, scene)[:n] & finite[:n].numpy()
+    ta = task.success(ex, scene).ok[:n] & finite[:n].numpy()
+    executed = BimanualPoses(*(torch.as_tensor(arr[:n]) for arr in (ex.pos, ex.rot, ex.grip)))
+    pos, rot = coordination_error(objective.coordination, executed, ex.poses(n), setup.base.hold_other)
+    cs = ((pos <= setup.pos_tol) & (rot <= setup.rot_tol)).numpy() & finite[:n].numpy()
+    bounds, k = {}, 0
+    for name, motions in groups.items():
+        bounds[name] = slice(k, k + len(motions))
+        k += len(motions)
+    every = ia & ta & cs
+    init, final, chosen = bounds["init"], bounds["final"], bounds["chosen"].start
+    poses = decode_from_start(torch.cat([handmade, original]), scene.start)
+    r_hand = float(reward(objective, BimanualPoses(*(x[:1] for x in poses)), scene,
+                          BimanualPoses(*(x[1:] for x in poses)))[0])  # fmt: skip
+    reasons = task.success(ex, scene).reasons[chosen]
+    return {
+        "init_IA": float(ia[init].mean()), "init_TA": float(ta[init].mean()),
+        "final_IA": float(ia[final].mean()), "final_TA": float(ta[final].mean()),
+        "final_ALL": float(every[final].mean()), "oracle": float(every[final].any()),
+        "IA": float(ia[chosen]), "TA": float(ta[chosen]), "CS": float(cs[chosen]), "ALL": float(every[chosen]),
+        "handmade_better": float(r_hand > a.reward), "reward": a.reward, "handmade_reward": r_hand,
+        "reason": reasons[0] if reasons else "",
+    }  # fmt: skip
+
+
+def run_diagnosis(
+    setup: BenchSetup, cache: Path | None = None, on_progress: Callable[[int, int], None] | None = None
+) -> dict[str, Any]:
+    """``diagnose_unit`` over every (variation, seed): ``{"rows": {variation | "all": {<DIAGNOSIS key>:
+    %}}, "reasons": {variation: [the chosen motion's task failures]}}``. Units are cached like Table III's."""
+    units = [(v, s) for v in setup.variations for s in range(setup.trials)]
+    per: dict[str, list[dict[str, Any]]] = {v: [] for v in setup.variations}
+    for done, (variation, seed) in enumerate(units, 1):
+        path = cache / setup.key() / f"diagnose-{setup.methods[0]}-{variation}-{seed}.json" if cache else None
+        if path and path.is_file():
+            found = json.loads(path.read_text())
+        else:
+            found = diagnose_unit(setup, variation, seed)
+            if path:
+                _write_atomic(path, found)
+        per[variation].append(found)
+        if on_progress:
+            on_progress(done, len(units))
+    rows = {v: {k: 100 * float(np.mean([u[k] for u in us])) for k in DIAGNOSIS} for v, us in per.items()}
+    everything = [u for us in per.values() for u in us]
+    rows["all"] = {k: 100 * float(np.mean([u[k] for u in everything])) for k in DIAGNOSIS}
+    reasons = {v: [u["reason"] for u in us if u["reason"]] for v, us in per.items()}
+    return {"rows": rows, "reasons": reasons, "task": setup.task.name, "method": setup.methods[0],
+            "trials": setup.trials, "config": setup.base.to_dict()}  # fmt: skip
 
 
 DEFAULT_METHODS = tuple(METHODS)

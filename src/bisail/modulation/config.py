@@ -14,6 +14,10 @@ from bisail.core.errors import ConfigError
 
 Search = Literal["diffusion", "cem", "mppi", "posthoc"]
 Sampler = Literal["mcmc", "guidance", "prior"]
+RewardFrame = Literal["category", "free"]
+RewardSchedule = Literal["annealed", "posterior"]
+RewardMetric = Literal["smooth", "euclidean"]
+First = Literal["prior", "composed"]
 
 
 @dataclass(frozen=True)
@@ -27,34 +31,63 @@ class ModulationConfig:
     mu_final: int | None = 1  # mu shrinks linearly to this over the rounds (coarse to fine); None: fixed mu
     search: Search = "diffusion"  # how the population mutates: truncated diffusion, CEM, MPPI, or not at all
     sampler: Sampler = "mcmc"  # inside each denoising level: compositional MCMC, guided DDIM, prior-only DDIM
-    prior_weight: float = 0.5  # w_phi and w_theta of s = w_phi s_prior + w_theta s_policy - g grad c
-    policy_weight: float = 0.5
+    # w_phi and w_theta of s = w_phi s_prior + w_theta s_policy - g grad c + lambda P grad R: the policy carries
+    # the task (where to set the bowl down) that the Objective's terms do not say
+    prior_weight: float = 0.3
+    policy_weight: float = 0.7
     guidance: float = 0.3  # g, on the energy c / (1 - ab_t) (see search.Modulator.score_fn)
     step_scale: float = 0.3  # Langevin step gamma_k = step_scale * beta_k (the level's effective beta)
+    # The reward's gradient in the sampler (the posterior of Eq. 2; modulation.guidance): lambda, its level
+    # schedule, the projection on the category, the metric it moves in, and how far a push spreads there.
+    reward_guidance: float = 0.3  # lambda; 0: the paper's black box (the reward only selects)
+    reward_schedule: RewardSchedule = "annealed"  # lambda / sigma_t^2 at level t, or lambda ("posterior")
+    reward_frame: RewardFrame = "category"  # projected on what the category lets the arms do, or "free"
+    reward_metric: RewardMetric = "smooth"  # in the motion's acceleration metric (CHOMP), or "euclidean"
+    metric_locality: float = 0.03  # the smooth metric's cost of the displacement itself
+    clearance: float = 1.0  # weight of the scene penetration (m) taken off the reward, in search and guidance
+    anchor: float = 0.05  # beta of - beta / 2 |x0_hat - original|^2 beside the reward: change only what is asked
+    reward_tie: float = 0.01  # return the likeliest motion under the task policy within this of the best reward
+    likelihood_levels: tuple[int, ...] = (10, 30)  # timesteps of that denoising estimate of log p_theta
+    first: First = "composed"  # the first population: the composition from noise, or prior samples (the paper)
+    first_moves: int = 1  # Langevin moves per level of that first, full chain (1: one guided DDIM step per level)
     hold_other: bool = True  # uni_l / uni_r: keep the other arm on its original motion (ours; not the paper's)
     cem_elites: float = 0.25  # CEM: share of the population refitted
     mppi_sigma: float = 0.1  # MPPI / CEM floor: std of the Gaussian mutations (normalised units)
 
     def validate(self) -> ModulationConfig:
-        ints = ("population", "iterations", "mcmc_steps", "sample_steps", "mu")
+        ints = ("population", "iterations", "mcmc_steps", "sample_steps", "mu", "first_moves")
         for name in ints:
             if not isinstance(getattr(self, name), int) or isinstance(getattr(self, name), bool):
                 raise ConfigError(f"modulation config: {name} must be an integer, got {getattr(self, name)!r}")
         if self.mu_final is not None and not isinstance(self.mu_final, int):
             raise ConfigError(f"modulation config: mu_final must be an integer or None, got {self.mu_final!r}")
-        for name in ("zeta", "prior_weight", "policy_weight", "guidance", "step_scale", "cem_elites", "mppi_sigma"):
+        numbers = ("zeta", "prior_weight", "policy_weight", "guidance", "reward_guidance", "metric_locality", "anchor",
+                   "clearance", "reward_tie", "step_scale", "cem_elites", "mppi_sigma")  # fmt: skip
+        for name in numbers:
             if not isinstance(getattr(self, name), (int, float)) or isinstance(getattr(self, name), bool):
                 raise ConfigError(f"modulation config: {name} must be a number, got {getattr(self, name)!r}")
+        levels = self.likelihood_levels
+        if not isinstance(levels, (tuple, list)) or not all(isinstance(t, int) and 0 <= t < 1000 for t in levels):
+            raise ConfigError(f"modulation config: likelihood_levels must be timesteps (integers), got {levels!r}")
         checks = [
             (self.population >= 2, "population must be >= 2"),
             (self.iterations >= 0, "iterations must be >= 0"),
-            (self.mcmc_steps >= 1, "mcmc_steps must be >= 1"),
+            (self.mcmc_steps >= 1 and self.first_moves >= 1, "mcmc_steps and first_moves must be >= 1"),
+            (self.first in ("prior", "composed"), f"unknown first population {self.first!r}"),
             (1 <= self.mu <= self.sample_steps, f"mu must be in [1, sample_steps={self.sample_steps}]"),
             (self.mu_final is None or 1 <= self.mu_final <= self.mu, "mu_final must be in [1, mu]"),
             (self.zeta >= 0, "zeta must be >= 0"),
             (self.prior_weight >= 0 and self.policy_weight >= 0, "prior and policy weights must be >= 0"),
             (self.prior_weight + self.policy_weight > 0, "prior and policy weights must not both be 0"),
             (self.guidance >= 0 and self.step_scale > 0, "guidance must be >= 0 and step_scale > 0"),
+            (
+                min(self.reward_guidance, self.anchor, self.clearance) >= 0,
+                "reward_guidance, anchor, clearance must be >= 0",
+            ),
+            (self.metric_locality > 0, "metric_locality must be > 0"),
+            (self.reward_frame in ("category", "free"), f"unknown reward_frame {self.reward_frame!r}"),
+            (self.reward_metric in ("smooth", "euclidean"), f"unknown reward_metric {self.reward_metric!r}"),
+            (self.reward_schedule in ("annealed", "posterior"), f"unknown reward_schedule {self.reward_schedule!r}"),
             (0 < self.cem_elites <= 1 and self.mppi_sigma > 0, "cem_elites must be in (0, 1], mppi_sigma > 0"),
             (self.search in ("diffusion", "cem", "mppi", "posthoc"), f"unknown search {self.search!r}"),
             (self.sampler in ("mcmc", "guidance", "prior"), f"unknown sampler {self.sampler!r}"),
@@ -81,6 +114,10 @@ class ModulationConfig:
 
 
 # Paper Sec. V-D, Table III: each baseline is BMM with one piece swapped.
+# The paper's BMM: the reward only selects, the first population is the prior's, equal expert weights.
+PAPER = {"reward_guidance": 0.0, "clearance": 0.0, "anchor": 0.0, "reward_tie": 0.0, "first": "prior",
+         "prior_weight": 0.5, "policy_weight": 0.5}  # fmt: skip
+# Paper Sec. V-D, Table III: each baseline is BMM with one piece swapped; then our levers, one removed at a time.
 METHODS: dict[str, dict[str, Any]] = {
     "posthoc": {"search": "posthoc"},  # rank prior samples (same network budget), no mutation, no composition
     "cem": {"search": "cem"},  # Gaussian mutations refitted to the elites instead of diffusion mutations
@@ -90,6 +127,14 @@ METHODS: dict[str, dict[str, Any]] = {
     "cg300": {"sampler": "guidance", "guidance": 300.0},  # the paper's g values (in our energy's units)
     "cg500": {"sampler": "guidance", "guidance": 500.0},
     "no_prior_noise": {"prior_weight": 0.0, "policy_weight": 1.0},  # MCMC without the prior's score
+    "paper": PAPER,  # the paper's black-box reward (selection only), as this project shipped it before
+    "free_gradient": {"reward_frame": "free"},  # the reward's raw gradient, not projected on the category
+    "euclidean_gradient": {"reward_metric": "euclidean"},  # the gradient step by step, not spread over the motion
+    "no_clearance": {"clearance": 0.0},
+    "no_anchor": {"anchor": 0.0},
+    "reward_argmax": {"reward_tie": 0.0},  # return the argmax of the reward, not the likeliest of the near-best
+    "prior_first": {"first": "prior"},  # the first population from the prior alone
+    "even_weights": {"prior_weight": 0.5, "policy_weight": 0.5},
     "bmm": {},
 }
 METHOD_TITLES = {
@@ -101,6 +146,14 @@ METHOD_TITLES = {
     "cg300": "BMM (w/ CG, g=300)",
     "cg500": "BMM (w/ CG, g=500)",
     "no_prior_noise": "BMM (w/o BMP noise)",
+    "paper": "BMM (paper: reward selects only)",
+    "free_gradient": "BMM (raw reward gradient)",
+    "euclidean_gradient": "BMM (per-step reward gradient)",
+    "no_clearance": "BMM (w/o scene clearance)",
+    "no_anchor": "BMM (w/o anchor)",
+    "reward_argmax": "BMM (reward argmax)",
+    "prior_first": "BMM (first population from prior)",
+    "even_weights": "BMM (w_phi = w_theta = 0.5)",
     "bmm": "BMM (ours)",
 }
 

@@ -27,8 +27,10 @@ from bisail.core.errors import ConfigError, ObjectiveError, ShapeError
 from bisail.core.motion import HORIZON, MOTION_DIM, BimanualPoses, decode, encode, valid_rotations
 from bisail.diffusion.prior import MotionPrior
 from bisail.diffusion.schedule import NoiseSchedule
+from bisail.modulation.clearance import Clearance
 from bisail.modulation.config import ModulationConfig
 from bisail.modulation.energies import coordination_energy, has_energy
+from bisail.modulation.guidance import coordinated_gradient, precondition, reward_weight, tilt
 from bisail.modulation.sampler import LevelSampler, ScoreFn
 from bisail.reasoning.objective import Objective, Offset
 from bisail.reasoning.rewards import reward
@@ -38,8 +40,9 @@ from bisail.tasks.scene import Scene, StartState
 @dataclass
 class Adaptation:
     """The result of one ``adapt``: the chosen ``motion (1, 16, 20)`` (relative layout), its ``reward``
-    and coordination ``residual`` (the energy c), the last population ``candidates (M, 16, 20)`` with
-    ``candidate_rewards (M,)``, the best and mean reward after each round (``history``), seconds spent
+    (the Objective's) and coordination ``residual`` (the energy c), the last population ``candidates
+    (M, 16, 20)`` with ``candidate_rewards (M,)`` (the search's score: the reward minus the clearance
+    penalty), the best and mean reward after each round (``history``), seconds spent
     per part (``timings``: prior, policy, energy, reward, total) and batched network calls (``calls``)."""
 
     motion: torch.Tensor
@@ -48,6 +51,7 @@ class Adaptation:
     candidates: torch.Tensor
     candidate_rewards: torch.Tensor
     original: torch.Tensor
+    initial: torch.Tensor | None = None  # the first population (M, 16, 20), relative layout: the search's start
     history: list[dict[str, float]] = field(default_factory=list)
     timings: dict[str, float] = field(default_factory=dict)
     calls: dict[str, int] = field(default_factory=dict)
@@ -117,12 +121,17 @@ class Modulator:
         if original is None:
             original = self._policy_motion() if policy is not None else stand_still(start)
         self.original = original
-        self.original_poses = self.decode(prior.normalizer.transform(original))
+        self.clearance = Clearance(scene) if config.clearance > 0 else None
+        self.original_x = prior.normalizer.transform(original)
+        self.original_poses = self.decode(self.original_x)
         self.category = objective.coordination
         # Residual translations in the normaliser's units (its half-span of positions), so that
         # translation and rotation are equally stiff in the space the sampler moves in.
         span = prior.normalizer.high - prior.normalizer.low
         self.length = float(span[[0, 1, 2, 10, 11, 12]].mean() / 2)
+        self.scale = prior.normalizer.transform(torch.ones(MOTION_DIM)) - prior.normalizer.transform(
+            torch.zeros(MOTION_DIM)
+        )
 
     # -- conversions ------------------------------------------------------------------------------
 
@@ -155,46 +164,114 @@ class Modulator:
             raise ConfigError("modulation: no denoiser takes part (prior_weight is 0 and there is no policy)")
         return total / weight
 
-    def energy_grad(self, x: torch.Tensor, eps_mix: torch.Tensor, t: int) -> torch.Tensor:
-        """``grad_x c(x0_hat(x))`` with ``x0_hat`` from the (detached) mixed noise prediction."""
+    def guidance_grads(
+        self, x: torch.Tensor, eps_mix: torch.Tensor, t: int, energy: bool, rewarded: bool
+    ) -> tuple[torch.Tensor | None, torch.Tensor | None]:
+        """``grad_x c(x0_hat(x))`` and the category-projected ``grad_x R(x0_hat(x))`` (each ``(B, N, D)``
+        or None when not asked), with ``x0_hat`` from the (detached) mixed noise prediction; one decode
+        serves both."""
         t0 = time.perf_counter()
         ab = float(self.schedule.alphas_cumprod[t])
+        grad_c = grad_r = None
         with torch.enable_grad():
             x0 = ((x - math.sqrt(1 - ab) * eps_mix) / math.sqrt(ab)).detach().requires_grad_(True)
-            c = coordination_energy(
-                self.category, self.decode(x0), self.original_poses, self.config.hold_other, self.length
-            )
-            (grad,) = torch.autograd.grad(c.sum(), x0)
-        self.clock.seconds["energy"] += time.perf_counter() - t0
-        self.clock.calls["energy"] += 1
-        return grad / math.sqrt(ab)
+            poses = self.decode(x0)
+            if rewarded:
+                r = torch.nan_to_num(reward(self.objective, poses, self.scene, self.original_poses))
+                if self.clearance is not None:
+                    r = r - self.config.clearance * self.clearance(poses)
+                if self.config.anchor > 0:  # what the objective does not ask for stays as the task policy had it
+                    r = r - self.config.anchor / 2 * ((x0 - self.original_x) ** 2).sum(dim=(1, 2))
+                (g,) = torch.autograd.grad(r.sum(), x0, retain_graph=energy)
+                g = coordinated_gradient(self.category, torch.nan_to_num(g), self.scale, self.config.reward_frame)
+                g = precondition(g, self.config.reward_metric, self.config.metric_locality)
+                grad_r = tilt(g, ab, reward_weight(self.config.reward_guidance, 1 - ab, self.config.reward_schedule))
+                t1 = time.perf_counter()
+                self.clock.seconds["reward_grad"] += t1 - t0
+                self.clock.calls["reward_grad"] += 1
+                t0 = t1
+            if energy:
+                c = coordination_energy(self.category, poses, self.original_poses, self.config.hold_other, self.length)
+                (g,) = torch.autograd.grad(c.sum(), x0)
+                grad_c = g / math.sqrt(ab)
+                self.clock.seconds["energy"] += time.perf_counter() - t0
+                self.clock.calls["energy"] += 1
+        return grad_c, grad_r
 
-    def score_fn(self, with_prior: bool = True, with_policy: bool = True, with_energy: bool = True) -> ScoreFn:
-        """The composed score ``(x_t, t) -> w_phi s_prior + w_theta s_policy - g grad c``."""
+    def score_fn(
+        self, with_prior: bool = True, with_policy: bool = True, with_energy: bool = True, with_reward: bool = True
+    ) -> ScoreFn:
+        """The composed score ``(x_t, t) -> w_phi s_prior + w_theta s_policy - g grad c + lambda P grad R``."""
         needs_energy = with_energy and self.config.guidance > 0 and has_energy(self.category, self.config.hold_other)
+        needs_reward = with_reward and self.config.reward_guidance > 0
 
         def score(x: torch.Tensor, t: int) -> torch.Tensor:
             eps = self._eps(x, t, with_prior, with_policy)
             s = self.schedule.score(eps, torch.full((len(x),), t, dtype=torch.long))
-            if needs_energy:
-                # The energy at level t is c / (1 - ab_t), on the scores' 1 / sigma_t^2 scale, so one g
-                # contracts the residual alike at every level (README, "Modulation defaults").
+            if needs_energy or needs_reward:
+                # The energy acts on the scores' 1 / sigma_t^2 scale (c / (1 - ab_t)), so one g contracts the
+                # residual alike at every level (README, "Modulation defaults"); the reward's weight is
+                # guidance.reward_weight's.
                 sigma2 = 1 - float(self.schedule.alphas_cumprod[t])
-                s = s - self.config.guidance / sigma2 * self.energy_grad(x, eps, t)
+                grad_c, grad_r = self.guidance_grads(x, eps, t, needs_energy, needs_reward)
+                if grad_c is not None:
+                    s = s - self.config.guidance / sigma2 * grad_c
+                if grad_r is not None:
+                    s = s + grad_r
             return s
 
         return score
 
     # -- rewards ----------------------------------------------------------------------------------
 
+    def objective_reward(self, x: torch.Tensor) -> torch.Tensor:
+        """The Objective's reward ``(B,)`` of normalised clean motions."""
+        with torch.no_grad():
+            return reward(self.objective, self.decode(x), self.scene, self.original_poses).float()
+
     def rewards(self, x: torch.Tensor) -> torch.Tensor:
-        """Reward ``(B,)`` of normalised clean motions."""
+        """The search's score ``(B,)`` of normalised clean motions: the Objective's reward minus
+        ``clearance`` times the scene penetration (``INVALID`` for a motion that cannot be executed)."""
 
         def run() -> torch.Tensor:
-            r = reward(self.objective, self.decode(x), self.scene, self.original_poses).float()
+            poses = self.decode(x)
+            r = reward(self.objective, poses, self.scene, self.original_poses).float()
+            if self.clearance is not None:
+                r = r - self.config.clearance * self.clearance(poses).float()
             return torch.where(valid_rotations(x), torch.nan_to_num(r, nan=INVALID, neginf=INVALID), INVALID)
 
         return self.clock.run("reward", run)
+
+    def task_likelihood(self, x: torch.Tensor) -> torch.Tensor:
+        """``(B,)`` a denoising estimate of ``log p_theta(x)`` for clean normalised motions (the prior's
+        without a policy): minus the mean squared noise-prediction error at ``likelihood_levels``
+        timesteps, the same noise for every candidate (common random numbers) so they compare."""
+        levels = self.config.likelihood_levels
+        gen = torch.Generator().manual_seed(0)
+        total = torch.zeros(len(x))
+        with torch.no_grad():
+            for t in levels:
+                noise = torch.randn(x.shape[1:], generator=gen).expand_as(x)
+                tt = torch.full((len(x),), t, dtype=torch.long)
+                x_t = self.schedule.add_noise(x, noise, tt)
+                if self.policy is not None:
+                    cond = self.cond[: len(x)] if len(x) <= len(self.cond) else self.cond[:1].expand(len(x), -1)
+                    eps = self.clock.run("policy", self.policy.eps, x_t, tt, cond)
+                else:
+                    eps = self.clock.run("prior", self.prior.eps, x_t, tt)
+                total -= ((eps - noise) ** 2).mean(dim=(1, 2))
+        return total / max(len(levels), 1)
+
+    def choose(self, x: torch.Tensor, r: torch.Tensor) -> int:
+        """The index of the returned motion: among the candidates within ``reward_tie`` of the best
+        reward, the one the task policy finds most likely (``reward_tie`` 0: the argmax of the reward)."""
+        best = int(torch.argmax(r))
+        if self.config.reward_tie <= 0 or not self.config.likelihood_levels:
+            return best
+        near = torch.nonzero(r >= r[best] - self.config.reward_tie).flatten()
+        if len(near) == 1:
+            return best
+        return int(near[torch.argmax(self.task_likelihood(x[near]))])
 
     def residuals(self, x: torch.Tensor) -> torch.Tensor:
         with torch.no_grad():
@@ -227,7 +304,7 @@ def level_sampler(mod: Modulator) -> LevelSampler:
     """The sampler of ``mod.config.sampler``: compositional MCMC, one guided step, or the prior alone."""
     cfg = mod.config
     if cfg.sampler == "prior":
-        score, moves = mod.score_fn(with_policy=False, with_energy=False), 1
+        score, moves = mod.score_fn(with_policy=False, with_energy=False, with_reward=False), 1
     else:
         score, moves = mod.score_fn(), cfg.mcmc_steps if cfg.sampler == "mcmc" else 1
     return LevelSampler(mod.schedule, score, cfg.sample_steps, moves, cfg.step_scale, mod.gen)
@@ -318,6 +395,7 @@ def adapt(
                     torch.Generator().manual_seed(seed))  # fmt: skip
     if config.search == "posthoc":  # as many prior samples as the search scores in all its rounds
         x, r, history = search(_prior_samples(mod, config.population * (config.iterations + 1)), mod.rewards, None, 0)
+        initial = x
     else:
         sampler = level_sampler(mod)
 
@@ -326,19 +404,30 @@ def adapt(
                 return diffusion_mutation(x, r, sampler, config, k, mod.gen)
             return gaussian_mutation(x, r, config, mod.gen)
 
-        x, r, history = search(_prior_samples(mod, config.population), mod.rewards, mutate, config.iterations)
-    best = int(torch.argmax(r))
+        if config.first == "composed" and config.sampler != "prior":  # the first population from the composition
+            noise = torch.randn((config.population, HORIZON, MOTION_DIM), generator=mod.gen)
+            first = LevelSampler(mod.schedule, sampler.score, config.sample_steps, config.first_moves,
+                                 config.step_scale, mod.gen).denoise(noise, 0)  # fmt: skip
+            diverged = ~torch.isfinite(first).flatten(1).all(dim=1)  # a too-stiff guidance (CG at g = 300)
+            if diverged.any():
+                first[diverged] = _prior_samples(mod, int(diverged.sum()))
+        else:
+            first = _prior_samples(mod, config.population)
+        initial = first
+        x, r, history = search(first, mod.rewards, mutate, config.iterations)
+    best = mod.choose(x, r)
     residual = float(mod.residuals(x[best : best + 1])[0])
     motions = prior.normalizer.inverse(x).detach()
     timings = {k: float(v) for k, v in mod.clock.seconds.items()}
     timings["total"] = time.perf_counter() - t_start
     return Adaptation(
         motion=motions[best : best + 1],
-        reward=float(r[best]),
+        reward=float(mod.objective_reward(x[best : best + 1])[0]) if r[best] > INVALID / 2 else float(r[best]),
         residual=residual,
         candidates=motions,
         candidate_rewards=r.detach(),
         original=mod.original,
+        initial=prior.normalizer.inverse(initial).detach(),
         history=history,
         timings=timings,
         calls={k: v for k, v in mod.clock.calls.items() if k in ("prior", "policy")},

@@ -1,0 +1,114 @@
+"""Scene clearance: a task-compatible motion never pushes a hand or a held object into the scene.
+
+The Objective says what should change; nothing in it says "and do not drive the bowl through the
+shelf", and the task policy's pull is weak near clean levels. Like CHOMP's obstacle cost, the held
+objects and the grippers are covered by points (a held object's corners and face centres, or its
+rims; two spheres along each gripper's approach axis) and each point's signed distance to every
+solid of the scene that nobody holds (and to the table top, z = 0) is measured. The cost is the summed
+penetration below ``skin`` (plus the point's radius), in metres: zero for a clear motion, with a
+gradient that leads out. The task's intended contacts (``Scene.allowed_contacts``) are left out, and so
+is a point that already touches a solid at the start state (it rests there: the carrot on its board).
+
+``Clearance(scene)(poses) -> (B,)`` on absolute poses (``pos (B, N, 2, 3)``, ``rot (B, N, 2, 3, 3)``).
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+import torch
+
+from bisail.core.motion import BimanualPoses
+from bisail.tasks.scene import SIDE_NAMES, Scene, SceneObject
+
+HAND_SPHERES = ((0.0, 0.02), (-0.05, 0.03))  # (offset along the approach axis z, radius), metres
+SKIN = 0.003
+
+
+def object_points(obj: SceneObject, ring: int = 6) -> np.ndarray:
+    """``(P, 3)`` points covering a solid in its own frame: a box's 8 corners and 6 face centres; a
+    cylinder's two rims and its mid-height ring (``ring`` points each) and its two face centres."""
+    if obj.shape == "box":
+        grid = np.array(list(itertools.product((-1.0, 0.0, 1.0), repeat=3)))
+        keep = np.isin(np.abs(grid).sum(1), (1, 3))  # face centres and corners
+        return grid[keep] * np.asarray(obj.size)
+    radius, half = obj.size[0], obj.size[1]
+    angles = np.linspace(0, 2 * np.pi, ring, endpoint=False)
+    circle = np.stack([radius * np.cos(angles), radius * np.sin(angles), np.zeros(ring)], axis=1)
+    rims = [circle + np.array([0.0, 0.0, z]) for z in (-half, 0.0, half)]
+    return np.concatenate([*rims, [[0.0, 0.0, -half], [0.0, 0.0, half]]])
+
+
+class Clearance:
+    """The clearance cost of a scene (see the module docstring)."""
+
+    def __init__(self, scene: Scene, skin: float = SKIN) -> None:
+        allowed = {frozenset(pair) for pair in scene.allowed_contacts}
+        static = [o for o in scene.objects.values() if o.role != "held"]
+        self.skin = skin
+        # per arm: points in the end-effector frame (P, 3), their radii (P,), and which solids they must clear
+        self.points: list[torch.Tensor] = []
+        self.radii: list[torch.Tensor] = []
+        self.masks: list[torch.Tensor] = []
+        self.table: list[torch.Tensor] = []  # (P,) points that must stay above the table top
+        self.static = static
+        self.centres = torch.as_tensor(np.array([o.pos for o in static]).reshape(-1, 3), dtype=torch.float64)
+        self.rotations = torch.as_tensor(np.array([o.rotation for o in static]).reshape(-1, 3, 3), dtype=torch.float64)
+        sizes = [o.size if o.shape == "box" else (o.size[0], o.size[1], 0.0) for o in static]
+        self.sizes = torch.as_tensor(np.array(sizes, dtype=np.float64).reshape(-1, 3))
+        self.is_box = torch.as_tensor([o.shape == "box" for o in static], dtype=torch.bool)
+        for arm, side in enumerate(SIDE_NAMES):
+            pts, radii, names = [], [], []
+            for z, radius in HAND_SPHERES:
+                pts.append(np.array([[0.0, 0.0, z]]))
+                radii.append(radius)
+                names.append(f"{side}_hand")
+            for obj in scene.objects.values():
+                if obj.role == "held" and obj.holder == arm and obj.grasp is not None:
+                    local = object_points(obj) @ obj.grasp[:3, :3].T + obj.grasp[:3, 3]
+                    pts.extend(local[:, None])
+                    radii.extend([0.0] * len(local))
+                    names.extend([obj.name] * len(local))
+            local = np.concatenate(pts)
+            need = skin + np.asarray(radii)
+            at_start = scene.start.pos[arm] + local @ scene.start.rot[arm].T  # (P, 3)
+            # a point already within reach of a solid at the start rests on it (the carrot on its board)
+            mask = [[frozenset((n, o.name)) not in allowed and o.distance(p) >= need[i] for o in static]
+                    for i, (n, p) in enumerate(zip(names, at_start, strict=True))]  # fmt: skip
+            self.points.append(torch.as_tensor(local, dtype=torch.float64))
+            self.radii.append(torch.as_tensor(radii, dtype=torch.float64))
+            self.masks.append(torch.as_tensor(np.array(mask, dtype=bool).reshape(len(names), len(static))))
+            self.table.append(torch.as_tensor(at_start[:, 2] >= need))
+
+    def __call__(self, poses: BimanualPoses) -> torch.Tensor:
+        """Summed penetration ``(B,)`` (m) of the hands and held objects over the motion's steps."""
+        total = torch.zeros(poses.pos.shape[0], dtype=poses.pos.dtype, device=poses.pos.device)
+        for arm in range(2):
+            local = self.points[arm].to(poses.pos)
+            world = poses.pos[:, :, arm, None] + torch.einsum("bnij,pj->bnpi", poses.rot[:, :, arm], local)  # (B,N,P,3)
+            need = self.skin + self.radii[arm].to(poses.pos)  # (P,)
+            above = self.table[arm].to(poses.pos)
+            total = total + (torch.clamp(need - world[..., 2], min=0) * above).sum(dim=(1, 2))  # the table top
+            if self.static:
+                d = self._distances(world)  # (B, N, P, K)
+                gap = torch.clamp(need[:, None] - d, min=0) * self.masks[arm].to(poses.pos)
+                total = total + gap.sum(dim=(1, 2, 3))
+        return total
+
+    def _distances(self, world: torch.Tensor) -> torch.Tensor:
+        """Signed distances ``(B, N, P, K)`` from points ``(B, N, P, 3)`` to the ``K`` static solids (the
+        box and cylinder distances of ``rewards.object_distance``, for all solids at once)."""
+        centre, rot, size = (t.to(world) for t in (self.centres, self.rotations, self.sizes))
+        flat = world.reshape(1, -1, 3)
+        local = (flat - centre[:, None]) @ rot  # (K, M, 3): R^T (p - c) as rows
+        out = torch.empty(local.shape[:2], dtype=world.dtype, device=world.device)
+        box = self.is_box.to(world.device)
+        if box.any():
+            q = local[box].abs() - size[box][:, None]
+            out[box] = torch.clamp(q, min=0).norm(dim=-1) + torch.clamp(q.amax(dim=-1), max=0)
+        if (~box).any():
+            c, sz = local[~box], size[~box][:, None]
+            q = torch.stack([c[..., :2].norm(dim=-1) - sz[..., 0], c[..., 2].abs() - sz[..., 1]], dim=-1)
+            out[~box] = torch.clamp(q, min=0).norm(dim=-1) + torch.clamp(q.amax(dim=-1), max=0)
+        return out.T.reshape(*world.shape[:3], -1)
