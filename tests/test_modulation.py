@@ -176,8 +176,11 @@ def test_adapt_returns_the_best_of_the_last_population_with_its_report(bowl):
     assert paper.calls == {"prior": 10 + 4 * (4 + 3 + 2 + 1), "policy": 4 * (4 + 3 + 2 + 1)}
     assert {"prior", "policy", "energy", "reward", "total"} <= set(paper.timings)
     result = adapt(prior, policy, objective, scene, observation=task.observation(scene), seed=1)
-    # ours: the first population composed (10 guided levels), the same rounds, and the likelihood of the near-best
-    assert result.calls["prior"] == 10 + 40 and result.calls["policy"] in (10 + 40, 10 + 40 + 2)
+    # ours: the same rounds, and the policy's likelihood of the near-best (2 levels) when there is more than one
+    assert result.calls["prior"] == 10 + 40 and result.calls["policy"] in (40, 40 + 2)
+    composed = adapt(prior, policy, objective, scene, config=method_config("composed_first"),
+                     observation=task.observation(scene), seed=1)  # fmt: skip
+    assert composed.calls["prior"] == 10 + 40 and composed.calls["policy"] in (10 + 40, 10 + 40 + 2)  # 10 guided levels
     chosen = int(torch.nonzero((result.candidates == result.motion).flatten(1).all(1))[0])
     assert result.candidate_rewards[chosen] >= result.candidate_rewards.max() - ModulationConfig().reward_tie
     original = decode_from_start(result.original, scene.start)

@@ -78,14 +78,19 @@ def original_motion(setup: BenchSetup, scene: Any, seed: int) -> torch.Tensor:
     return setup.policy.sample(setup.task.observation(scene), generator=gen).motion.float()
 
 
+def unit_inputs(setup: BenchSetup, variation: str, seed: int) -> tuple[Any, Objective, Any, torch.Tensor]:
+    """A unit's variation, its annotated Objective, its scene and the unadapted motion there."""
+    var = setup.task.variation(variation)
+    assert var is not None
+    objective = Objective.parse(var.objective, source=f"{setup.task.name}/{variation} objective")
+    scene = setup.task.scene(seed, variation)
+    return var, objective, scene, original_motion(setup, scene, seed)
+
+
 def run_unit(setup: BenchSetup, variation: str, seed: int) -> dict[str, dict[str, float]]:
     """Every method on one (variation, seed): ``{method: {ia, ta, cs, latency, <part>, calls}}``."""
     task = setup.task
-    var = task.variation(variation)
-    assert var is not None
-    objective = Objective.parse(var.objective, source=f"{task.name}/{variation} objective")
-    scene = task.scene(seed, variation)
-    original = original_motion(setup, scene, seed)
+    var, objective, scene, original = unit_inputs(setup, variation, seed)
     results, motions = {}, []
     for method in setup.methods:
         a = adapt(setup.prior, setup.policy, objective, scene, config=method_config(method, setup.base),
@@ -201,11 +206,7 @@ def diagnose_unit(setup: BenchSetup, variation: str, seed: int) -> dict[str, Any
     motion, the hand-made adaptation and the original executed in one batch; rates in [0, 1] (keys of
     ``DIAGNOSIS``) and the first reason the chosen motion fails the task (``reason``)."""
     task = setup.task
-    var = task.variation(variation)
-    assert var is not None
-    objective = Objective.parse(var.objective, source=f"{task.name}/{variation} objective")
-    scene = task.scene(seed, variation)
-    original = original_motion(setup, scene, seed)
+    var, objective, scene, original = unit_inputs(setup, variation, seed)
     a = adapt(setup.prior, setup.policy, objective, scene, config=method_config(setup.methods[0], setup.base),
               observation=task.observation(scene), original=original, seed=seed)  # fmt: skip
     handmade = task.adapted_demo(scene, variation)

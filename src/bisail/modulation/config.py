@@ -1,8 +1,9 @@
 """``ModulationConfig``: every constant of the search and the sampler, and the baselines as presets.
 
-Defaults (how they were chosen is in the README, "Modulation defaults"): the paper's M = 32, K = 4,
-J = 4 and 10 sampling levels; ``zeta``, ``mu``, the guidance and step-size scales from a sweep of
-``bisail bench modulation --quick`` on BowlShelve.
+Defaults (how they were chosen is in the README, "The levers, measured"): the paper's M = 32, K = 4,
+J = 4 and 10 sampling levels; ``zeta``, ``mu``, the guidance and step-size scales from a sweep of the
+paper's configuration, and the reward guidance, clearance, selection and expert weights from
+``bisail bench modulation --quick --diagnose`` on BowlShelve, one lever at a time.
 """
 
 from __future__ import annotations
@@ -45,10 +46,10 @@ class ModulationConfig:
     reward_metric: RewardMetric = "smooth"  # in the motion's acceleration metric (CHOMP), or "euclidean"
     metric_locality: float = 0.03  # the smooth metric's cost of the displacement itself
     clearance: float = 1.0  # weight of the scene penetration (m) taken off the reward, in search and guidance
-    anchor: float = 0.05  # beta of - beta / 2 |x0_hat - original|^2 beside the reward: change only what is asked
+    anchor: float = 0.0  # beta of - beta / 2 |x0_hat - original|^2 beside the reward (measured: no help at 0.05)
     reward_tie: float = 0.01  # return the likeliest motion under the task policy within this of the best reward
     likelihood_levels: tuple[int, ...] = (10, 30)  # timesteps of that denoising estimate of log p_theta
-    first: First = "composed"  # the first population: the composition from noise, or prior samples (the paper)
+    first: First = "prior"  # the first population: prior samples (the paper), or the composition from noise
     first_moves: int = 1  # Langevin moves per level of that first, full chain (1: one guided DDIM step per level)
     hold_other: bool = True  # uni_l / uni_r: keep the other arm on its original motion (ours; not the paper's)
     cem_elites: float = 0.25  # CEM: share of the population refitted
@@ -115,7 +116,7 @@ class ModulationConfig:
 
 # Paper Sec. V-D, Table III: each baseline is BMM with one piece swapped.
 # The paper's BMM: the reward only selects, the first population is the prior's, equal expert weights.
-PAPER = {"reward_guidance": 0.0, "clearance": 0.0, "anchor": 0.0, "reward_tie": 0.0, "first": "prior",
+PAPER = {"reward_guidance": 0.0, "clearance": 0.0, "reward_tie": 0.0,
          "prior_weight": 0.5, "policy_weight": 0.5}  # fmt: skip
 # Paper Sec. V-D, Table III: each baseline is BMM with one piece swapped; then our levers, one removed at a time.
 METHODS: dict[str, dict[str, Any]] = {
@@ -131,9 +132,9 @@ METHODS: dict[str, dict[str, Any]] = {
     "free_gradient": {"reward_frame": "free"},  # the reward's raw gradient, not projected on the category
     "euclidean_gradient": {"reward_metric": "euclidean"},  # the gradient step by step, not spread over the motion
     "no_clearance": {"clearance": 0.0},
-    "no_anchor": {"anchor": 0.0},
+    "anchor": {"anchor": 0.05},  # keep what the Objective does not ask for near the policy's motion
     "reward_argmax": {"reward_tie": 0.0},  # return the argmax of the reward, not the likeliest of the near-best
-    "prior_first": {"first": "prior"},  # the first population from the prior alone
+    "composed_first": {"first": "composed"},  # the first population from the composition (10 guided levels)
     "even_weights": {"prior_weight": 0.5, "policy_weight": 0.5},
     "bmm": {},
 }
@@ -150,9 +151,9 @@ METHOD_TITLES = {
     "free_gradient": "BMM (raw reward gradient)",
     "euclidean_gradient": "BMM (per-step reward gradient)",
     "no_clearance": "BMM (w/o scene clearance)",
-    "no_anchor": "BMM (w/o anchor)",
+    "anchor": "BMM (w/ anchor 0.05)",
     "reward_argmax": "BMM (reward argmax)",
-    "prior_first": "BMM (first population from prior)",
+    "composed_first": "BMM (first population composed)",
     "even_weights": "BMM (w_phi = w_theta = 0.5)",
     "bmm": "BMM (ours)",
 }
