@@ -210,7 +210,7 @@ class Modulator:
             s = self.schedule.score(eps, torch.full((len(x),), t, dtype=torch.long))
             if needs_energy or needs_reward:
                 # The energy acts on the scores' 1 / sigma_t^2 scale (c / (1 - ab_t)), so one g contracts the
-                # residual alike at every level (README, "Modulation defaults"); the reward's weight is
+                # residual alike at every level (README, "Two scalings"); the reward's weight is
                 # guidance.reward_weight's.
                 sigma2 = 1 - float(self.schedule.alphas_cumprod[t])
                 grad_c, grad_r = self.guidance_grads(x, eps, t, needs_energy, needs_reward)
