@@ -167,3 +167,39 @@ def test_broad_demonstrations_reach_every_goal_surface_and_succeed(bowl):
             board = scene.keypoints[plan["goal"]][2]
             assert not good or 0 <= z - board <= 0.02  # a success sits on the board it was aimed at
     assert set(goals) == {"shelf.lower.center", "shelf.top.center"} and np.mean(ok) >= 0.75
+
+
+def test_clearance_is_zero_on_every_tasks_nominal_motion_and_hand_made_adaptation():
+    from bisail.tasks import TASKS, get_task
+
+    for name in TASKS:
+        task = get_task(name)
+        nominal = task.scene(0)
+        motion = task.demo(nominal, np.random.default_rng(0), noise=0.0)
+        assert Clearance(nominal)(decode_from_start(motion.double(), nominal.start))[0] == 0, name
+        for variation in task.variations:
+            scene = task.scene(0, variation)
+            adapted = task.adapted_demo(scene, variation)
+            assert Clearance(scene)(decode_from_start(adapted.double(), scene.start))[0] == 0, (name, variation)
+
+
+def test_policy_spread_is_the_norm_of_the_end_point_std(bowl):
+    from types import SimpleNamespace
+
+    from bisail.core.motion import encode
+    from bisail.eval.task_eval import policy_spread
+    from bisail.tasks.execution import decode_from_start as decode_poses
+
+    sigma = torch.tensor([0.01, 0.02, 0.04])
+
+    class Gaussian:  # ends N(start, diag(sigma^2)) per sample: the spread is |sigma| (both hands move together)
+        def sample(self, obs, n, generator):
+            scene = bowl.scene(0)
+            still = decode_poses(torch.zeros(1, 16, 20).index_fill(2, torch.tensor([3, 7, 13, 17]), 1.0), scene.start)
+            pos = still.pos.expand(n, -1, -1, -1).clone()
+            pos[:, -1] += (torch.randn(n, 3, generator=generator) * sigma)[:, None]
+            return SimpleNamespace(motion=encode(type(still)(pos, still.rot.expand(n, -1, -1, -1, -1),
+                                                             still.grip.expand(n, -1, -1))))  # fmt: skip
+
+    spread = policy_spread(Gaussian(), bowl, scenes=1, samples=4000)
+    assert spread == pytest.approx(float(sigma.norm()), rel=0.05)

@@ -115,7 +115,8 @@ def task_eval(
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
     from bisail.core.errors import TaskError
-    from bisail.eval.task_eval import evaluate_task, scripted
+    from bisail.diffusion.policy import TaskPolicy
+    from bisail.eval.task_eval import evaluate_task, policy_spread, scripted
     from bisail.tasks import TASKS, get_task
 
     names = [task] if task else list(TASKS)
@@ -127,7 +128,8 @@ def task_eval(
         for n in names
         if policy != "none" and (policy != "auto" or (Path("models/policies") / n / "config.json").is_file())
     }
-    skills = {n: _policy_skill(path) for n, path in policies.items()}  # a bad checkpoint fails before any work
+    loaded = {n: TaskPolicy.load(path) for n, path in policies.items()}  # a bad checkpoint fails before any work
+    skills = {n: _policy_skill(loaded[n], path) for n, path in policies.items()}
     results = {}
     columns = (TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn())
     with Progress(*columns, console=console, transient=True) as bar:
@@ -141,15 +143,18 @@ def task_eval(
                 bar.update(job, description=f"{t.name} policy", completed=0)
                 dp = evaluate_task(t, skills[t.name], seeds, variation_seeds, [], show)
                 results[t.name]["policy_success"] = dp["success"]
+                results[t.name]["policy_end_spread_m"] = policy_spread(loaded[t.name], t)
                 results[t.name]["policy"] = str(policies[t.name])
     table = Table(title=f"tasks: {seeds} seeds nominal, {variation_seeds} per variation (unadapted = scripted skill)")
-    for col in ("task", "scripted", "DP", "unadapted IA object", "environment", "preference", "adapted IA"):
+    for col in ("task", "scripted", "DP", "DP end spread", "unadapted IA object", "environment", "preference",
+                "adapted IA"):  # fmt: skip
         table.add_column(col, justify="left" if col == "task" else "right")
     for name, r in results.items():
         adapted = np.mean([v["adapted_ia"] for v in r["variations"].values()]) if r["variations"] else float("nan")
         pct = lambda key, r=r: f"{100 * r[key]:.0f}%" if key in r else ""  # noqa: E731
         cells = [pct(f"unadapted_ia_{k}") for k in ("object", "environment", "preference")]
-        table.add_row(name, pct("success"), pct("policy_success") or "-", *cells, f"{100 * adapted:.0f}%")
+        spread = f"{100 * r['policy_end_spread_m']:.1f} cm" if "policy_end_spread_m" in r else "-"
+        table.add_row(name, pct("success"), pct("policy_success") or "-", spread, *cells, f"{100 * adapted:.0f}%")
     console.print(table)
     if variation or len(names) == 1:
         detail = Table(title="per variation")
@@ -168,13 +173,9 @@ def task_eval(
         console.print(f"wrote {json_path}")
 
 
-def _policy_skill(path: Path):
-    """A task policy checkpoint as a skill: one DDIM sample from the scene's observation."""
+def _policy_skill(policy, path: Path):
+    """A loaded task policy (from ``path``) as a skill: one DDIM sample from the scene's observation."""
     import torch
-
-    from bisail.diffusion.policy import TaskPolicy
-
-    policy = TaskPolicy.load(path)
 
     def skill(task, scene, seed: int) -> torch.Tensor:
         from bisail.core.errors import CheckpointError

@@ -218,7 +218,8 @@ def diagnose_unit(setup: BenchSetup, variation: str, seed: int) -> dict[str, Any
     ex = task.execute(safe, scene)
     n = ex.batch - 1
     ia = intent_holds(var.intent, ex, scene)[:n] & finite[:n].numpy()
-    ta = task.success(ex, scene).ok[:n] & finite[:n].numpy()
+    outcome = task.success(ex, scene)  # once: SteakFlip's steps physics for every motion
+    ta = outcome.ok[:n] & finite[:n].numpy()
     executed = BimanualPoses(*(torch.as_tensor(arr[:n]) for arr in (ex.pos, ex.rot, ex.grip)))
     pos, rot = coordination_error(objective.coordination, executed, ex.poses(n), setup.base.hold_other)
     cs = ((pos <= setup.pos_tol) & (rot <= setup.rot_tol)).numpy() & finite[:n].numpy()
@@ -231,7 +232,7 @@ def diagnose_unit(setup: BenchSetup, variation: str, seed: int) -> dict[str, Any
     poses = decode_from_start(torch.cat([handmade, original]), scene.start)
     r_hand = float(reward(objective, BimanualPoses(*(x[:1] for x in poses)), scene,
                           BimanualPoses(*(x[1:] for x in poses)))[0])  # fmt: skip
-    reasons = task.success(ex, scene).reasons[chosen]
+    reasons = outcome.reasons[chosen]
     return {
         "init_IA": float(ia[init].mean()), "init_TA": float(ta[init].mean()),
         "final_IA": float(ia[final].mean()), "final_TA": float(ta[final].mean()),

@@ -15,6 +15,7 @@ import numpy as np
 import torch
 
 from bisail.tasks.base import KitchenTask
+from bisail.tasks.execution import decode_from_start
 from bisail.tasks.predicates import intent_holds
 from bisail.tasks.scene import Scene
 from bisail.tasks.variations import KINDS
@@ -75,3 +76,17 @@ def evaluate_task(
         if rates:
             result[f"unadapted_ia_{kind}"] = float(np.mean(rates))
     return result
+
+
+def policy_spread(policy: Any, task: KitchenTask, scenes: int = 5, samples: int = 32) -> float:
+    """How broad a task policy is: the spread (m) of the hands' midpoint at the motion's end over
+    ``samples`` samples of one scene — the norm of its per-axis standard deviation —, averaged over
+    the first ``scenes`` nominal scenes. A policy peaked at one path has a spread near 0."""
+    spreads = []
+    for seed in range(scenes):
+        scene = task.scene(seed)
+        gen = torch.Generator().manual_seed(seed)
+        motion = policy.sample(task.observation(scene), n=samples, generator=gen).motion.float()
+        end = decode_from_start(motion, scene.start).pos[:, -1].mean(dim=1)  # (samples, 3)
+        spreads.append(float(end.std(dim=0).norm()))
+    return float(np.mean(spreads))

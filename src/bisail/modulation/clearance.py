@@ -20,6 +20,7 @@ import numpy as np
 import torch
 
 from bisail.core.motion import BimanualPoses
+from bisail.reasoning.rewards import signed_distance
 from bisail.tasks.scene import SIDE_NAMES, Scene, SceneObject
 
 HAND_SPHERES = ((0.0, 0.02), (-0.05, 0.03))  # (offset along the approach axis z, radius), metres
@@ -53,9 +54,10 @@ class Clearance:
         self.masks: list[torch.Tensor] = []
         self.table: list[torch.Tensor] = []  # (P,) points that must stay above the table top
         self.static = static
+        # the solids stacked, so one batched pass measures every point against all of them
         self.centres = torch.as_tensor(np.array([o.pos for o in static]).reshape(-1, 3), dtype=torch.float64)
         self.rotations = torch.as_tensor(np.array([o.rotation for o in static]).reshape(-1, 3, 3), dtype=torch.float64)
-        sizes = [o.size if o.shape == "box" else (o.size[0], o.size[1], 0.0) for o in static]
+        sizes = [o.size if o.shape == "box" else (*o.size[:2], 0.0) for o in static]
         self.sizes = torch.as_tensor(np.array(sizes, dtype=np.float64).reshape(-1, 3))
         self.is_box = torch.as_tensor([o.shape == "box" for o in static], dtype=torch.bool)
         for arm, side in enumerate(SIDE_NAMES):
@@ -97,18 +99,17 @@ class Clearance:
         return total
 
     def _distances(self, world: torch.Tensor) -> torch.Tensor:
-        """Signed distances ``(B, N, P, K)`` from points ``(B, N, P, 3)`` to the ``K`` static solids (the
-        box and cylinder distances of ``rewards.object_distance``, for all solids at once)."""
+        """Signed distances ``(B, N, P, K)`` from points ``(B, N, P, 3)`` to the ``K`` static solids:
+        ``rewards.object_distance`` for all of them in one pass (cheaper than a loop over the solids)."""
         centre, rot, size = (t.to(world) for t in (self.centres, self.rotations, self.sizes))
-        flat = world.reshape(1, -1, 3)
-        local = (flat - centre[:, None]) @ rot  # (K, M, 3): R^T (p - c) as rows
+        local = (world.reshape(1, -1, 3) - centre[:, None]) @ rot  # (K, M, 3): R^T (p - c) as rows
         out = torch.empty(local.shape[:2], dtype=world.dtype, device=world.device)
         box = self.is_box.to(world.device)
         if box.any():
-            q = local[box].abs() - size[box][:, None]
-            out[box] = torch.clamp(q, min=0).norm(dim=-1) + torch.clamp(q.amax(dim=-1), max=0)
+            out[box] = signed_distance(local[box].abs() - size[box][:, None])
         if (~box).any():
             c, sz = local[~box], size[~box][:, None]
-            q = torch.stack([c[..., :2].norm(dim=-1) - sz[..., 0], c[..., 2].abs() - sz[..., 1]], dim=-1)
-            out[~box] = torch.clamp(q, min=0).norm(dim=-1) + torch.clamp(q.amax(dim=-1), max=0)
+            out[~box] = signed_distance(
+                torch.stack([c[..., :2].norm(dim=-1) - sz[..., 0], c[..., 2].abs() - sz[..., 1]], -1)
+            )
         return out.T.reshape(*world.shape[:3], -1)

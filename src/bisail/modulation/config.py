@@ -12,6 +12,7 @@ from dataclasses import asdict, dataclass, replace
 from typing import Any, Literal
 
 from bisail.core.errors import ConfigError
+from bisail.modulation.guidance import FRAMES, METRICS, SCHEDULES
 
 Search = Literal["diffusion", "cem", "mppi", "posthoc"]
 Sampler = Literal["mcmc", "guidance", "prior"]
@@ -86,9 +87,9 @@ class ModulationConfig:
                 "reward_guidance, anchor, clearance must be >= 0",
             ),
             (self.metric_locality > 0, "metric_locality must be > 0"),
-            (self.reward_frame in ("category", "free"), f"unknown reward_frame {self.reward_frame!r}"),
-            (self.reward_metric in ("smooth", "euclidean"), f"unknown reward_metric {self.reward_metric!r}"),
-            (self.reward_schedule in ("annealed", "posterior"), f"unknown reward_schedule {self.reward_schedule!r}"),
+            (self.reward_frame in FRAMES, f"unknown reward_frame {self.reward_frame!r}"),
+            (self.reward_metric in METRICS, f"unknown reward_metric {self.reward_metric!r}"),
+            (self.reward_schedule in SCHEDULES, f"unknown reward_schedule {self.reward_schedule!r}"),
             (0 < self.cem_elites <= 1 and self.mppi_sigma > 0, "cem_elites must be in (0, 1], mppi_sigma > 0"),
             (self.search in ("diffusion", "cem", "mppi", "posthoc"), f"unknown search {self.search!r}"),
             (self.sampler in ("mcmc", "guidance", "prior"), f"unknown sampler {self.sampler!r}"),

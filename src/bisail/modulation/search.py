@@ -177,9 +177,7 @@ class Modulator:
             x0 = ((x - math.sqrt(1 - ab) * eps_mix) / math.sqrt(ab)).detach().requires_grad_(True)
             poses = self.decode(x0)
             if rewarded:
-                r = torch.nan_to_num(reward(self.objective, poses, self.scene, self.original_poses))
-                if self.clearance is not None:
-                    r = r - self.config.clearance * self.clearance(poses)
+                r = torch.nan_to_num(self.score(poses))
                 if self.config.anchor > 0:  # what the objective does not ask for stays as the task policy had it
                     r = r - self.config.anchor / 2 * ((x0 - self.original_x) ** 2).sum(dim=(1, 2))
                 (g,) = torch.autograd.grad(r.sum(), x0, retain_graph=energy)
@@ -229,15 +227,17 @@ class Modulator:
         with torch.no_grad():
             return reward(self.objective, self.decode(x), self.scene, self.original_poses).float()
 
+    def score(self, poses: BimanualPoses) -> torch.Tensor:
+        """The search's score ``(B,)`` of absolute poses: the Objective's reward minus ``clearance`` times
+        the scene penetration. The elites, the returned motion and the reward guidance all use it."""
+        r = reward(self.objective, poses, self.scene, self.original_poses)
+        return r if self.clearance is None else r - self.config.clearance * self.clearance(poses)
+
     def rewards(self, x: torch.Tensor) -> torch.Tensor:
-        """The search's score ``(B,)`` of normalised clean motions: the Objective's reward minus
-        ``clearance`` times the scene penetration (``INVALID`` for a motion that cannot be executed)."""
+        """``score`` of normalised clean motions ``(B,)`` (``INVALID`` for one that cannot be executed)."""
 
         def run() -> torch.Tensor:
-            poses = self.decode(x)
-            r = reward(self.objective, poses, self.scene, self.original_poses).float()
-            if self.clearance is not None:
-                r = r - self.config.clearance * self.clearance(poses).float()
+            r = self.score(self.decode(x)).float()
             return torch.where(valid_rotations(x), torch.nan_to_num(r, nan=INVALID, neginf=INVALID), INVALID)
 
         return self.clock.run("reward", run)
@@ -406,15 +406,14 @@ def adapt(
 
         if config.first == "composed" and config.sampler != "prior":  # the first population from the composition
             noise = torch.randn((config.population, HORIZON, MOTION_DIM), generator=mod.gen)
-            first = LevelSampler(mod.schedule, sampler.score, config.sample_steps, config.first_moves,
-                                 config.step_scale, mod.gen).denoise(noise, 0)  # fmt: skip
-            diverged = ~torch.isfinite(first).flatten(1).all(dim=1)  # a too-stiff guidance (CG at g = 300)
+            initial = LevelSampler(mod.schedule, sampler.score, config.sample_steps, config.first_moves,
+                                   config.step_scale, mod.gen).denoise(noise, 0)  # fmt: skip
+            diverged = ~torch.isfinite(initial).flatten(1).all(dim=1)  # a too-stiff guidance (CG at g = 300)
             if diverged.any():
-                first[diverged] = _prior_samples(mod, int(diverged.sum()))
+                initial[diverged] = _prior_samples(mod, int(diverged.sum()))
         else:
-            first = _prior_samples(mod, config.population)
-        initial = first
-        x, r, history = search(first, mod.rewards, mutate, config.iterations)
+            initial = _prior_samples(mod, config.population)
+        x, r, history = search(initial, mod.rewards, mutate, config.iterations)
     best = mod.choose(x, r)
     residual = float(mod.residuals(x[best : best + 1])[0])
     motions = prior.normalizer.inverse(x).detach()

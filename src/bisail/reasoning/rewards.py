@@ -61,6 +61,13 @@ def object_distance(p: torch.Tensor, obj: SceneObject) -> torch.Tensor:
         q = local.abs() - torch.as_tensor(obj.size, dtype=p.dtype, device=p.device)
     else:
         q = torch.stack([local[..., :2].norm(dim=-1) - obj.size[0], local[..., 2].abs() - obj.size[1]], dim=-1)
+    return signed_distance(q)
+
+
+def signed_distance(q: torch.Tensor) -> torch.Tensor:
+    """A box's (or a cylinder's) signed distance ``(...)`` from ``q (..., k)``, the point's per-axis
+    excess over the half-extents in the solid's frame: the norm of the positive part outside, the
+    largest (negative) excess inside."""
     return torch.clamp(q, min=0).norm(dim=-1) + torch.clamp(q.amax(dim=-1), max=0)
 
 
