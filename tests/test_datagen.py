@@ -1,6 +1,8 @@
 """Data generation: sampling primitives, the dexterity map, stored motions re-checked independently,
 determinism across workers and executors, kill-and-resume, and bad input."""
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 import torch
@@ -113,6 +115,41 @@ def test_every_stored_motion_is_valid(aloha, small_dataset):
         g = np.repeat(grip[b], 2, axis=0)[: len(times)]  # gripper held through each interval
         reports = aloha.collisions(dense[b], g)
         assert not any(r.any for r in reports), f"motion {b} collides"
+
+
+def test_via_point_motions_are_two_quintics_at_rest_at_a_via_pose_and_reach_further(aloha, aloha_map, tmp_path):
+    cfg = replace(SMALL, via_fraction=1.0, radius_max=0.4)
+    out = tmp_path / "via.zarr"
+    run_datagen("aloha", out, 40, cfg, workers=1, map_path=aloha_map)
+    store = MotionStore.open(out)
+    assert store.config.via_fraction == 1.0
+    q = np.asarray(store.array("data/q")[:]).astype(np.float64)
+    # Independently of how they were made: given the via time tv, q(t) is linear in the via pose qv
+    # (q0 + (qv - q0) b(t/tv) before tv, qv + (q1 - qv) b((t - tv)/(1 - tv)) after), so a least-squares
+    # qv at each tv on a fine grid must fit the 16 stored steps exactly at some tv in via_time.
+    t = np.linspace(0.0, 1.0, 16)
+    best_fit, best_tv = [], []
+    for motion in q:
+        q0, q1 = motion[0], motion[-1]
+        fits = []
+        for tv in np.linspace(0.3, 0.7, 801):
+            before = t <= tv
+            a = np.where(before, quintic(np.clip(t / tv, 0, 1)), 1.0 - quintic(np.clip((t - tv) / (1 - tv), 0, 1)))
+            rest = motion - np.where(before[:, None], q0 * (1 - a[:, None]), q1 * (1 - a[:, None]))
+            qv = (a[:, None] * rest).sum(0) / (a * a).sum()
+            fits.append((np.abs(rest - a[:, None] * qv).max(), tv))
+        err, tv = min(fits)
+        best_fit.append(err)
+        best_tv.append(tv)
+    assert max(best_fit) < 2e-3  # the grid's spacing in tv, not the motion, limits the fit
+    assert np.ptp(best_tv) > 0.1  # via times spread over the range
+    # Not one quintic between the ends: the via pose bends or stretches the path.
+    single = quintic_trajectory(q[:, 0], q[:, -1], t)
+    assert np.median(np.abs(single - q).max(axis=(1, 2))) > 0.05
+    # Every stored motion is still collision-free and within limits at its steps.
+    grip = np.asarray(store.array("data/motion")[:])[..., [9, 19]]
+    assert aloha.within_limits(q.reshape(-1, aloha.nq)).all()
+    assert not aloha.in_collision_qpos(aloha.full_qpos(q.reshape(-1, aloha.nq), grip.reshape(-1, 2))).any()
 
 
 def test_resume_after_a_failure_gives_the_uninterrupted_dataset(aloha_map, small_dataset, tmp_path):

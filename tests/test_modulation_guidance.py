@@ -153,6 +153,29 @@ def test_clearance_is_zero_on_clear_motions_and_leads_out_of_the_vase_mujoco_rep
     assert Clearance(s)(decode_from_start(cut.demo(s, np.random.default_rng(0)).double(), s.start))[0] == 0
 
 
+def test_clearance_measures_only_the_touching_triples_again_and_gets_the_dense_sum_and_gradient(bowl):
+    scene = bowl.scene(0, "vase_in_path")
+    nominal = bowl.demo(scene, np.random.default_rng(0), noise=0.0).double()
+    x = (nominal + 0.02 * torch.randn((8, *nominal.shape[1:]), generator=torch.Generator().manual_seed(0)))
+    x = x.requires_grad_(True)
+    clearance = Clearance(scene)
+    poses = decode_from_start(x, scene.start)
+    cost = clearance(poses)
+    (grad,) = torch.autograd.grad(cost.sum(), x, retain_graph=True)
+    # the dense reference: every (step, point, solid) triple with autograd, and the table top
+    dense = torch.zeros(8, dtype=torch.float64)
+    for arm in range(2):
+        world = poses.pos[:, :, arm, None] + torch.einsum("bnij,pj->bnpi", poses.rot[:, :, arm], clearance.points[arm])
+        need = clearance.skin + clearance.radii[arm]
+        dense = dense + (torch.clamp(need - world[..., 2], min=0) * clearance.table[arm]).sum(dim=(1, 2))
+        gap = torch.clamp(need[:, None] - clearance._distances(world), min=0) * clearance.masks[arm]
+        dense = dense + gap.sum(dim=(1, 2, 3))
+    (dense_grad,) = torch.autograd.grad(dense.sum(), x)
+    assert (dense > 0).sum() >= 4  # the perturbed motions do touch the vase
+    torch.testing.assert_close(cost, dense)
+    torch.testing.assert_close(grad, dense_grad)
+
+
 def test_broad_demonstrations_reach_every_goal_surface_and_succeed(bowl):
     rng = np.random.default_rng(0)
     goals, ok = [], []

@@ -140,13 +140,23 @@ def datagen_run(
     seed: Annotated[int, typer.Option(help="Seed of the whole dataset.")] = 0,
     chunk_size: Annotated[int, typer.Option(help="Motions per chunk (unit of work and of resume).")] = 1000,
     voxel: Annotated[float, typer.Option(help="Dexterity map voxel size (m).")] = 0.05,
+    radius_max: Annotated[float, typer.Option(help="Largest goal distance from the start (m).")] = 0.30,
+    via_fraction: Annotated[
+        float, typer.Option(help="Share of motions through a via pose (two quintics, reaching up to twice as far).")
+    ] = 0.0,
 ) -> None:
     """Generate the motion-prior dataset: dexterity map, initial and goal poses, quintics, filter."""
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
 
     from bisail.datagen import DatagenConfig, DexterityConfig, run_datagen
 
-    cfg = DatagenConfig(seed=seed, chunk_size=chunk_size, dexterity=DexterityConfig(voxel=voxel))
+    cfg = DatagenConfig(
+        seed=seed,
+        chunk_size=chunk_size,
+        radius_max=radius_max,
+        via_fraction=via_fraction,
+        dexterity=DexterityConfig(voxel=voxel),
+    ).validate()
     columns = (
         TextColumn("[bold]valid motions"),
         BarColumn(),

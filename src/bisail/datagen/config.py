@@ -52,6 +52,11 @@ class DatagenConfig:
     radius_jitter: bool = True  # spread each goal uniformly within its sphere's band, for continuous lengths
     sphere_points: int = 64  # Fibonacci points per sphere
     max_rotation_deg: float = 30.0  # orientation perturbation of goals
+    # Via-point motions: this share of candidates goes start -> via -> goal as two joint-space quintics
+    # (at rest at the via pose), the via offset drawn like a goal's and the goal offset from the via, so
+    # they reach up to twice as far and bend (an arc over something). 0 keeps point-to-point data only.
+    via_fraction: float = 0.0
+    via_time: tuple[float, float] = (0.3, 0.7)  # the via pose's time, uniform in this share of the motion
     pairing: tuple[float, float, float] = (1 / 3, 1 / 3, 1 / 3)  # symmetric, mirrored, independent
     gripper: tuple[float, float, float, float] = (0.25, 0.25, 0.25, 0.25)  # open, closed, open->close, close->open
     substeps: int = 2  # collision checks per interval between steps (2: the steps and the midpoints)
@@ -63,6 +68,10 @@ class DatagenConfig:
             raise ConfigError("datagen: expected chunk_size >= 1, steps >= 2 and substeps >= 1")
         if not 0 < self.radius_min <= self.radius_max:
             raise ConfigError(f"goal radii {self.radius_min}..{self.radius_max} m: expected 0 < min <= max")
+        if not 0.0 <= self.via_fraction <= 1.0:
+            raise ConfigError(f"via_fraction {self.via_fraction}: expected in [0, 1]")
+        if not 0.0 < self.via_time[0] <= self.via_time[1] < 1.0:
+            raise ConfigError(f"via_time {self.via_time}: expected 0 < first <= second < 1")
         if not 0 < self.top_fraction <= 1:
             raise ConfigError(f"top_fraction {self.top_fraction}: expected in (0, 1]")
         for name in ("pairing", "gripper"):
@@ -80,7 +89,7 @@ class DatagenConfig:
         data = dict(data)
         try:
             dex = DexterityConfig(**data.pop("dexterity", {}))
-            for key in ("pairing", "gripper"):
+            for key in ("pairing", "gripper", "via_time"):
                 if key in data:
                     data[key] = tuple(data[key])
             return cls(**data, dexterity=dex).validate()

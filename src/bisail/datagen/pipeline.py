@@ -17,7 +17,7 @@ from bisail.core.errors import ConfigError, DatasetError
 from bisail.core.motion import BimanualPoses, encode
 from bisail.datagen.config import DatagenConfig
 from bisail.datagen.dexterity import DexterityMap
-from bisail.datagen.sampling import fibonacci_sphere, quintic_trajectory, random_rotations
+from bisail.datagen.sampling import fibonacci_sphere, quintic, quintic_trajectory, random_rotations
 from bisail.embodiment import DualArm, IKSettings
 from bisail.embodiment.ik import solve_arm
 
@@ -91,6 +91,59 @@ class ChunkGenerator:
         offsets = radius[:, None] * lattice[rng.integers(0, len(lattice), k)]
         return offsets, random_rotations(k, np.deg2rad(self.cfg.max_rotation_deg), rng)
 
+    def _paired_goals(
+        self,
+        starts: list[tuple[np.ndarray, np.ndarray]],
+        pairing: np.ndarray,
+        rng: np.random.Generator,
+        lattice: np.ndarray,
+    ) -> tuple[list[np.ndarray], list[np.ndarray]]:
+        """Goal positions and rotations per arm around ``starts`` (per arm ``(k, 3)``, ``(k, 3, 3)``): the
+        right arm's offset equals the left's (symmetric), mirrors it (mirrored) or is its own (independent)."""
+        k = len(pairing)
+        d_left, r_left = self._displacements(k, rng, lattice)
+        d_right, r_right = self._displacements(k, rng, lattice)
+        sym, mir = pairing == 0, pairing == 1
+        d_right[sym], r_right[sym] = d_left[sym], r_left[sym]
+        d_right[mir], r_right[mir] = d_left[mir] @ _MIRROR, _MIRROR @ r_left[mir] @ _MIRROR
+        return [starts[0][0] + d_left, starts[1][0] + d_right], [r_left @ starts[0][1], r_right @ starts[1][1]]
+
+    def _solve(
+        self,
+        idx: np.ndarray,
+        pos: list[np.ndarray],
+        rot: list[np.ndarray],
+        seed: np.ndarray,
+        out: np.ndarray,
+        rng: np.random.Generator,
+    ) -> np.ndarray:
+        """IK of both arms for the candidates ``idx`` from ``seed (k, nq)`` into ``out``; the failed ones as a mask."""
+        failed = np.zeros(len(seed), dtype=bool)
+        for side, arm in enumerate(self.robot.arms):
+            cols = slice(0, self.n_arm[0]) if side == 0 else slice(self.n_arm[0], self.robot.nq)
+            chain = self.robot.chains[side]
+            res = solve_arm(chain, arm.lower, arm.upper, pos[side][idx], rot[side][idx], seed[idx, cols], self.ik, rng)
+            out[idx, cols] = res.q
+            failed[idx[~res.success]] = True
+        return failed
+
+    def _trajectory(
+        self, q0: np.ndarray, qv: np.ndarray, q1: np.ndarray, via: np.ndarray, via_time: np.ndarray
+    ) -> np.ndarray:
+        """Joint trajectories ``(k, T, nq)`` at the check times: one quintic ``q0 -> q1``, or where ``via``
+        two, ``q0 -> qv`` until ``via_time`` and ``qv -> q1`` after it (at rest at the via pose)."""
+        single = quintic_trajectory(q0, q1, self.times)
+        if not via.any():
+            return single
+        t, tv = self.times[None, :], np.where(via, via_time, 0.5)[:, None]
+        s1, s2 = np.clip(t / tv, 0.0, 1.0), np.clip((t - tv) / (1.0 - tv), 0.0, 1.0)
+        two = np.where(
+            (t <= tv)[..., None],
+            q0[:, None] + (qv - q0)[:, None] * quintic(s1)[..., None],
+            qv[:, None] + (q1 - qv)[:, None] * quintic(s2)[..., None],
+        )
+        return np.where(via[:, None, None], two, single)
+
     def _gripper(self, patterns: np.ndarray, rng: np.random.Generator) -> np.ndarray:
         """Gripper values at the collision-check times ``(k, T, 2)`` for each pattern ``(k,)``."""
         k, steps = len(patterns), self.cfg.steps
@@ -142,16 +195,25 @@ class ChunkGenerator:
             timings["initial"] += t1 - t0
 
             pairing = rng.choice(len(PAIRINGS), size=k, p=np.array(cfg.pairing) / sum(cfg.pairing))
-            d_left, r_left = self._displacements(k, rng, lattice)
-            d_right, r_right = self._displacements(k, rng, lattice)
-            sym, mir = pairing == 0, pairing == 1
-            d_right[sym], r_right[sym] = d_left[sym], r_left[sym]
-            d_right[mir], r_right[mir] = d_left[mir] @ _MIRROR, _MIRROR @ r_left[mir] @ _MIRROR
             starts = [self.robot.chains[s].fk(half) for s, half in enumerate(robot.split(q0))]
-            goal_pos = [starts[0][0] + d_left, starts[1][0] + d_right]
-            goal_rot = [r_left @ starts[0][1], r_right @ starts[1][1]]
+            goal_pos, goal_rot = self._paired_goals(starts, pairing, rng, lattice)
+            # Via-point candidates: the goal is drawn around a via pose that is itself drawn around the start.
+            via = np.zeros(k, dtype=bool)
+            via_pos, via_rot, via_time = goal_pos, goal_rot, np.ones(k)
+            if cfg.via_fraction > 0:
+                via = rng.random(k) < cfg.via_fraction
+                via_time = rng.uniform(*cfg.via_time, size=k)
+                step_pos, step_rot = self._paired_goals(
+                    [(p - p, np.broadcast_to(np.eye(3), r.shape)) for p, r in starts], pairing, rng, lattice
+                )
+                goal_pos = [np.where(via[:, None], vp + sp, vp) for vp, sp in zip(via_pos, step_pos, strict=True)]
+                goal_rot = [np.where(via[:, None, None], sr @ vr, vr) for vr, sr in zip(via_rot, step_rot, strict=True)]
             for side in range(2):
                 reject(~self.dex.arms[side].reachable(goal_pos[side], goal_rot[side]), "unreachable_map")
+                if via.any():
+                    off_map = np.zeros(k, dtype=bool)
+                    off_map[via] = ~self.dex.arms[side].reachable(via_pos[side][via], via_rot[side][via])
+                    reject(off_map, "unreachable_map")
             t2 = time.perf_counter()
             timings["goals"] += t2 - t1
 
@@ -162,32 +224,21 @@ class ChunkGenerator:
             t3 = time.perf_counter()
             timings["initial"] += t3 - t2
 
-            idx = np.flatnonzero(reason < 0)
+            qv = q0.copy()
+            if via.any():  # the via pose by IK from the start, then the goal by IK from the via pose
+                reject(self._solve(np.flatnonzero((reason < 0) & via), via_pos, via_rot, q0, qv, rng), "goal_ik")
             q1 = q0.copy()
-            failed = np.zeros(k, dtype=bool)
-            for side, arm in enumerate(robot.arms):
-                cols = slice(0, self.n_arm[0]) if side == 0 else slice(self.n_arm[0], robot.nq)
-                res = solve_arm(
-                    robot.chains[side],
-                    arm.lower,
-                    arm.upper,
-                    goal_pos[side][idx],
-                    goal_rot[side][idx],
-                    q0[idx, cols],
-                    self.ik,
-                    rng,
-                )
-                q1[idx, cols] = res.q
-                failed[idx[~res.success]] = True
-            reject(failed, "goal_ik")
+            reject(self._solve(np.flatnonzero(reason < 0), goal_pos, goal_rot, qv, q1, rng), "goal_ik")
             t4 = time.perf_counter()
             timings["ik"] += t4 - t3
 
             idx = np.flatnonzero(reason < 0)
             traj = np.zeros((k, len(self.times), robot.nq))
-            traj[idx] = quintic_trajectory(q0[idx], q1[idx], self.times)
+            traj[idx] = self._trajectory(q0[idx], qv[idx], q1[idx], via[idx], via_time[idx])
             outside = np.zeros(k, dtype=bool)
-            outside[idx] = ~robot.within_limits(traj[idx].reshape(-1, robot.nq)).reshape(len(idx), -1).all(axis=1)
+            outside[idx] = ~robot.within_limits(traj[idx].reshape(-1, robot.nq)).reshape(len(idx), len(self.times)).all(
+                axis=1
+            )
             reject(outside, "joint_limits")
             t5 = time.perf_counter()
             timings["interpolation"] += t5 - t4

@@ -93,23 +93,36 @@ class Clearance:
             above = self.table[arm].to(poses.pos)
             total = total + (torch.clamp(need - world[..., 2], min=0) * above).sum(dim=(1, 2))  # the table top
             if self.static:
-                d = self._distances(world)  # (B, N, P, K)
-                gap = torch.clamp(need[:, None] - d, min=0) * self.masks[arm].to(poses.pos)
-                total = total + gap.sum(dim=(1, 2, 3))
+                total = total + self._penetration(world, need, self.masks[arm].to(world.device))
         return total
 
+    def _penetration(self, world: torch.Tensor, need: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+        """``(B,)`` the summed ``need - distance`` over (step, point, solid) triples closer than ``need``.
+        Few are, so the distances of all are measured without autograd and those few measured again with
+        it: the same sum and gradient, without a graph over every triple."""
+        with torch.no_grad():  # the dense pass without a graph; the exact one, with it, on the few that touch
+            b, n, p, k = torch.nonzero((self._distances(world.detach()) < need[:, None]) & mask, as_tuple=True)
+        total = torch.zeros(len(world), dtype=world.dtype, device=world.device)
+        if len(b) == 0:
+            return total
+        gap = torch.clamp(need[p] - self._signed(world[b, n, p], k), min=0)
+        return total.index_add(0, b, gap)
+
+    def _signed(self, pts: torch.Tensor, k: torch.Tensor | None = None) -> torch.Tensor:
+        """Signed distances of points to static solids (``rewards.object_distance``, both shapes' formulas
+        evaluated and the solid's kept): ``pts (E, 3)`` to the solids ``k (E,)``, or with ``k`` None
+        ``pts (..., 3)`` to every solid, ``(..., K)``."""
+        centre, rot, size, box = (t.to(pts.device) for t in (self.centres, self.rotations, self.sizes, self.is_box))
+        centre, rot, size = centre.to(pts.dtype), rot.to(pts.dtype), size.to(pts.dtype)
+        if k is None:
+            local = torch.einsum("...ki,kij->...kj", pts[..., None, :] - centre, rot)  # R^T (p - c) as rows
+        else:
+            centre, rot, size, box = centre[k], rot[k], size[k], box[k]
+            local = torch.einsum("ei,eij->ej", pts - centre, rot)
+        sd_box = signed_distance(local.abs() - size)
+        radial = torch.stack([local[..., :2].norm(dim=-1) - size[..., 0], local[..., 2].abs() - size[..., 1]], -1)
+        return torch.where(box, sd_box, signed_distance(radial))
+
     def _distances(self, world: torch.Tensor) -> torch.Tensor:
-        """Signed distances ``(B, N, P, K)`` from points ``(B, N, P, 3)`` to the ``K`` static solids:
-        ``rewards.object_distance`` for all of them in one pass (cheaper than a loop over the solids)."""
-        centre, rot, size = (t.to(world) for t in (self.centres, self.rotations, self.sizes))
-        local = (world.reshape(1, -1, 3) - centre[:, None]) @ rot  # (K, M, 3): R^T (p - c) as rows
-        out = torch.empty(local.shape[:2], dtype=world.dtype, device=world.device)
-        box = self.is_box.to(world.device)
-        if box.any():
-            out[box] = signed_distance(local[box].abs() - size[box][:, None])
-        if (~box).any():
-            c, sz = local[~box], size[~box][:, None]
-            out[~box] = signed_distance(
-                torch.stack([c[..., :2].norm(dim=-1) - sz[..., 0], c[..., 2].abs() - sz[..., 1]], -1)
-            )
-        return out.T.reshape(*world.shape[:3], -1)
+        """Signed distances ``(B, N, P, K)`` from points ``(B, N, P, 3)`` to every static solid."""
+        return self._signed(world)
