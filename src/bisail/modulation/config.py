@@ -20,6 +20,7 @@ RewardFrame = Literal["category", "free"]
 RewardSchedule = Literal["annealed", "posterior"]
 RewardMetric = Literal["smooth", "euclidean"]
 First = Literal["prior", "composed"]
+TieScale = Literal["absolute", "spread"]
 
 
 @dataclass(frozen=True)
@@ -49,6 +50,9 @@ class ModulationConfig:
     clearance: float = 1.0  # weight of the scene penetration (m) taken off the reward, in search and guidance
     anchor: float = 0.0  # beta of - beta / 2 |x0_hat - original|^2 beside the reward (measured: no help at 0.05)
     reward_tie: float = 0.01  # return the likeliest motion under the task policy within this of the best reward
+    # ... in the reward's own units ("absolute"), or as a share of the last population's spread, best - median
+    # ("spread": an objective whose candidates all score within 0.01 of each other is not a tie)
+    reward_tie_scale: TieScale = "absolute"
     likelihood_levels: tuple[int, ...] = (10, 30)  # timesteps of that denoising estimate of log p_theta
     first: First = "prior"  # the first population: prior samples (the paper), or the composition from noise
     first_moves: int = 1  # Langevin moves per level of that first, full chain (1: one guided DDIM step per level)
@@ -76,6 +80,7 @@ class ModulationConfig:
             (self.iterations >= 0, "iterations must be >= 0"),
             (self.mcmc_steps >= 1 and self.first_moves >= 1, "mcmc_steps and first_moves must be >= 1"),
             (self.first in ("prior", "composed"), f"unknown first population {self.first!r}"),
+            (self.reward_tie_scale in ("absolute", "spread"), f"unknown reward_tie_scale {self.reward_tie_scale!r}"),
             (1 <= self.mu <= self.sample_steps, f"mu must be in [1, sample_steps={self.sample_steps}]"),
             (self.mu_final is None or 1 <= self.mu_final <= self.mu, "mu_final must be in [1, mu]"),
             (self.zeta >= 0, "zeta must be >= 0"),
@@ -135,6 +140,7 @@ METHODS: dict[str, dict[str, Any]] = {
     "no_clearance": {"clearance": 0.0},
     "anchor": {"anchor": 0.05},  # keep what the Objective does not ask for near the policy's motion
     "reward_argmax": {"reward_tie": 0.0},  # return the argmax of the reward, not the likeliest of the near-best
+    "tie_spread": {"reward_tie": 0.1, "reward_tie_scale": "spread"},  # near-best: within 10% of best - median
     "composed_first": {"first": "composed"},  # the first population from the composition (10 guided levels)
     "even_weights": {"prior_weight": 0.5, "policy_weight": 0.5},
     "bmm": {},
@@ -154,6 +160,7 @@ METHOD_TITLES = {
     "no_clearance": "BMM (w/o scene clearance)",
     "anchor": "BMM (w/ anchor 0.05)",
     "reward_argmax": "BMM (reward argmax)",
+    "tie_spread": "BMM (tie: 10% of the spread)",
     "composed_first": "BMM (first population composed)",
     "even_weights": "BMM (w_phi = w_theta = 0.5)",
     "bmm": "BMM (ours)",

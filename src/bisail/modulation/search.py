@@ -264,11 +264,16 @@ class Modulator:
 
     def choose(self, x: torch.Tensor, r: torch.Tensor) -> int:
         """The index of the returned motion: among the candidates within ``reward_tie`` of the best
-        reward, the one the task policy finds most likely (``reward_tie`` 0: the argmax of the reward)."""
+        reward (or that share of best - median, ``reward_tie_scale`` "spread"), the one the task policy
+        finds most likely (``reward_tie`` 0: the argmax of the reward)."""
         best = int(torch.argmax(r))
         if self.config.reward_tie <= 0 or not self.config.likelihood_levels:
             return best
-        near = torch.nonzero(r >= r[best] - self.config.reward_tie).flatten()
+        window = self.config.reward_tie
+        if self.config.reward_tie_scale == "spread":
+            valid = r[r > INVALID / 2]
+            window *= float(r[best] - valid.median()) if len(valid) else 0.0
+        near = torch.nonzero(r >= r[best] - window).flatten()
         if len(near) == 1:
             return best
         return int(near[torch.argmax(self.task_likelihood(x[near]))])
