@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-import json
+import math
 from pathlib import Path
 from typing import Annotated
 
@@ -32,11 +32,22 @@ console = Console()
 RobotArg = Annotated[str, typer.Argument(help="A built-in embodiment (aloha, dual_panda) or a robot YAML/JSON file.")]
 
 
+# Seeds go to numpy (any size) and torch (64 bits); a seed plus a round number must stay in range.
+MAX_SEED = 2**63 - 1
+
+
+def finite(value: float | None) -> float | None:
+    """Option callback: the option parser takes 'nan' and 'inf' as floats; no option wants them."""
+    if value is not None and not math.isfinite(value):
+        raise typer.BadParameter(f"{value}: expected a finite number")
+    return value
+
+
 def write_json(path: Path, data: dict) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(json.dumps(data, indent=2))
-    tmp.replace(path)
+    """Strict JSON (no bare NaN), written atomically; ``check_output`` was called before the work."""
+    from bisail.core.files import write_json as write
+
+    write(path, data)
 
 
 JsonOpt = Annotated[Path | None, typer.Option("--json", help="Also write the figures as JSON.")]

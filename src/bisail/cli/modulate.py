@@ -12,7 +12,7 @@ import typer
 from rich.markup import escape
 from rich.table import Table
 
-from bisail.cli.common import JsonOpt, app, bench_app, console, write_json
+from bisail.cli.common import MAX_SEED, JsonOpt, app, bench_app, console, write_json
 
 TaskOpt = Annotated[str, typer.Option("--task", help="A task name (bisail task list); 'all' for bench modulation.")]
 PriorOpt = Annotated[Path, typer.Option(help="The motion prior checkpoint.")]
@@ -69,7 +69,7 @@ def adapt_cmd(
         str | None, typer.Option(help="What the person says: reason -> modulate -> execute -> reflect.")
     ] = None,
     objective: Annotated[Path | None, typer.Option(help="An Objective JSON file instead of the annotated one.")] = None,
-    seed: Annotated[int, typer.Option(help="Scene seed (object poses) and sampler seed.")] = 0,
+    seed: Annotated[int, typer.Option(min=0, max=MAX_SEED, help="Scene seed (object poses) and sampler seed.")] = 0,
     method: Annotated[str, typer.Option(help="bmm or a baseline (bisail bench modulation lists them).")] = "bmm",
     backend: Annotated[str, typer.Option(help="Reasoning backend for --feedback: offline or openai.")] = "offline",
     model: Annotated[str | None, typer.Option(help="LLM model (or BISAIL_LLM_MODEL).")] = None,

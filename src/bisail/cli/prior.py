@@ -9,14 +9,7 @@ import numpy as np
 import typer
 from rich.table import Table
 
-from bisail.cli.common import (
-    JsonOpt,
-    bench_app,
-    console,
-    prior_app,
-    train_app,
-    write_json,
-)
+from bisail.cli.common import MAX_SEED, JsonOpt, bench_app, console, finite, prior_app, train_app, write_json
 from bisail.core.errors import CheckpointError
 
 
@@ -105,7 +98,7 @@ def bench_prior_cmd(
 def prior_sample_cmd(
     checkpoint: Annotated[Path, typer.Option(help="A prior trained by 'train prior'.")] = Path("models/aloha-prior"),
     n: Annotated[int, typer.Option("--n", min=1, max=100_000, help="Motions to sample.")] = 32,
-    seed: Annotated[int, typer.Option(help="Seed of the initial noise.")] = 0,
+    seed: Annotated[int, typer.Option(min=0, max=MAX_SEED, help="Seed of the initial noise.")] = 0,
     out: Annotated[Path | None, typer.Option(help="Also write the motions (N, 16, 20) as .npy.")] = None,
 ) -> None:
     """Sample motions from a prior (10-step DDIM) and summarise them."""
@@ -143,7 +136,7 @@ def prior_plot_cmd(
     data: Annotated[Path, typer.Option(help="Its dataset (held-out motions, start poses).")] = Path("data/aloha.zarr"),
     out: Annotated[Path, typer.Option(help="PNG to write.")] = Path("docs/aloha-prior.png"),
     n: Annotated[int, typer.Option("--n", min=10, help="Motions per side of the PCA.")] = 2000,
-    seed: Annotated[int, typer.Option(help="Seed of the initial noise.")] = 0,
+    seed: Annotated[int, typer.Option(min=0, max=MAX_SEED, help="Seed of the initial noise.")] = 0,
 ) -> None:
     """PCA of generated against held-out dataset motions, and a grid of sampled end-effector paths."""
     import torch
@@ -163,18 +156,23 @@ def prior_plot_cmd(
 def train_prior_cmd(
     data: Annotated[Path, typer.Option("--data", help="A dataset from 'datagen run'.")] = Path("data/aloha.zarr"),
     out: Annotated[Path, typer.Option("--out", help="Checkpoint folder.")] = Path("models/aloha-prior"),
-    steps: Annotated[int, typer.Option(help="Optimizer steps.")] = 100_000,
-    batch: Annotated[int, typer.Option(help="Batch size.")] = 256,
-    lr: Annotated[float, typer.Option(help="Peak learning rate (AdamW, cosine with warm-up).")] = 1e-4,
-    width: Annotated[int, typer.Option(help="Transformer width.")] = 64,
-    layers: Annotated[int, typer.Option(help="Transformer layers.")] = 2,
-    heads: Annotated[int, typer.Option(help="Attention heads.")] = 4,
-    lambda_diversity: Annotated[float, typer.Option(help="Weight of L_diversity (paper Eq. 15).")] = 1e-3,
-    lambda_smooth: Annotated[float, typer.Option(help="Weight of L_smooth.")] = 1e-3,
+    steps: Annotated[int, typer.Option(min=1, help="Optimizer steps.")] = 100_000,
+    batch: Annotated[int, typer.Option(min=2, help="Batch size.")] = 256,
+    lr: Annotated[
+        float,
+        typer.Option(min=1e-9, callback=finite, help="Peak learning rate (AdamW, cosine with warm-up)."),
+    ] = 1e-4,
+    width: Annotated[int, typer.Option(min=8, help="Transformer width.")] = 64,
+    layers: Annotated[int, typer.Option(min=1, help="Transformer layers.")] = 2,
+    heads: Annotated[int, typer.Option(min=1, help="Attention heads.")] = 4,
+    lambda_diversity: Annotated[
+        float, typer.Option(min=0, callback=finite, help="Weight of L_diversity (paper Eq. 15).")
+    ] = 1e-3,
+    lambda_smooth: Annotated[float, typer.Option(min=0, callback=finite, help="Weight of L_smooth.")] = 1e-3,
     checkpoint_every: Annotated[int, typer.Option(min=1, help="Steps between checkpoints.")] = 2000,
     val_every: Annotated[int, typer.Option(min=1, help="Steps between validations.")] = 1000,
-    limit: Annotated[int | None, typer.Option(help="Train on at most this many motions.")] = None,
-    seed: Annotated[int, typer.Option(help="Seed of initialisation, batches and noise.")] = 0,
+    limit: Annotated[int | None, typer.Option(min=1, help="Train on at most this many motions.")] = None,
+    seed: Annotated[int, typer.Option(min=0, max=MAX_SEED, help="Seed of initialisation, batches and noise.")] = 0,
     resume: Annotated[bool, typer.Option(help="Continue the run in OUT exactly where it stopped.")] = False,
 ) -> None:
     """Train the Bimanual Motion Prior (L_diff + lambda1 L_diversity + lambda2 L_smooth) with EMA weights."""
@@ -233,8 +231,8 @@ def train_encoder_cmd(
     out: Annotated[Path, typer.Option("--out", help="Checkpoint folder.")] = Path("models/aloha-motion-encoder"),
     steps: Annotated[int, typer.Option(min=1, help="Optimizer steps.")] = 3000,
     batch: Annotated[int, typer.Option(min=2, help="Batch size.")] = 512,
-    limit: Annotated[int | None, typer.Option(help="Train on at most this many motions.")] = None,
-    seed: Annotated[int, typer.Option(help="Seed of initialisation and batches.")] = 0,
+    limit: Annotated[int | None, typer.Option(min=1, help="Train on at most this many motions.")] = None,
+    seed: Annotated[int, typer.Option(min=0, max=MAX_SEED, help="Seed of initialisation and batches.")] = 0,
 ) -> None:
     """Train the motion encoder whose features the prior's FID is computed on (recognises each motion's
     arm pairing and gripper pattern and regresses its end displacements)."""

@@ -9,7 +9,7 @@ import typer
 from rich.markup import escape
 from rich.table import Table
 
-from bisail.cli.common import JsonOpt, app, bench_app, console, write_json
+from bisail.cli.common import MAX_SEED, JsonOpt, app, bench_app, console, write_json
 
 BackendOpt = Annotated[str, typer.Option(help="offline (default), or openai: any OpenAI-compatible endpoint.")]
 ModelOpt = Annotated[str | None, typer.Option(help="Model name (or BISAIL_LLM_MODEL).")]
@@ -46,7 +46,7 @@ def reason_cmd(
     feedback: Annotated[str, typer.Option(help="What the person says.")],
     task: Annotated[str, typer.Option(help="A task name (bisail task list).")] = "bowl_shelve",
     variation: Annotated[str | None, typer.Option(help="The scene of this variation (default: nominal).")] = None,
-    seed: Annotated[int, typer.Option(help="Scene seed.")] = 0,
+    seed: Annotated[int, typer.Option(min=0, max=MAX_SEED, help="Scene seed.")] = 0,
     backend: BackendOpt = "offline",
     model: ModelOpt = None,
     base_url: BaseUrlOpt = None,

@@ -9,11 +9,13 @@ import typer
 from rich.table import Table
 
 from bisail.cli.common import (
+    MAX_SEED,
     JsonOpt,
     RobotArg,
     bench_app,
     console,
     datagen_app,
+    finite,
     fmt_vec,
     robot_app,
     write_json,
@@ -23,7 +25,7 @@ from bisail.cli.common import (
 @robot_app.command("info")
 def robot_info(
     robot: RobotArg,
-    samples: Annotated[int, typer.Option(help="Random configurations for the workspace estimate.")] = 5000,
+    samples: Annotated[int, typer.Option(min=1, help="Random configurations for the workspace estimate.")] = 5000,
     json_path: Annotated[Path | None, typer.Option("--json", help="Also write the figures as JSON.")] = None,
 ) -> None:
     """DoF, joint limits, end-effector frames, base poses and an estimated workspace."""
@@ -70,8 +72,8 @@ def robot_render(
     out: Annotated[Path, typer.Option("--out", help="PNG file to write.")] = Path("robot.png"),
     width: Annotated[int, typer.Option(min=16, max=4096)] = 960,
     height: Annotated[int, typer.Option(min=16, max=4096)] = 720,
-    azimuth: Annotated[float, typer.Option(help="Camera azimuth (deg).")] = 200.0,
-    elevation: Annotated[float, typer.Option(help="Camera elevation (deg).")] = -28.0,
+    azimuth: Annotated[float, typer.Option(callback=finite, help="Camera azimuth (deg).")] = 200.0,
+    elevation: Annotated[float, typer.Option(min=-90, max=90, callback=finite, help="Camera elevation (deg).")] = -28.0,
 ) -> None:
     """Render the robot at its home pose to a PNG (offscreen)."""
     from bisail.embodiment import DualArm
@@ -86,9 +88,9 @@ def datagen_map(
     robot: Annotated[str, typer.Option("--robot", help="Embodiment name or robot description file.")] = "aloha",
     out: Annotated[Path, typer.Option("--out", help="Where to write the map (.npz).")] = Path("data/dexterity.npz"),
     plot: Annotated[Path | None, typer.Option("--plot", help="Also plot the map to this PNG.")] = None,
-    voxel: Annotated[float, typer.Option(help="Voxel size (m).")] = 0.05,
-    directions: Annotated[int, typer.Option(help="Fibonacci approach directions per voxel.")] = 16,
-    rolls: Annotated[int, typer.Option(help="Roll angles per direction.")] = 3,
+    voxel: Annotated[float, typer.Option(min=0.001, callback=finite, help="Voxel size (m).")] = 0.05,
+    directions: Annotated[int, typer.Option(min=1, help="Fibonacci approach directions per voxel.")] = 16,
+    rolls: Annotated[int, typer.Option(min=1, help="Roll angles per direction.")] = 3,
 ) -> None:
     """Compute (or, if OUT exists, read) the dexterity map; optionally plot it."""
     from rich.progress import Progress
@@ -130,19 +132,27 @@ def datagen_map(
 @datagen_app.command("run")
 def datagen_run(
     robot: Annotated[str, typer.Option("--robot", help="Embodiment name or robot description file.")] = "aloha",
-    motions: Annotated[int, typer.Option("--motions", help="Valid motions to generate.")] = 1_000_000,
+    motions: Annotated[int, typer.Option("--motions", min=1, help="Valid motions to generate.")] = 1_000_000,
     out: Annotated[Path, typer.Option("--out", help="The dataset (a zarr directory).")] = Path("data/aloha.zarr"),
-    workers: Annotated[int, typer.Option(help="Worker processes (local) or Ray CPUs.")] = 2,
+    workers: Annotated[int, typer.Option(min=1, help="Worker processes (local) or Ray CPUs.")] = 2,
     executor: Annotated[str, typer.Option(help="local (process pool) or ray.")] = "local",
     resume: Annotated[bool, typer.Option(help="Finish an interrupted run at OUT.")] = False,
     ray_address: Annotated[str | None, typer.Option(help="Ray cluster address (default: a local instance).")] = None,
     dexterity: Annotated[Path | None, typer.Option("--map", help="A dexterity map from 'datagen map'.")] = None,
-    seed: Annotated[int, typer.Option(help="Seed of the whole dataset.")] = 0,
-    chunk_size: Annotated[int, typer.Option(help="Motions per chunk (unit of work and of resume).")] = 1000,
-    voxel: Annotated[float, typer.Option(help="Dexterity map voxel size (m).")] = 0.05,
-    radius_max: Annotated[float, typer.Option(help="Largest goal distance from the start (m).")] = 0.30,
+    seed: Annotated[int, typer.Option(min=0, max=MAX_SEED, help="Seed of the whole dataset.")] = 0,
+    chunk_size: Annotated[int, typer.Option(min=1, help="Motions per chunk (unit of work and of resume).")] = 1000,
+    voxel: Annotated[float, typer.Option(min=0.001, callback=finite, help="Dexterity map voxel size (m).")] = 0.05,
+    radius_max: Annotated[
+        float, typer.Option(min=0.001, callback=finite, help="Largest goal distance from the start (m).")
+    ] = 0.30,
     via_fraction: Annotated[
-        float, typer.Option(help="Share of motions through a via pose (two quintics, reaching up to twice as far).")
+        float,
+        typer.Option(
+            min=0,
+            max=1,
+            callback=finite,
+            help="Share of motions through a via pose (two quintics, reaching up to twice as far).",
+        ),
     ] = 0.0,
 ) -> None:
     """Generate the motion-prior dataset: dexterity map, initial and goal poses, quintics, filter."""
@@ -233,8 +243,8 @@ def datagen_stats(
 def bench_datagen_cmd(
     robot: Annotated[str, typer.Option("--robot")] = "aloha",
     motions: Annotated[int, typer.Option("--motions")] = 20_000,
-    workers: Annotated[int, typer.Option(help="Workers of the measured run (1 worker is the baseline).")] = 2,
-    repeats: Annotated[int, typer.Option(help="Runs per setting; the median is reported.")] = 1,
+    workers: Annotated[int, typer.Option(min=1, help="Workers of the measured run (1 worker is the baseline).")] = 2,
+    repeats: Annotated[int, typer.Option(min=1, help="Runs per setting; the median is reported.")] = 1,
     dexterity: Annotated[Path | None, typer.Option("--map", help="Reuse a dexterity map.")] = None,
     json_path: JsonOpt = None,
 ) -> None:

@@ -9,7 +9,7 @@ import numpy as np
 import typer
 from rich.table import Table
 
-from bisail.cli.common import JsonOpt, console, task_app, train_app, write_json
+from bisail.cli.common import MAX_SEED, JsonOpt, console, finite, task_app, train_app, write_json
 
 TaskArg = Annotated[str, typer.Argument(help="A task name (see 'bisail task list').")]
 VariationOpt = Annotated[str | None, typer.Option(help="A variation of the task (default: nominal).")]
@@ -35,7 +35,7 @@ def task_list() -> None:
 def task_show(
     task: TaskArg,
     variation: VariationOpt = None,
-    seed: Annotated[int, typer.Option(help="Seed of the object poses.")] = 0,
+    seed: Annotated[int, typer.Option(min=0, max=MAX_SEED, help="Seed of the object poses.")] = 0,
     out: Annotated[Path, typer.Option(help="PNG to write.")] = Path("out/scene.png"),
 ) -> None:
     """Render the scene at the skill's start state (front and side views) and list its names."""
@@ -61,7 +61,7 @@ def task_show(
 def task_demo(
     task: TaskArg,
     variation: VariationOpt = None,
-    seed: Annotated[int, typer.Option(help="Seed of the object poses and the demo's noise.")] = 0,
+    seed: Annotated[int, typer.Option(min=0, max=MAX_SEED, help="Seed of the object poses and the demo's noise.")] = 0,
     adapted: Annotated[bool, typer.Option(help="Show the variation's hand-made adaptation instead.")] = False,
     out: Annotated[Path, typer.Option(help="Video to write (.mp4 or .gif).")] = Path("out/demo.mp4"),
     view: Annotated[str, typer.Option(help="front, side or top.")] = "front",
@@ -208,10 +208,10 @@ def train_policy_cmd(
     out: Annotated[Path | None, typer.Option(help="Checkpoint folder (default models/policies/TASK).")] = None,
     steps: Annotated[int, typer.Option(min=1, help="Optimizer steps.")] = 12000,
     batch: Annotated[int, typer.Option(min=2, help="Batch size.")] = 256,
-    lr: Annotated[float, typer.Option(help="Peak learning rate.")] = 1e-3,
-    width: Annotated[int, typer.Option(help="Transformer width.")] = 64,
-    layers: Annotated[int, typer.Option(help="Transformer layers.")] = 3,
-    seed: Annotated[int, typer.Option(help="Seed of initialisation, batches and noise.")] = 0,
+    lr: Annotated[float, typer.Option(min=1e-9, callback=finite, help="Peak learning rate.")] = 1e-3,
+    width: Annotated[int, typer.Option(min=8, help="Transformer width.")] = 64,
+    layers: Annotated[int, typer.Option(min=1, help="Transformer layers.")] = 3,
+    seed: Annotated[int, typer.Option(min=0, max=MAX_SEED, help="Seed of initialisation, batches and noise.")] = 0,
     resume: Annotated[bool, typer.Option(help="Continue the run in OUT exactly where it stopped.")] = False,
 ) -> None:
     """Train a task's diffusion policy p(motion | observation) on its scripted demos, sharing the prior's
