@@ -13,6 +13,7 @@ from rich.markup import escape
 from rich.table import Table
 
 from bisail.cli.common import MAX_SEED, JsonOpt, app, bench_app, console, write_json
+from bisail.core.files import check_output
 
 TaskOpt = Annotated[str, typer.Option("--task", help="A task name (bisail task list); 'all' for bench modulation.")]
 PriorOpt = Annotated[Path, typer.Option(help="The motion prior checkpoint.")]
@@ -88,6 +89,7 @@ def adapt_cmd(
 
     from bisail.cli.reasoning import make_backend, print_reasoning
     from bisail.core.errors import ObjectiveError, TaskError
+    from bisail.core.files import read_text
     from bisail.eval.bench_modulation import BenchSetup, original_motion
     from bisail.eval.modulation_plots import plot_population
     from bisail.modulation import adapt, coordination_error
@@ -99,6 +101,7 @@ def adapt_cmd(
     from bisail.tasks.execution import decode_from_start
     from bisail.tasks.predicates import intent_holds
 
+    check_output(out, "--out", "folder")
     t = get_task(task)
     var = t.variation(variation)
     scene = t.scene(seed, variation)
@@ -113,9 +116,8 @@ def adapt_cmd(
         print_reasoning(reasoning, log)
         goal, steps = reasoning.objective, reasoning.steps
     elif objective is not None:
-        if not objective.is_file():
-            raise ObjectiveError(f"{objective}: objective file not found")
-        goal = Objective.parse(objective.read_text(), source=str(objective))
+        text = read_text(objective, "objective file", error=ObjectiveError)
+        goal = Objective.parse(text, source=str(objective))
     elif var is not None:
         goal = Objective.parse(var.objective, source=f"{task}/{variation} objective")
     else:
@@ -210,6 +212,9 @@ def bench_modulation_cmd(
     from bisail.modulation import METHODS
     from bisail.tasks import TASKS, get_task
 
+    if json_path is not None:
+        check_output(json_path, "--json")
+    check_output(work, "--work", "folder")
     tasks = tuple(TASKS) if task == "all" else (task,)
     rows = tuple(methods.split(",")) if methods else ("bmm",) if diagnose else tuple(METHODS)
     for m in rows:

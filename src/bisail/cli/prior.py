@@ -11,6 +11,7 @@ from rich.table import Table
 
 from bisail.cli.common import MAX_SEED, JsonOpt, bench_app, console, finite, prior_app, train_app, write_json
 from bisail.core.errors import CheckpointError
+from bisail.core.files import check_output, write_atomic
 
 
 @bench_app.command("prior")
@@ -36,6 +37,9 @@ def bench_prior_cmd(
 
     from bisail.eval.bench_prior import FULL, QUICK, bench_prior
 
+    if json_path is not None:
+        check_output(json_path, "--json")
+    check_output(work, "--work", "folder")
     mode = QUICK if quick else FULL
     overrides = {"steps": steps, "batch": batch, "seeds": seeds, "motions": motions}
     mode = replace(mode, **{k: v for k, v in overrides.items() if v is not None})
@@ -108,6 +112,8 @@ def prior_sample_cmd(
 
     from bisail.diffusion import MotionPrior
 
+    if out is not None:
+        check_output(out, "--out")
     prior = MotionPrior.load(checkpoint)
     start = time.perf_counter()
     motion = prior.sample(n, generator=torch.Generator().manual_seed(seed)).motion
@@ -125,9 +131,13 @@ def prior_sample_cmd(
     console.print(table)
     console.print(f"sampled in {1e3 * elapsed:.1f} ms; all finite: {bool(torch.isfinite(motion).all())}")
     if out is not None:
-        out.parent.mkdir(parents=True, exist_ok=True)
-        np.save(out, motion.numpy())
-        console.print(f"wrote {out}")
+        array = motion.numpy()
+
+        def save(tmp: Path) -> None:
+            with tmp.open("wb") as handle:  # a handle: np.save given a name would append '.npy' to it
+                np.save(handle, array)
+
+        console.print(f"wrote {write_atomic(out, save, '--out')}")
 
 
 @prior_app.command("plot")
@@ -145,6 +155,7 @@ def prior_plot_cmd(
     from bisail.diffusion.data import load_motions
     from bisail.eval.prior_plots import plot_prior
 
+    check_output(out, "--out")
     prior = MotionPrior.load(checkpoint)
     motions = load_motions(data, limit=1, labels=("start_pose",))
     samples = prior.sample(n, generator=torch.Generator().manual_seed(seed)).motion
@@ -182,8 +193,7 @@ def train_prior_cmd(
     from bisail.diffusion.data import load_motions
     from bisail.diffusion.train import PriorTrainer, TrainConfig
 
-    if out.exists() and not out.is_dir():
-        raise CheckpointError(f"{out}: exists and is not a folder; choose another --out")
+    check_output(out, "--out", "folder")
     if out.exists() and not resume and any(out.iterdir()):
         raise CheckpointError(f"{out}: already holds a run; pass --resume to continue it, or choose another --out")
     motions = load_motions(data, limit=limit)
@@ -241,8 +251,7 @@ def train_encoder_cmd(
     from bisail.diffusion.data import load_motions
     from bisail.eval.motion_encoder import EncoderTrainConfig, MotionEncoderConfig, train_encoder
 
-    if out.exists() and not out.is_dir():
-        raise CheckpointError(f"{out}: exists and is not a folder; choose another --out")
+    check_output(out, "--out", "folder")
     motions = load_motions(data, limit=limit, labels=("pairing", "gripper"))
     cfg = EncoderTrainConfig(steps=steps, batch=batch, seed=seed)
     columns = (TextColumn("[bold]step"), BarColumn(), MofNCompleteColumn(), TextColumn("loss {task.fields[loss]:.4f}"))

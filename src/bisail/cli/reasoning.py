@@ -10,6 +10,7 @@ from rich.markup import escape
 from rich.table import Table
 
 from bisail.cli.common import MAX_SEED, JsonOpt, app, bench_app, console, write_json
+from bisail.core.files import check_output
 
 BackendOpt = Annotated[str, typer.Option(help="offline (default), or openai: any OpenAI-compatible endpoint.")]
 ModelOpt = Annotated[str | None, typer.Option(help="Model name (or BISAIL_LLM_MODEL).")]
@@ -68,6 +69,8 @@ def reason_cmd(
 
     if variant not in VARIANTS:
         raise ConfigError(f"--variant {variant!r}: expected one of {', '.join(VARIANTS)}")
+    if json_path is not None:
+        check_output(json_path, "--json")
     scene = get_task(task).scene(seed, variation)
     from bisail.reasoning.perception import RenderedPerception
 
@@ -99,6 +102,8 @@ def bench_reasoning_cmd(
     from bisail.eval.bench_reasoning import bench_reasoning
     from bisail.reasoning.esa_cot import VARIANTS
 
+    if json_path is not None:
+        check_output(json_path, "--json")
     llm = make_backend(backend, model, base_url)
     rows = tuple(v for v in variants.split(",") if v) if llm is not None else ()
     unknown = [v for v in rows if v not in VARIANTS]

@@ -20,6 +20,7 @@ from bisail.cli.common import (
     robot_app,
     write_json,
 )
+from bisail.core.files import check_output
 
 
 @robot_app.command("info")
@@ -32,6 +33,8 @@ def robot_info(
     from bisail.embodiment import DualArm
     from bisail.embodiment.describe import describe
 
+    if json_path is not None:
+        check_output(json_path, "--json")
     info = describe(DualArm.load(robot), samples=samples)
     console.print(f"[bold]{info['name']}[/bold]  ({info['source']})")
     title = f"{info['name']}: {info['total_dof']} arm joints, bases {info['bases_distance_m']:.3f} m apart"
@@ -79,6 +82,7 @@ def robot_render(
     from bisail.embodiment import DualArm
     from bisail.embodiment.render import render, save_png
 
+    check_output(out, "--out")
     image = render(DualArm.load(robot), width=width, height=height, azimuth=azimuth, elevation=elevation)
     console.print(f"wrote {save_png(image, out)} ({width}x{height})")
 
@@ -99,6 +103,9 @@ def datagen_map(
     from bisail.datagen.stats import plot_dexterity
     from bisail.embodiment import DualArm
 
+    check_output(out, "--out")
+    if plot is not None:
+        check_output(plot, "--plot")
     if out.is_file():
         dex = DexterityMap.load(out)
         console.print(f"read {out}")
@@ -160,6 +167,7 @@ def datagen_run(
 
     from bisail.datagen import DatagenConfig, DexterityConfig, run_datagen
 
+    check_output(out, "--out", "folder")
     cfg = DatagenConfig(
         seed=seed,
         chunk_size=chunk_size,
@@ -205,6 +213,9 @@ def datagen_stats(
     from bisail.datagen.stats import dataset_stats, plot_dataset
     from bisail.datagen.store import MotionStore
 
+    for path, option in ((plot, "--plot"), (json_path, "--json")):
+        if path is not None:
+            check_output(path, option)
     store = MotionStore.open(dataset)
     stats, samples = dataset_stats(store)
     table = Table(title=f"{dataset}: {stats['embodiment']}")
@@ -251,6 +262,8 @@ def bench_datagen_cmd(
     """Valid motions/s, per-stage time split and rejection rate of data generation."""
     from bisail.eval.bench_datagen import bench_datagen
 
+    if json_path is not None:
+        check_output(json_path, "--json")
     result = bench_datagen(robot, motions, workers, repeats, dexterity, log=console.print)
     rows = result["rows"]
     table = Table(title=f"datagen on {robot}: {motions} motions, median of {repeats}")

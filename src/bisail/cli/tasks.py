@@ -10,6 +10,7 @@ import typer
 from rich.table import Table
 
 from bisail.cli.common import MAX_SEED, JsonOpt, console, finite, task_app, train_app, write_json
+from bisail.core.files import check_output
 
 TaskArg = Annotated[str, typer.Argument(help="A task name (see 'bisail task list').")]
 VariationOpt = Annotated[str | None, typer.Option(help="A variation of the task (default: nominal).")]
@@ -43,6 +44,7 @@ def task_show(
     from bisail.tasks import get_task
     from bisail.tasks.render import render_states
 
+    check_output(out, "--out")
     t = get_task(task)
     scene = t.scene(seed, variation)
     robot = t.robot_for(scene)
@@ -73,6 +75,7 @@ def task_demo(
 
     if view not in VIEWS:
         raise TaskError(f"--view {view!r}: expected one of {', '.join(VIEWS)}")
+    check_output(out, "--out")
     t = get_task(task)
     scene = t.scene(seed, variation)
     if adapted:
@@ -119,6 +122,8 @@ def task_eval(
     from bisail.eval.task_eval import evaluate_task, policy_spread, scripted
     from bisail.tasks import TASKS, get_task
 
+    if json_path is not None:
+        check_output(json_path, "--json")
     names = [task] if task else list(TASKS)
     tasks = [get_task(n) for n in names]  # unknown names fail here, before any work
     if policy not in ("auto", "none") and len(names) != 1:
@@ -226,8 +231,10 @@ def train_policy_cmd(
     from bisail.tasks.demos import generate_demos, load_demos, save_demos
 
     t = get_task(task)
-    out = out or Path("models/policies") / task
+    out = check_output(out or Path("models/policies") / task, "--out", "folder")
     demos = demos or Path("data/demos") / f"{task}.zarr"
+    if not demos.exists():  # made here
+        check_output(demos, "--demos", "folder")
     if out.exists() and not resume and any(out.iterdir()):
         raise CheckpointError(f"{out}: already holds a run; pass --resume to continue it, or choose another --out")
     base = MotionPrior.load(prior)

@@ -156,12 +156,14 @@ def read_data(
     max_bytes: int = MAX_TEXT_BYTES,
     max_depth: int = MAX_DEPTH,
     error: type[BisailError] = ConfigError,
+    allow_nan: bool = False,
 ) -> Any:
-    """Read a JSON or YAML file (``auto``: JSON for ``.json``, else YAML) through every bound above."""
+    """Read a JSON or YAML file (``auto``: JSON for ``.json``, else YAML) through every bound above
+    (``allow_nan``: JSON NaN and Infinity are read, for files older writers made)."""
     path = Path(path)
     text = read_text(path, what, max_bytes, error)
     if fmt == "json" or (fmt == "auto" and path.suffix.lower() == ".json"):
-        return loads_json(text, str(path), max_depth, error)
+        return loads_json(text, str(path), max_depth, error, allow_nan)
     return loads_yaml(text, str(path), max_depth, error)
 
 

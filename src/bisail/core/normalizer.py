@@ -7,13 +7,13 @@ One per embodiment, fitted on the prior's dataset and saved with every checkpoin
 from __future__ import annotations
 
 import json
-import os
 from pathlib import Path
 from typing import Any
 
 import torch
 
 from bisail.core.errors import ConfigError, ShapeError
+from bisail.core.files import read_data, write_atomic
 from bisail.core.motion import MOTION_DIM, SCALED_CHANNELS
 
 SCHEMA_VERSION = 1
@@ -90,18 +90,8 @@ class MotionNormalizer:
 
     def save(self, path: str | Path) -> None:
         """Write JSON atomically (a temporary file renamed over ``path``)."""
-        path = Path(path)
-        tmp = path.with_name(path.name + ".tmp")
-        tmp.write_text(json.dumps(self.to_dict(), indent=2))
-        os.replace(tmp, path)
+        write_atomic(path, json.dumps(self.to_dict(), indent=2, allow_nan=False))
 
     @classmethod
     def load(cls, path: str | Path) -> MotionNormalizer:
-        path = Path(path)
-        try:
-            data = json.loads(path.read_text())
-        except FileNotFoundError:
-            raise ConfigError(f"{path}: normaliser file not found") from None
-        except json.JSONDecodeError as exc:
-            raise ConfigError(f"{path}: expected normaliser JSON ({exc.msg} at line {exc.lineno})") from None
-        return cls.from_dict(data)
+        return cls.from_dict(read_data(path, "normaliser file", fmt="json"))

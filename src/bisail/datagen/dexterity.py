@@ -11,7 +11,6 @@ of self- and environment collision (inter-arm collision is a property of a pair,
 from __future__ import annotations
 
 import json
-import os
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -20,6 +19,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from bisail.core.errors import ConfigError
+from bisail.core.files import write_atomic
 from bisail.datagen.config import DexterityConfig
 from bisail.datagen.sampling import fibonacci_sphere, frames_from_directions
 from bisail.embodiment import DualArm, IKSettings
@@ -122,10 +122,12 @@ class DexterityMap:
                 }
             )
         meta = {"schema_version": SCHEMA_VERSION, "embodiment": self.embodiment, "config": self.config.__dict__}
-        tmp = path.with_name(path.name + ".tmp.npz")
-        np.savez_compressed(tmp, meta=np.array(json.dumps(meta)), **arrays)
-        os.replace(tmp, path)
-        return path
+
+        def write(tmp: Path) -> None:
+            with tmp.open("wb") as handle:  # a handle: np.savez given a name would append '.npz' to it
+                np.savez_compressed(handle, meta=np.array(json.dumps(meta)), **arrays)
+
+        return write_atomic(path, write, "--out")
 
     @classmethod
     def load(cls, path: str | Path) -> DexterityMap:

@@ -7,6 +7,7 @@ from typing import Any
 
 import numpy as np
 
+from bisail.core.files import write_atomic
 from bisail.datagen.dexterity import DexterityMap
 from bisail.datagen.pipeline import GRIPPER_PATTERNS, PAIRINGS
 from bisail.datagen.store import MotionStore
@@ -150,10 +151,7 @@ def plot_dexterity(dex: DexterityMap, path: str | Path) -> Path:
 def _save(fig: Any, path: str | Path) -> Path:
     import matplotlib.pyplot as plt
 
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp.png")
-    fig.savefig(tmp, dpi=110)
-    plt.close(fig)
-    tmp.replace(path)
-    return path
+    try:
+        return write_atomic(path, lambda tmp: fig.savefig(tmp, dpi=110, format="png"), "--plot")
+    finally:
+        plt.close(fig)

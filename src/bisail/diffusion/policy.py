@@ -15,7 +15,7 @@ import torch
 
 from bisail.core.errors import CheckpointError, ShapeError
 from bisail.core.normalizer import MotionNormalizer
-from bisail.diffusion.checkpoint import load_checkpoint, load_state_into, read_shared, save_checkpoint, write_shared
+from bisail.diffusion.checkpoint import build_for_weights, load_checkpoint, read_shared, save_checkpoint, write_shared
 from bisail.diffusion.configuration_policy import PolicyConfig
 from bisail.diffusion.modeling_policy import PolicyTransformer
 from bisail.diffusion.prior import PriorSample
@@ -106,8 +106,7 @@ class TaskPolicy:
             raise CheckpointError(f"{directory}: checkpoint lacks {', '.join(missing)}")
         config, task = PolicyConfig.from_dict(cfg["network"]), str(cfg["task"])
         obs_mean, obs_std = weights.pop("obs_mean"), weights.pop("obs_std")
-        network = PolicyTransformer(config)
-        load_state_into(network, weights, Path(directory))
+        network = build_for_weights(lambda: PolicyTransformer(config), weights, Path(directory))
         return cls(
             network.to(device), config, schedule, normalizer, obs_mean, obs_std, task, embodiment, cfg.get("meta", {})
         )

@@ -10,7 +10,7 @@ import torch
 
 from bisail.core.errors import CheckpointError
 from bisail.core.normalizer import MotionNormalizer
-from bisail.diffusion.checkpoint import load_checkpoint, load_state_into, read_shared, save_checkpoint, write_shared
+from bisail.diffusion.checkpoint import build_for_weights, load_checkpoint, read_shared, save_checkpoint, write_shared
 from bisail.diffusion.configuration_bmp import BMPConfig
 from bisail.diffusion.networks import build_network
 from bisail.diffusion.schedule import NoiseSchedule
@@ -79,6 +79,5 @@ class MotionPrior:
         if "network" not in cfg:
             raise CheckpointError(f"{directory}: config.json lacks 'network'")
         config = BMPConfig.from_dict(cfg["network"])
-        network = build_network(config)
-        load_state_into(network, weights, Path(directory))
+        network = build_for_weights(lambda: build_network(config), weights, Path(directory))
         return cls(network.to(device), config, schedule, normalizer, embodiment, cfg.get("meta", {}))

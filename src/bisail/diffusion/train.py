@@ -10,7 +10,6 @@ from __future__ import annotations
 import copy
 import json
 import math
-import os
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -19,6 +18,7 @@ from typing import Any
 import torch
 
 from bisail.core.errors import CheckpointError, ConfigError
+from bisail.core.files import write_atomic
 from bisail.core.normalizer import MotionNormalizer
 from bisail.diffusion.configuration_bmp import BMPConfig
 from bisail.diffusion.configuration_policy import PolicyConfig
@@ -210,9 +210,8 @@ class PriorTrainer:
         }
         if torch.cuda.is_available():
             state["cuda_rng"] = torch.cuda.get_rng_state_all()
-        tmp = last / (STATE + ".tmp")
-        torch.save(state, tmp)
-        os.replace(tmp, last / STATE)  # one file: state, history and run identity change together
+        # one file: state, history and run identity change together
+        write_atomic(last / STATE, lambda tmp: torch.save(state, tmp), "--out")
 
     def load_state(self) -> None:
         path = self.out / "last" / STATE

@@ -17,7 +17,7 @@ from typing import Literal
 import mujoco
 import numpy as np
 
-from bisail.core.errors import ShapeError
+from bisail.core.errors import EmbodimentError, ShapeError
 from bisail.embodiment.build import SIDES, build_model, ee_site_name, joint_id, prefix
 from bisail.embodiment.chain import ArmChain, manipulability
 from bisail.embodiment.ik import IKResult, IKSettings, solve_arm
@@ -89,6 +89,7 @@ class DualArm:
         self.model, self.excluded_pairs = build_model(spec, self._default_qpos, extend)
         self.data = mujoco.MjData(self.model)
         self.arms = tuple(self._arm(side) for side in SIDES)
+        self._check_home()
         self.nq = sum(len(a.joint_names) for a in self.arms)
         self._split = len(self.arms[0].joint_names)
         self._side_of_root = {a.root_body: i for i, a in enumerate(self.arms)}
@@ -139,6 +140,20 @@ class DualArm:
             gripper_open=np.array(arm.gripper.open if arm.gripper else []),
             gripper_closed=np.array(arm.gripper.closed if arm.gripper else []),
         )
+
+    def _check_home(self) -> None:
+        """A home pose outside the joint limits is a wrong description, not a pose to start from."""
+        for side, arm in zip(SIDES, self.arms, strict=True):
+            home = self.spec.arms[side].home
+            if home is None:
+                continue
+            ids = [self._joint(self.model, side, j) for j in self.spec.arms[side].joints]
+            for jid, name, value, lo, hi in zip(ids, arm.joint_names, home, arm.lower, arm.upper, strict=True):
+                if self.model.jnt_limited[jid] and not lo - 1e-6 <= value <= hi + 1e-6:
+                    raise EmbodimentError(
+                        f"robot '{self.name}': {side} home of joint {name!r} is {value:g} rad, "
+                        f"outside its limits [{lo:g}, {hi:g}]"
+                    )
 
     # -- joint space --------------------------------------------------------------------------
 

@@ -9,6 +9,7 @@ import mujoco
 import numpy as np
 
 from bisail.core.errors import BisailError
+from bisail.core.files import write_atomic
 from bisail.embodiment.dualarm import DualArm
 
 
@@ -52,9 +53,4 @@ def save_png(image: np.ndarray, path: str | Path) -> Path:
     """Write ``image (H, W, 3) uint8`` as a PNG, atomically; returns the path."""
     from PIL import Image
 
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    Image.fromarray(image).save(tmp, format="PNG")
-    os.replace(tmp, path)
-    return path
+    return write_atomic(path, lambda tmp: Image.fromarray(image).save(tmp, format="PNG"), "--out")

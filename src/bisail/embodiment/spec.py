@@ -8,25 +8,34 @@ inside an installed Python package (so the ALOHA and Panda models are read from 
 from __future__ import annotations
 
 import importlib.util
-import json
+import math
 from pathlib import Path
-from typing import Literal
+from typing import Annotated, Literal
 
-import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from bisail.core.errors import EmbodimentError, MissingDependencyError
+from bisail.core.files import read_data
 
 BUILTIN_DIR = Path(__file__).parent / "robots"
+MAX_DESCRIPTION_BYTES = 1 << 20  # a description is a few hundred bytes; 1 MiB bounds a hostile one
 # Which pip extra provides a module that a built-in description reads from.
 _EXTRA_FOR_MODULE = {"pybullet_data": "franka"}
 
-Vec3 = tuple[float, float, float]
+Metres = Annotated[float, Field(ge=-100, le=100)]  # a robot, a table: metres, not light years
+Vec3 = tuple[Metres, Metres, Metres]
 Quat = tuple[float, float, float, float]
 
 
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
+
+
+def _nonzero_quat(quat: Quat) -> Quat:
+    """A quaternion must be a rotation: a zero one is refused (MuJoCo would read it as the identity)."""
+    if math.sqrt(sum(v * v for v in quat)) < 1e-6:
+        raise ValueError("quaternion (w, x, y, z) must not be zero")
+    return quat
 
 
 class Pose(_Strict):
@@ -35,6 +44,11 @@ class Pose(_Strict):
     pos: Vec3 = (0.0, 0.0, 0.0)
     quat: Quat = (1.0, 0.0, 0.0, 0.0)
 
+    @field_validator("quat")
+    @classmethod
+    def _is_rotation(cls, quat: Quat) -> Quat:
+        return _nonzero_quat(quat)
+
 
 class EndEffector(_Strict):
     """The tool frame, fixed on ``body``: z along the approach direction, y along the finger opening."""
@@ -42,6 +56,11 @@ class EndEffector(_Strict):
     body: str
     pos: Vec3 = (0.0, 0.0, 0.0)
     quat: Quat = (1.0, 0.0, 0.0, 0.0)
+
+    @field_validator("quat")
+    @classmethod
+    def _is_rotation(cls, quat: Quat) -> Quat:
+        return _nonzero_quat(quat)
 
 
 class Gripper(_Strict):
@@ -72,6 +91,12 @@ class ArmSpec(_Strict):
     def _home_length(self) -> ArmSpec:
         if self.home is not None and len(self.home) != len(self.joints):
             raise ValueError(f"home has {len(self.home)} values for {len(self.joints)} joints")
+        repeated = sorted({j for j in self.joints if self.joints.count(j) > 1})
+        if repeated:
+            raise ValueError(f"joint {repeated[0]!r} is listed twice")
+        shared = sorted(set(self.joints) & set(self.gripper.joints if self.gripper else []))
+        if shared:
+            raise ValueError(f"joint {shared[0]!r} is both an arm joint and a gripper joint")
         return self
 
 
@@ -146,10 +171,7 @@ def load_spec(name_or_path: str | Path) -> RobotSpec:
         raise EmbodimentError(
             f"{path}: expected a robot description (.yaml/.json) that names this model and its arms' joints"
         )
-    try:
-        raw = json.loads(path.read_text()) if path.suffix == ".json" else yaml.safe_load(path.read_text())
-    except (json.JSONDecodeError, yaml.YAMLError) as exc:
-        raise EmbodimentError(f"{path}: not valid {path.suffix[1:].upper()} ({str(exc).splitlines()[0]})") from None
+    raw = read_data(path, "robot description", max_bytes=MAX_DESCRIPTION_BYTES, error=EmbodimentError)
     if not isinstance(raw, dict):
         raise EmbodimentError(f"{path}: expected a mapping with 'name' and 'arms' at the top level")
     raw.pop("source", None)  # set from where the file was read, not from the file

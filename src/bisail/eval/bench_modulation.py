@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -25,6 +24,7 @@ import numpy as np
 import torch
 
 from bisail.core.errors import ShapeError
+from bisail.core.files import write_atomic
 from bisail.core.motion import BimanualPoses, valid_rotations
 from bisail.modulation import METHODS, ModulationConfig, adapt, coordination_error, method_config
 from bisail.reasoning.objective import Objective
@@ -126,10 +126,7 @@ def _metric(unit: dict[str, float], name: str) -> float:
 
 
 def _write_atomic(path: Path, data: Any) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(json.dumps(data))
-    os.replace(tmp, path)
+    write_atomic(path, json.dumps(data), "--work")  # a cache read back by this module (NaN kept)
 
 
 def run_bench(

@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from bisail.core.files import write_atomic
 from bisail.modulation import Adaptation
 from bisail.tasks.execution import decode_from_start
 from bisail.tasks.scene import Scene
@@ -63,10 +64,7 @@ def plot_population(result: Adaptation, scene: Scene, path: str | Path, title: s
     axes[2].legend(fontsize=8)
     fig.suptitle(title or "candidate population (colour: reward)")
     fig.tight_layout()
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(".tmp-" + path.name)
-    fig.savefig(tmp, dpi=110, format="png")
-    plt.close(fig)
-    tmp.replace(path)
-    return path
+    try:
+        return write_atomic(path, lambda tmp: fig.savefig(tmp, dpi=110, format="png"), "--out")
+    finally:
+        plt.close(fig)

@@ -26,7 +26,7 @@ from torch.nn import functional as F
 
 from bisail.core.errors import CheckpointError, ConfigError, ShapeError
 from bisail.core.motion import MOTION_DIM
-from bisail.diffusion.checkpoint import load_checkpoint, load_state_into, save_checkpoint
+from bisail.diffusion.checkpoint import build_for_weights, load_checkpoint, save_checkpoint
 
 KIND = "bisail.motion_encoder"
 N_PAIRINGS, N_GRIPPER_PATTERNS = 3, 4  # bisail.datagen.pipeline.PAIRINGS / GRIPPER_PATTERNS
@@ -92,10 +92,10 @@ class MotionEncoder(nn.Module):
         """The encoder (in eval mode) and its config.json."""
         weights, cfg = load_checkpoint(directory, KIND)
         try:
-            encoder = cls(MotionEncoderConfig(**cfg["network"]))
+            config = MotionEncoderConfig(**cfg["network"])
         except (KeyError, TypeError) as exc:
             raise CheckpointError(f"{directory}: config.json has no valid 'network' ({exc})") from None
-        load_state_into(encoder, weights, Path(directory))
+        encoder = build_for_weights(lambda: cls(config), weights, Path(directory))
         return encoder.eval(), cfg
 
 

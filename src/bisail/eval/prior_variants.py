@@ -10,7 +10,6 @@ different budgets never mix.
 from __future__ import annotations
 
 import json
-import os
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -18,6 +17,7 @@ from typing import Any
 
 import numpy as np
 
+from bisail.core.files import write_atomic
 from bisail.diffusion import BMPConfig
 from bisail.diffusion.data import MotionData
 from bisail.diffusion.train import PriorTrainer, TrainConfig
@@ -60,9 +60,7 @@ class Budget:
 
 
 def _write_json(path: Path, payload: dict[str, Any]) -> None:
-    tmp = path.with_name(path.name + ".tmp")
-    tmp.write_text(json.dumps(payload, indent=2))
-    os.replace(tmp, path)
+    write_atomic(path, json.dumps(payload, indent=2), "--work")  # a cache read back by this module (NaN kept)
 
 
 Progress = Callable[[str, int, int], None]  # (run name, step, total steps)

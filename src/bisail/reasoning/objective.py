@@ -9,12 +9,12 @@ executed. ``reward`` (in ``bisail.reasoning.rewards``) turns it into a vectorise
 
 from __future__ import annotations
 
-import json
 from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from bisail.core.errors import ObjectiveError
+from bisail.core.files import loads_json
 
 Coordination = Literal["uni_l", "uni_r", "uncoord_bi", "asym_l", "asym_r", "sym"]
 COORDINATIONS: tuple[str, ...] = ("uni_l", "uni_r", "uncoord_bi", "asym_l", "asym_r", "sym")
@@ -28,7 +28,10 @@ NAMED_DIRECTIONS = {
     "forward": (1.0, 0.0, 0.0),
     "backward": (-1.0, 0.0, 0.0),
 }
-Direction = Literal["up", "down", "left", "right", "forward", "backward"] | tuple[float, float, float]
+# A direction vector is normalised before use; components beyond 1e3 are a hostile input, not a direction
+# (their squares overflow, and the reward would be NaN).
+Component = Annotated[float, Field(ge=-1e3, le=1e3)]
+Direction = Literal["up", "down", "left", "right", "forward", "backward"] | tuple[Component, Component, Component]
 
 
 def _nonzero(v: Any) -> Any:
@@ -153,12 +156,15 @@ class Objective(BaseModel):
     @classmethod
     def parse(cls, data: str | bytes | dict[str, Any], source: str = "objective") -> Objective:
         """Validate JSON text or a dict; one-line ``ObjectiveError`` naming the first bad field."""
+        if isinstance(data, bytes):
+            try:
+                data = data.decode("utf-8")
+            except UnicodeDecodeError:
+                raise ObjectiveError(f"{source}: not UTF-8 text") from None
+        if isinstance(data, str):
+            data = loads_json(data, source, error=ObjectiveError)  # depth bounded, NaN refused
         try:
-            if isinstance(data, (str, bytes)):
-                data = json.loads(data)
             return cls.model_validate(data)
-        except json.JSONDecodeError as exc:
-            raise ObjectiveError(f"{source}: not valid JSON ({exc.msg} at line {exc.lineno})") from None
         except ValidationError as exc:
             raise ObjectiveError(f"{source}: {_first_error(exc)}") from None
 

@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from bisail.core.errors import ObjectiveError
+from bisail.core.files import json_depth
 from bisail.reasoning.objective import Objective
 
 MAX_REPLY_CHARS = 1_000_000
@@ -32,24 +33,6 @@ class ReasonedObjective:
 
     objective: Objective
     steps: dict[str, str] = field(default_factory=dict)
-
-
-def _depth(text: str) -> int:
-    """Deepest bracket nesting outside JSON strings (a linear scan, no recursion)."""
-    depth = best = 0
-    in_string = escaped = False
-    for ch in text:
-        if in_string:
-            escaped, in_string = (not escaped and ch == "\\"), in_string and (escaped or ch != '"')
-            continue
-        if ch == '"':
-            in_string = True
-        elif ch in "[{":
-            depth += 1
-            best = max(best, depth)
-        elif ch in "]}":
-            depth -= 1
-    return best
 
 
 def _refuse_constant(name: str) -> Any:
@@ -81,7 +64,7 @@ def extract_json(text: Any) -> dict[str, Any]:
         raise ReplyError(f"reply: expected text, got {type(text).__name__}")
     if len(text) > MAX_REPLY_CHARS:
         raise ReplyError(f"reply: {len(text):,} characters, more than the {MAX_REPLY_CHARS:,} accepted")
-    if _depth(text) > MAX_DEPTH:
+    if json_depth(text) > MAX_DEPTH:
         raise ReplyError(f"reply: JSON nested deeper than {MAX_DEPTH} levels")
     try:
         data = _loads(text)
@@ -89,7 +72,7 @@ def extract_json(text: Any) -> dict[str, Any]:
         data = _first_object(text)
         if data is None:
             raise ReplyError("reply: no complete JSON object found (expected the objective as JSON)") from None
-    except RecursionError:  # belt and braces: _depth already bounds this
+    except RecursionError:  # belt and braces: json_depth already bounds this
         raise ReplyError(f"reply: JSON nested deeper than {MAX_DEPTH} levels") from None
     if not isinstance(data, dict):
         raise ReplyError(f"reply: expected a JSON object, got {type(data).__name__}")

@@ -9,6 +9,7 @@ import mujoco
 import numpy as np
 
 from bisail.core.errors import BisailError
+from bisail.core.files import write_atomic
 from bisail.embodiment import DualArm
 from bisail.tasks.scene import Scene
 
@@ -60,11 +61,11 @@ def save_video(frames: np.ndarray, path: str | Path, fps: int = 20) -> Path:
     import imageio.v3 as iio
 
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(".tmp-" + path.name)
-    if path.suffix == ".gif":
-        iio.imwrite(tmp, frames, extension=".gif", duration=1000 / fps, loop=0)
-    else:
-        iio.imwrite(tmp, frames, extension=path.suffix or ".mp4", fps=fps, codec="libx264", macro_block_size=1)
-    os.replace(tmp, path)
-    return path
+
+    def write(tmp: Path) -> None:
+        if path.suffix == ".gif":
+            iio.imwrite(tmp, frames, extension=".gif", duration=1000 / fps, loop=0)
+        else:
+            iio.imwrite(tmp, frames, extension=path.suffix or ".mp4", fps=fps, codec="libx264", macro_block_size=1)
+
+    return write_atomic(path, write, "--out")
