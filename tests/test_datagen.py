@@ -204,7 +204,7 @@ def test_cli_datagen_bad_input(small_dataset, tmp_path):
     blocker.write_text("not a directory")
     assert_one_line_error(
         run_cli("datagen", "run", "--robot", "aloha", "--motions", "10", "--out", str(blocker / "x.zarr")),
-        "cannot create the dataset",
+        "is a file, not a folder",
     )
     before = sorted(p.name for p in small_dataset.rglob("*"))
     assert_one_line_error(

@@ -26,6 +26,7 @@ from typing import Any, Literal
 from bisail.core.errors import BisailError, ConfigError
 
 MAX_TEXT_BYTES = 1 << 20  # 1 MiB: a robot description, an objective or a checkpoint config is a few kB
+CACHE_BYTES = 64 << 20  # a benchmark's per-unit results, read back on resume
 MAX_DEPTH = 32  # nesting levels; the deepest built-in file has 5
 MAX_YAML_NODES = 1_000_000  # scalars and collections after expanding aliases ("billion laughs")
 TMP_MARK = ".tmp-"  # in the name of every temporary file ``write_atomic`` makes

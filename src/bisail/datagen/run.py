@@ -7,6 +7,7 @@ so the dataset is the same for any number of workers and either executor.
 from __future__ import annotations
 
 import os
+import shutil
 import time
 from collections.abc import Callable, Iterator
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
@@ -21,7 +22,7 @@ from bisail.core.errors import ConfigError, DatasetError, MissingDependencyError
 from bisail.datagen.config import DatagenConfig
 from bisail.datagen.dexterity import ArmDexterity, DexterityMap, build_arm_dexterity, build_dexterity_map
 from bisail.datagen.pipeline import REASONS, STAGES, ChunkGenerator, ChunkResult
-from bisail.datagen.store import MotionStore
+from bisail.datagen.store import MotionStore, is_empty_shell
 from bisail.embodiment import DualArm
 
 # Per worker process: the generator built once from (robot, map path, config).
@@ -169,10 +170,18 @@ def run_datagen(
     cfg = (cfg or DatagenConfig()).validate()
     if n_motions < 1:
         raise ConfigError(f"--motions {n_motions}: expected at least 1")
+    if not 0 <= cfg.seed < 2**63:
+        raise ConfigError(f"--seed {cfg.seed}: expected 0 <= seed < 2**63")
+    if workers < 1:
+        raise ConfigError(f"--workers {workers}: expected at least 1")
     if executor not in ("local", "ray"):
         raise ConfigError(f"--executor {executor}: expected 'local' or 'ray'")
     robot = DualArm.load(robot_arg)
     out = Path(out)
+    if resume and is_empty_shell(out):  # an older bisail killed while creating it: nothing written yet
+        log(f"{out}: an empty dataset left by a killed run; creating it again")
+        shutil.rmtree(out)
+        resume = False
     if resume:
         if not out.exists():
             raise DatasetError(f"{out}: nothing to resume (no dataset there)")

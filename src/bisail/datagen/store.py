@@ -21,6 +21,8 @@ from __future__ import annotations
 
 import json
 import math
+import os
+import shutil
 from pathlib import Path
 from typing import Any
 
@@ -28,6 +30,7 @@ import numpy as np
 import zarr
 
 from bisail.core.errors import DatasetError
+from bisail.core.files import TMP_MARK
 from bisail.core.motion import MOTION_DIM
 from bisail.datagen.config import DatagenConfig
 from bisail.datagen.pipeline import GRIPPER_PATTERNS, PAIRINGS, REASONS, ChunkResult
@@ -76,11 +79,30 @@ class MotionStore:
         path = Path(path)
         if path.exists():
             raise DatasetError(f"{path}: already exists; pass --resume to continue it, or choose another --out")
+        # Built under a temporary name and renamed whole: a kill before the rename leaves no dataset, a
+        # kill after it leaves one that --resume accepts (the issue-15 kill in the first 50 ms).
+        tmp = path.with_name(f".{path.name}{TMP_MARK}{os.getpid()}")
         try:
             path.parent.mkdir(parents=True, exist_ok=True)
-            group = zarr.open_group(str(path), mode="w-")
+            _remove_stale(path)
+            group = zarr.open_group(str(tmp), mode="w")
         except OSError as exc:
             raise DatasetError(f"{path}: cannot create the dataset here ({exc.strerror or exc})") from None
+        try:
+            cls._layout(group, embodiment, robot_source, cfg, n_motions, nq)
+            os.rename(tmp, path)
+        except OSError as exc:
+            shutil.rmtree(tmp, ignore_errors=True)
+            raise DatasetError(f"{path}: cannot create the dataset here ({exc.strerror or exc})") from None
+        except BaseException:
+            shutil.rmtree(tmp, ignore_errors=True)
+            raise
+        return cls(path, zarr.open_group(str(path), mode="r+"))
+
+    @staticmethod
+    def _layout(
+        group: zarr.Group, embodiment: str, robot_source: str, cfg: DatagenConfig, n_motions: int, nq: int
+    ) -> None:
         c, n, chunks = cfg.chunk_size, cfg.steps, math.ceil(n_motions / cfg.chunk_size)
         group.create_array("data/motion", shape=(n_motions, n, MOTION_DIM), chunks=(c, n, MOTION_DIM), dtype="float32")
         group.create_array("data/start_pose", shape=(n_motions, 2, 4, 4), chunks=(c, 2, 4, 4), dtype="float32")
@@ -106,14 +128,16 @@ class MotionStore:
                 "relative to the start pose",
             }
         )
-        return cls(path, group)
 
     @classmethod
     def open(cls, path: str | Path, mode: str = "r") -> MotionStore:
         path = Path(path)
         if not (path / "zarr.json").is_file():
             raise DatasetError(f"{path}: not a bisail motion dataset (no zarr group there)")
-        group = zarr.open_group(str(path), mode=mode)
+        try:
+            group = zarr.open_group(str(path), mode=mode)
+        except (OSError, ValueError, TypeError, KeyError) as exc:
+            raise DatasetError(f"{path}: not a readable motion dataset ({str(exc).splitlines()[0]})") from None
         if group.attrs.get("schema_version") != SCHEMA_VERSION:
             raise DatasetError(f"{path}: dataset schema {group.attrs.get('schema_version')}, expected {SCHEMA_VERSION}")
         return cls(path, group)
@@ -173,6 +197,37 @@ class MotionStore:
             "rejection_rate": 1 - valid / attempts if attempts else 0.0,
             "rejections": {r: int(v) for r, v in zip(REASONS, rejections, strict=True)},
         }
+
+
+def is_empty_shell(path: Path) -> bool:
+    """Whether ``path`` is a zarr group that an older bisail, killed while creating it, left without its
+    attributes and without any data (only ``zarr.json`` metadata files): nothing to lose in redoing it."""
+    if not (path / "zarr.json").is_file():
+        return False
+    if any(f.name != "zarr.json" for f in path.rglob("*") if f.is_file()):
+        return False
+    try:
+        return "schema_version" not in zarr.open_group(str(path), mode="r").attrs
+    except (OSError, ValueError, TypeError, KeyError):
+        return False
+
+
+def _remove_stale(path: Path) -> None:
+    """Remove the temporary stores of creations of ``path`` whose process is gone (killed)."""
+    for tmp in path.parent.glob(f".{path.name}{TMP_MARK}*"):
+        pid = tmp.name.rsplit(TMP_MARK, 1)[-1]
+        if pid.isdigit() and not _alive(int(pid)):
+            shutil.rmtree(tmp, ignore_errors=True)
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
 
 
 def _canonical(data: dict) -> str:

@@ -24,7 +24,7 @@ import numpy as np
 import torch
 
 from bisail.core.errors import ShapeError
-from bisail.core.files import write_atomic
+from bisail.core.files import CACHE_BYTES, read_data, write_atomic
 from bisail.core.motion import BimanualPoses, valid_rotations
 from bisail.modulation import METHODS, ModulationConfig, adapt, coordination_error, method_config
 from bisail.reasoning.objective import Objective
@@ -138,7 +138,7 @@ def run_bench(
     per: dict[tuple[str, int], dict[str, dict[str, float]]] = {}
     for done, (variation, seed) in enumerate(units, 1):
         path = cache / setup.key() / f"{variation}-{seed}.json" if cache else None
-        found = json.loads(path.read_text()) if path and path.is_file() else {}
+        found = read_data(path, "cached unit", "json", CACHE_BYTES, allow_nan=True) if path and path.is_file() else {}
         missing = tuple(m for m in setup.methods if m not in found)
         if missing:
             found.update(run_unit(BenchSetup(**{**setup.__dict__, "methods": missing}), variation, seed))
@@ -250,7 +250,7 @@ def run_diagnosis(
     for done, (variation, seed) in enumerate(units, 1):
         path = cache / setup.key() / f"diagnose-{setup.methods[0]}-{variation}-{seed}.json" if cache else None
         if path and path.is_file():
-            found = json.loads(path.read_text())
+            found = read_data(path, "cached unit", "json", CACHE_BYTES, allow_nan=True)
         else:
             found = diagnose_unit(setup, variation, seed)
             if path:

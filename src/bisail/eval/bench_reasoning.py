@@ -17,9 +17,9 @@ from typing import Any
 
 import numpy as np
 import torch
-import yaml
 
 from bisail.core.errors import BisailError
+from bisail.core.files import read_data
 from bisail.reasoning.dataset import ReasoningItem, reasoning_items, score, split
 from bisail.reasoning.objective import Objective
 from bisail.reasoning.rewards import reward
@@ -33,7 +33,7 @@ def heldout_items() -> list[ReasoningItem]:
 
     out = []
     by_key = {(it.task, it.variation): it for it in reasoning_items() if it.phrasing == 0}
-    for i, raw in enumerate(yaml.safe_load(HELDOUT.read_text())["items"]):
+    for i, raw in enumerate(read_data(HELDOUT, "held-out items", "yaml")["items"]):
         base = by_key[(raw["task"], raw["variation"])]
         get_task(raw["task"]).variation(raw["variation"])  # a typo in the file fails here, by name
         out.append(ReasoningItem(base.task, base.variation, base.kind, raw["feedback"], 100 + i, base.objective,

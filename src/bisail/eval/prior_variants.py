@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from bisail.core.files import write_atomic
+from bisail.core.files import CACHE_BYTES, read_data, write_atomic
 from bisail.diffusion import BMPConfig
 from bisail.diffusion.data import MotionData
 from bisail.diffusion.train import PriorTrainer, TrainConfig
@@ -80,7 +80,7 @@ def run_variant(
     out = work / name / f"seed{seed}"
     done = out / "metrics.json"
     if done.is_file():
-        return json.loads(done.read_text())["figures"]
+        return read_data(done, "cached figures", "json", CACHE_BYTES, allow_nan=True)["figures"]
     cfg = TrainConfig(
         steps=budget.steps,
         batch=budget.batch,

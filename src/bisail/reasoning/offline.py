@@ -27,9 +27,9 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
 from bisail.core.errors import ObjectiveError
+from bisail.core.files import read_data
 from bisail.reasoning.objective import Objective
 
 LEXICON = Path(__file__).parent / "data" / "lexicon.yaml"
@@ -62,7 +62,7 @@ class Reasoning:
 
 @cache
 def lexicon() -> dict[str, Any]:
-    data = yaml.safe_load(LEXICON.read_text())
+    data = read_data(LEXICON, "lexicon", "yaml", error=ReasoningError)
     if not isinstance(data, dict) or data.get("version") != 1:
         raise ReasoningError(f"{LEXICON}: expected a version 1 lexicon")
     return data

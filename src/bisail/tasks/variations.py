@@ -13,9 +13,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
 
-import yaml
-
 from bisail.core.errors import TaskError
+from bisail.core.files import read_data
 
 DATA_DIR = Path(__file__).parent / "data"
 KINDS = ("object", "environment", "preference")
@@ -39,10 +38,7 @@ def load_variations(task: str, path: Path | None = None) -> dict[str, Variation]
     path = path or DATA_DIR / f"{task}.yaml"
     if not path.is_file():
         return {}
-    try:
-        raw = yaml.safe_load(path.read_text())
-    except yaml.YAMLError as exc:
-        raise TaskError(f"{path}: not valid YAML ({str(exc).splitlines()[0]})") from None
+    raw = read_data(path, "variations file", "yaml", error=TaskError)
     out = {}
     for name, v in (raw or {}).get("variations", {}).items():
         try:
