@@ -302,3 +302,116 @@ def test_the_reason_command_against_a_failing_endpoint_falls_back_or_fails_as_as
         assert "falling back" in fell_back.stdout and "burner.right.space" in fell_back.stdout
         assert KEY not in fell_back.stdout + fell_back.stderr
         assert_one_line_error(run_cli(*args, "--no-fallback"), "no usable objective")
+
+
+# -- time bounds: a whole-request deadline and Retry-After ---------------------------------------------
+
+
+class Scripted:
+    """A local endpoint whose handler is a function of (handler, request number)."""
+
+    def __init__(self, respond) -> None:
+        self.requests = 0
+        scripted = self
+
+        class Handler(BaseHTTPRequestHandler):
+            def log_message(self, *args):  # quiet
+                pass
+
+            def do_POST(self):
+                self.rfile.read(int(self.headers["Content-Length"]))
+                scripted.requests += 1
+                try:
+                    respond(self, scripted.requests)
+                except (BrokenPipeError, ConnectionResetError):
+                    pass  # the client gave up and left
+
+        self.server = ThreadingHTTPServer(("127.0.0.1", 0), Handler)
+        self.server.daemon_threads = True
+        self.thread = threading.Thread(target=self.server.serve_forever, daemon=True)
+
+    def __enter__(self) -> "Scripted":
+        self.thread.start()
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.server.shutdown()
+        self.server.server_close()
+
+    @property
+    def url(self) -> str:
+        return f"http://127.0.0.1:{self.server.server_address[1]}/v1"
+
+
+def _drip(handler, _n, interval=0.2):
+    """A valid reply, one byte every ``interval`` seconds: each read is quick, the whole is not."""
+    body = json.dumps(_completion(json.dumps(GOOD))).encode()
+    handler.send_response(200)
+    handler.send_header("Content-Type", "application/json")
+    handler.send_header("Content-Length", str(len(body)))
+    handler.end_headers()
+    for byte in body:
+        handler.wfile.write(bytes([byte]))
+        handler.wfile.flush()
+        time.sleep(interval)
+
+
+def _status(code: int, retry_after: str | None):
+    def respond(handler, n):
+        data = json.dumps(_completion(json.dumps(GOOD)) if code == 200 or n > 1 else {"error": {"message": "x"}})
+        handler.send_response(200 if n > 1 else code)
+        handler.send_header("Content-Type", "application/json")
+        if retry_after is not None and n == 1:
+            handler.send_header("Retry-After", retry_after)
+        handler.send_header("Content-Length", str(len(data)))
+        handler.end_headers()
+        handler.wfile.write(data.encode())
+
+    return respond
+
+
+def test_a_slowly_streaming_server_is_cut_off_at_the_whole_request_timeout():
+    with Scripted(_drip) as server:
+        backend = OpenAIBackend(model="m", base_url=server.url, api_key=KEY, timeout=1.0, retries=0)
+        start = time.monotonic()
+        with pytest.raises(BackendError, match="timed out after 1 s; gave up after 1 attempts"):
+            backend.complete(MESSAGES)
+        assert time.monotonic() - start < 1.8  # not the ~100 s the dripped body would take
+
+
+def test_retries_stop_at_the_deadline_of_the_whole_call():
+    with Scripted(_drip) as server:
+        backend = OpenAIBackend(model="m", base_url=server.url, api_key=KEY, timeout=1.0, retries=10,
+                                backoff=0.01, deadline=2.5)  # fmt: skip
+        start = time.monotonic()
+        with pytest.raises(BackendError, match=r"2\.5 s deadline"):
+            backend.complete(MESSAGES)
+        assert time.monotonic() - start < 3.3 and server.requests <= 3
+
+
+def test_retry_after_is_honoured_within_its_cap_and_a_longer_one_ends_the_retries():
+    with Scripted(_status(429, "100000")) as server:
+        backend = OpenAIBackend(model="m", base_url=server.url, api_key=KEY, timeout=1.0, backoff=0.01)
+        start = time.monotonic()
+        with pytest.raises(BackendError, match="asks to retry after 100000 s, more than the 30 s"):
+            backend.complete(MESSAGES)
+        assert server.requests == 1 and time.monotonic() - start < 1.0
+    with Scripted(_status(429, "0.6")) as server:
+        backend = OpenAIBackend(model="m", base_url=server.url, api_key=KEY, timeout=1.0, backoff=0.01)
+        start = time.monotonic()
+        assert json.loads(backend.complete(MESSAGES))["objective"]["coordination"] == "sym"
+        assert server.requests == 2 and time.monotonic() - start >= 0.6  # waited as asked, not 0.01 s
+    with Scripted(_status(503, "Wed, 21 Oct 2015 07:28:00 GMT")) as server:  # a date in the past: no wait
+        backend = OpenAIBackend(model="m", base_url=server.url, api_key=KEY, timeout=1.0, backoff=0.01)
+        assert json.loads(backend.complete(MESSAGES))["objective"]["coordination"] == "sym"
+
+
+def test_retry_after_values_are_read_safely():
+    from bisail.reasoning.backends import retry_after_seconds
+
+    assert retry_after_seconds({"retry-after": "2"}) == 2.0
+    assert retry_after_seconds({"retry-after-ms": "1500"}) == 1.5
+    assert retry_after_seconds({"retry-after": "-5"}) == 0.0
+    assert retry_after_seconds({"retry-after": "soon"}) is None
+    assert retry_after_seconds({"retry-after": "nan"}) is None
+    assert retry_after_seconds({}) is None

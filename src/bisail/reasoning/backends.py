@@ -6,9 +6,13 @@ environment (``BISAIL_LLM_BASE_URL``, ``BISAIL_LLM_MODEL``; the key from ``OPENA
 OpenAI itself and from ``BISAIL_LLM_API_KEY`` for any other endpoint, so the OpenAI key never goes
 to a third party), images as data URLs
 in the messages, JSON-schema structured output with a fallback to plain text when the server refuses
-``response_format`` (the reply parser then extracts the JSON), temperature 0.2, a timeout per request
-and bounded retries with exponential backoff on timeouts, connection errors, 429 and 5xx. The key is
-never logged, printed or written: it is not part of ``repr`` or of any error message.
+``response_format`` (the reply parser then extracts the JSON), temperature 0.2, and bounded retries
+with exponential backoff on timeouts, connection errors, 429 and 5xx. Time is bounded whole: each
+request by ``timeout`` from its first byte sent to its last byte read (a server that streams one byte
+every few seconds does not hold it longer), and a whole ``complete`` by ``deadline``, its retries and
+waits included; a ``Retry-After`` is honoured up to ``max_retry_after`` and a longer one ends the
+retries at once. The key is never logged, printed or written: it is not part of ``repr`` or of any
+error message.
 
 ``ask_objective`` sends a conversation, validates the reply into an Objective and, when the reply is
 unusable, asks again with the validation error (bounded); then it fails with one line or hands over
@@ -18,7 +22,9 @@ to a fallback (``on_failure``), saying so.
 from __future__ import annotations
 
 import base64
+import email.utils
 import os
+import threading
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -53,9 +59,11 @@ class OpenAIBackend:
     base_url: str | None = None
     api_key: str = field(default="", repr=False)
     temperature: float = 0.2
-    timeout: float = 60.0
+    timeout: float = 60.0  # one request, whole: connect, send, and every byte of the reply
     retries: int = 3
     backoff: float = 0.5  # seconds before the first retry, doubled each time
+    deadline: float = 180.0  # one complete(): every attempt and every wait between them
+    max_retry_after: float = 30.0  # a server asking to wait longer than this ends the retries
     structured: bool = True  # ask for JSON-schema output; switched off if the server refuses it
     name: str = "openai"
     log: list[str] = field(default_factory=list, repr=False)  # what happened per request (no secrets)
@@ -84,13 +92,39 @@ class OpenAIBackend:
 
         return OpenAI(base_url=self.base_url, api_key=self.api_key, timeout=self.timeout, max_retries=0)
 
+    def _request(self, kwargs: dict[str, Any], limit: float) -> Any:
+        """One chat completion, abandoned after ``limit`` seconds whatever the server does (the
+        client's own timeout is per read, so a slowly streaming server would pass it)."""
+        client, box = self._client(), {}
+
+        def call() -> None:
+            try:
+                box["response"] = client.chat.completions.create(**kwargs)
+            except BaseException as exc:  # handed to the caller's thread
+                box["error"] = exc
+
+        worker = threading.Thread(target=call, name="bisail-llm-request", daemon=True)
+        worker.start()
+        worker.join(limit)
+        if worker.is_alive():
+            client.close()  # the worker's next read fails, or its per-read timeout ends it
+            raise _Deadline
+        client.close()
+        if "error" in box:
+            raise box["error"]
+        return box["response"]
+
     def complete(self, messages: list[Message], schema: dict[str, Any] | None = None) -> str:
         import openai
 
-        client = self._client()
         where = self.base_url or "api.openai.com"
+        end = time.monotonic() + self.deadline
         last, attempt, switched = "", 0, False
         while attempt <= self.retries:
+            limit = min(self.timeout, end - time.monotonic())
+            if limit <= 0:
+                raise BackendError(f"{where}: {last or 'no reply'}; gave up at the {self.deadline:g} s deadline")
+            wait = self.backoff * 2**attempt
             kwargs: dict[str, Any] = {"model": self.model, "messages": messages, "temperature": self.temperature}
             if schema is not None and self.structured:
                 kwargs["response_format"] = {
@@ -98,7 +132,7 @@ class OpenAIBackend:
                     "json_schema": {"name": "objective", "schema": schema},
                 }
             try:
-                response = client.chat.completions.create(**kwargs)
+                response = self._request(kwargs, limit)
                 content = response.choices[0].message.content
                 if not isinstance(content, str):
                     raise TypeError("the reply has no text content")
@@ -112,21 +146,60 @@ class OpenAIBackend:
                 raise BackendError(f"{where}: request refused (HTTP 400)") from None
             except (openai.AuthenticationError, openai.PermissionDeniedError, openai.NotFoundError) as exc:
                 raise BackendError(f"{where}: {type(exc).__name__} (HTTP {exc.status_code})") from None
-            except openai.RateLimitError:
+            except openai.RateLimitError as exc:
                 last = "rate limited (HTTP 429)"
-            except openai.APITimeoutError:
-                last = f"timed out after {self.timeout:g} s"
+                wait = self._retry_after(exc, wait, where, last)
+            except (openai.APITimeoutError, _Deadline):
+                last = f"timed out after {limit:g} s"
             except openai.APIStatusError as exc:
                 last = f"server error (HTTP {exc.status_code})"
+                wait = self._retry_after(exc, wait, where, last)
             except openai.APIConnectionError:
                 last = "connection failed"
             except (TypeError, AttributeError, IndexError, ValueError):
                 last = "malformed response body"
             self.log.append(f"attempt {attempt + 1}: {last}")
             if attempt < self.retries:
-                time.sleep(self.backoff * 2**attempt)
+                if time.monotonic() + wait >= end:
+                    raise BackendError(f"{where}: {last}; gave up at the {self.deadline:g} s deadline")
+                time.sleep(wait)
             attempt += 1
         raise BackendError(f"{where}: {last}; gave up after {self.retries + 1} attempts")
+
+    def _retry_after(self, exc: Any, wait: float, where: str, last: str) -> float:
+        """The wait before the next attempt: the backoff, or the server's ``Retry-After`` when it asks
+        for longer; one asking for more than ``max_retry_after`` ends the retries now."""
+        asked = retry_after_seconds(getattr(getattr(exc, "response", None), "headers", None) or {})
+        if asked is None:
+            return wait
+        if asked > self.max_retry_after:
+            raise BackendError(
+                f"{where}: {last}; the server asks to retry after {asked:g} s, more than the "
+                f"{self.max_retry_after:g} s this client waits"
+            ) from None
+        return max(wait, asked)
+
+
+class _Deadline(Exception):
+    """A request ran past its whole-request time limit."""
+
+
+def retry_after_seconds(headers: Any) -> float | None:
+    """Seconds a response's ``Retry-After`` (seconds or an HTTP date) or ``retry-after-ms`` asks
+    for, or None when it asks nothing readable."""
+    try:
+        if headers.get("retry-after-ms") is not None:
+            return max(float(headers["retry-after-ms"]) / 1000, 0.0)
+        value = headers.get("retry-after")
+        if value is None:
+            return None
+        try:
+            seconds = float(value)
+        except ValueError:
+            seconds = email.utils.parsedate_to_datetime(value).timestamp() - time.time()
+    except (TypeError, ValueError, OverflowError):
+        return None
+    return max(seconds, 0.0) if seconds == seconds else None  # NaN asks nothing
 
 
 def ask_objective(
