@@ -102,6 +102,10 @@ def adapt_cmd(
     from bisail.tasks.predicates import intent_holds
 
     check_output(out, "--out", "folder")
+    # an objective file is read and validated before any model is loaded
+    from_file = None
+    if objective is not None and feedback is None:
+        from_file = Objective.parse(read_text(objective, "objective file", error=ObjectiveError), source=str(objective))
     t = get_task(task)
     var = t.variation(variation)
     scene = t.scene(seed, variation)
@@ -115,9 +119,8 @@ def adapt_cmd(
         reasoning, log = reason(feedback, scene, llm, fallback=fallback, motion=original)
         print_reasoning(reasoning, log)
         goal, steps = reasoning.objective, reasoning.steps
-    elif objective is not None:
-        text = read_text(objective, "objective file", error=ObjectiveError)
-        goal = Objective.parse(text, source=str(objective))
+    elif from_file is not None:
+        goal = from_file
     elif var is not None:
         goal = Objective.parse(var.objective, source=f"{task}/{variation} objective")
     else:

@@ -64,6 +64,17 @@ def load_checkpoint(directory: str | Path, kind: str) -> tuple[dict[str, torch.T
     return weights, config
 
 
+def check_motion_shape(config: Any, where: Path) -> None:
+    """A diffusion checkpoint models this package's motions, ``(HORIZON, MOTION_DIM)``."""
+    from bisail.core.motion import HORIZON, MOTION_DIM
+
+    if (config.horizon, config.dim) != (HORIZON, MOTION_DIM):
+        raise CheckpointError(
+            f"{where}: a network for motions of horizon {config.horizon} and dim {config.dim}, "
+            f"expected ({HORIZON}, {MOTION_DIM})"
+        )
+
+
 def build_for_weights(build: Callable[[], torch.nn.Module], weights: dict[str, torch.Tensor], where: Path) -> Any:
     """``build()`` the network a config describes and load ``weights`` into it, but only after the
     same network built on the meta device (no memory) was found to fit them: a config asking for a

@@ -7,6 +7,7 @@ from typing import Any
 
 from bisail.core.errors import ConfigError
 from bisail.core.motion import HORIZON, MOTION_DIM
+from bisail.diffusion.configuration_bmp import check_sizes
 
 
 @dataclass(frozen=True)
@@ -23,6 +24,7 @@ class PolicyConfig:
     dim: int = MOTION_DIM
 
     def validate(self) -> PolicyConfig:
+        check_sizes("policy config", self)
         if self.obs_dim < 1 or self.layers < 1 or self.width < 8 or self.width % self.heads:
             raise ConfigError("policy: expected obs_dim >= 1, layers >= 1, width >= 8 divisible by heads")
         return self

@@ -13,9 +13,16 @@ from typing import Any
 import numpy as np
 import torch
 
-from bisail.core.errors import CheckpointError, ShapeError
+from bisail.core.errors import CheckpointError, ConfigError, ShapeError
 from bisail.core.normalizer import MotionNormalizer
-from bisail.diffusion.checkpoint import build_for_weights, load_checkpoint, read_shared, save_checkpoint, write_shared
+from bisail.diffusion.checkpoint import (
+    build_for_weights,
+    check_motion_shape,
+    load_checkpoint,
+    read_shared,
+    save_checkpoint,
+    write_shared,
+)
 from bisail.diffusion.configuration_policy import PolicyConfig
 from bisail.diffusion.modeling_policy import PolicyTransformer
 from bisail.diffusion.prior import PriorSample
@@ -104,8 +111,12 @@ class TaskPolicy:
         ]
         if missing:
             raise CheckpointError(f"{directory}: checkpoint lacks {', '.join(missing)}")
-        config, task = PolicyConfig.from_dict(cfg["network"]), str(cfg["task"])
+        try:
+            config, task = PolicyConfig.from_dict(cfg["network"]), str(cfg["task"])
+        except ConfigError as exc:
+            raise CheckpointError(f"{directory}: {exc}") from None
         obs_mean, obs_std = weights.pop("obs_mean"), weights.pop("obs_std")
+        check_motion_shape(config, Path(directory))
         network = build_for_weights(lambda: PolicyTransformer(config), weights, Path(directory))
         return cls(
             network.to(device), config, schedule, normalizer, obs_mean, obs_std, task, embodiment, cfg.get("meta", {})

@@ -8,9 +8,16 @@ from typing import Any
 
 import torch
 
-from bisail.core.errors import CheckpointError
+from bisail.core.errors import CheckpointError, ConfigError
 from bisail.core.normalizer import MotionNormalizer
-from bisail.diffusion.checkpoint import build_for_weights, load_checkpoint, read_shared, save_checkpoint, write_shared
+from bisail.diffusion.checkpoint import (
+    build_for_weights,
+    check_motion_shape,
+    load_checkpoint,
+    read_shared,
+    save_checkpoint,
+    write_shared,
+)
 from bisail.diffusion.configuration_bmp import BMPConfig
 from bisail.diffusion.networks import build_network
 from bisail.diffusion.schedule import NoiseSchedule
@@ -78,6 +85,10 @@ class MotionPrior:
         schedule, normalizer, embodiment = read_shared(cfg, directory)
         if "network" not in cfg:
             raise CheckpointError(f"{directory}: config.json lacks 'network'")
-        config = BMPConfig.from_dict(cfg["network"])
+        try:
+            config = BMPConfig.from_dict(cfg["network"])
+        except ConfigError as exc:
+            raise CheckpointError(f"{directory}: {exc}") from None
+        check_motion_shape(config, Path(directory))
         network = build_for_weights(lambda: build_network(config), weights, Path(directory))
         return cls(network.to(device), config, schedule, normalizer, embodiment, cfg.get("meta", {}))

@@ -150,8 +150,9 @@ class DualArm:
             ids = [self._joint(self.model, side, j) for j in self.spec.arms[side].joints]
             for jid, name, value, lo, hi in zip(ids, arm.joint_names, home, arm.lower, arm.upper, strict=True):
                 if self.model.jnt_limited[jid] and not lo - 1e-6 <= value <= hi + 1e-6:
+                    where = f"{self.spec.source}: " if self.spec.source is not None else ""
                     raise EmbodimentError(
-                        f"robot '{self.name}': {side} home of joint {name!r} is {value:g} rad, "
+                        f"{where}robot '{self.name}': {side} home of joint {name!r} is {value:g} rad, "
                         f"outside its limits [{lo:g}, {hi:g}]"
                     )
 

@@ -27,6 +27,7 @@ from torch.nn import functional as F
 from bisail.core.errors import CheckpointError, ConfigError, ShapeError
 from bisail.core.motion import MOTION_DIM
 from bisail.diffusion.checkpoint import build_for_weights, load_checkpoint, save_checkpoint
+from bisail.diffusion.configuration_bmp import check_sizes
 
 KIND = "bisail.motion_encoder"
 N_PAIRINGS, N_GRIPPER_PATTERNS = 3, 4  # bisail.datagen.pipeline.PAIRINGS / GRIPPER_PATTERNS
@@ -41,6 +42,7 @@ class MotionEncoderConfig:
     dim: int = MOTION_DIM
 
     def validate(self) -> MotionEncoderConfig:
+        check_sizes("motion encoder config", self)
         if min(self.width, self.feature, self.horizon, self.dim) < 1:
             raise ConfigError("motion encoder: expected positive width, feature, horizon and dim")
         return self
