@@ -103,7 +103,8 @@ def datagen_map(
     from bisail.datagen.stats import plot_dexterity
     from bisail.embodiment import DualArm
 
-    check_output(out, "--out")
+    if not out.is_file():  # an existing map is only read
+        check_output(out, "--out")
     if plot is not None:
         check_output(plot, "--plot")
     if out.is_file():
