@@ -12,7 +12,8 @@ import typer
 from rich.markup import escape
 from rich.table import Table
 
-from bisail.cli.common import JsonOpt, app, bench_app, console, write_json
+from bisail.cli.common import MAX_SEED, JsonOpt, app, bench_app, console, write_json
+from bisail.core.files import check_output
 
 TaskOpt = Annotated[str, typer.Option("--task", help="A task name (bisail task list); 'all' for bench modulation.")]
 PriorOpt = Annotated[Path, typer.Option(help="The motion prior checkpoint.")]
@@ -69,7 +70,7 @@ def adapt_cmd(
         str | None, typer.Option(help="What the person says: reason -> modulate -> execute -> reflect.")
     ] = None,
     objective: Annotated[Path | None, typer.Option(help="An Objective JSON file instead of the annotated one.")] = None,
-    seed: Annotated[int, typer.Option(help="Scene seed (object poses) and sampler seed.")] = 0,
+    seed: Annotated[int, typer.Option(min=0, max=MAX_SEED, help="Scene seed (object poses) and sampler seed.")] = 0,
     method: Annotated[str, typer.Option(help="bmm or a baseline (bisail bench modulation lists them).")] = "bmm",
     backend: Annotated[str, typer.Option(help="Reasoning backend for --feedback: offline or openai.")] = "offline",
     model: Annotated[str | None, typer.Option(help="LLM model (or BISAIL_LLM_MODEL).")] = None,
@@ -88,6 +89,7 @@ def adapt_cmd(
 
     from bisail.cli.reasoning import make_backend, print_reasoning
     from bisail.core.errors import ObjectiveError, TaskError
+    from bisail.core.files import read_text
     from bisail.eval.bench_modulation import BenchSetup, original_motion
     from bisail.eval.modulation_plots import plot_population
     from bisail.modulation import adapt, coordination_error
@@ -99,6 +101,11 @@ def adapt_cmd(
     from bisail.tasks.execution import decode_from_start
     from bisail.tasks.predicates import intent_holds
 
+    check_output(out, "--out", "folder")
+    # an objective file is read and validated before any model is loaded
+    from_file = None
+    if objective is not None and feedback is None:
+        from_file = Objective.parse(read_text(objective, "objective file", error=ObjectiveError), source=str(objective))
     t = get_task(task)
     var = t.variation(variation)
     scene = t.scene(seed, variation)
@@ -112,10 +119,8 @@ def adapt_cmd(
         reasoning, log = reason(feedback, scene, llm, fallback=fallback, motion=original)
         print_reasoning(reasoning, log)
         goal, steps = reasoning.objective, reasoning.steps
-    elif objective is not None:
-        if not objective.is_file():
-            raise ObjectiveError(f"{objective}: objective file not found")
-        goal = Objective.parse(objective.read_text(), source=str(objective))
+    elif from_file is not None:
+        goal = from_file
     elif var is not None:
         goal = Objective.parse(var.objective, source=f"{task}/{variation} objective")
     else:
@@ -210,6 +215,9 @@ def bench_modulation_cmd(
     from bisail.modulation import METHODS
     from bisail.tasks import TASKS, get_task
 
+    if json_path is not None:
+        check_output(json_path, "--json")
+    check_output(work, "--work", "folder")
     tasks = tuple(TASKS) if task == "all" else (task,)
     rows = tuple(methods.split(",")) if methods else ("bmm",) if diagnose else tuple(METHODS)
     for m in rows:

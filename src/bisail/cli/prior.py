@@ -9,15 +9,9 @@ import numpy as np
 import typer
 from rich.table import Table
 
-from bisail.cli.common import (
-    JsonOpt,
-    bench_app,
-    console,
-    prior_app,
-    train_app,
-    write_json,
-)
+from bisail.cli.common import MAX_SEED, JsonOpt, bench_app, console, finite, prior_app, train_app, write_json
 from bisail.core.errors import CheckpointError
+from bisail.core.files import check_output, write_atomic
 
 
 @bench_app.command("prior")
@@ -43,6 +37,9 @@ def bench_prior_cmd(
 
     from bisail.eval.bench_prior import FULL, QUICK, bench_prior
 
+    if json_path is not None:
+        check_output(json_path, "--json")
+    check_output(work, "--work", "folder")
     mode = QUICK if quick else FULL
     overrides = {"steps": steps, "batch": batch, "seeds": seeds, "motions": motions}
     mode = replace(mode, **{k: v for k, v in overrides.items() if v is not None})
@@ -105,7 +102,7 @@ def bench_prior_cmd(
 def prior_sample_cmd(
     checkpoint: Annotated[Path, typer.Option(help="A prior trained by 'train prior'.")] = Path("models/aloha-prior"),
     n: Annotated[int, typer.Option("--n", min=1, max=100_000, help="Motions to sample.")] = 32,
-    seed: Annotated[int, typer.Option(help="Seed of the initial noise.")] = 0,
+    seed: Annotated[int, typer.Option(min=0, max=MAX_SEED, help="Seed of the initial noise.")] = 0,
     out: Annotated[Path | None, typer.Option(help="Also write the motions (N, 16, 20) as .npy.")] = None,
 ) -> None:
     """Sample motions from a prior (10-step DDIM) and summarise them."""
@@ -115,6 +112,8 @@ def prior_sample_cmd(
 
     from bisail.diffusion import MotionPrior
 
+    if out is not None:
+        check_output(out, "--out")
     prior = MotionPrior.load(checkpoint)
     start = time.perf_counter()
     motion = prior.sample(n, generator=torch.Generator().manual_seed(seed)).motion
@@ -132,9 +131,13 @@ def prior_sample_cmd(
     console.print(table)
     console.print(f"sampled in {1e3 * elapsed:.1f} ms; all finite: {bool(torch.isfinite(motion).all())}")
     if out is not None:
-        out.parent.mkdir(parents=True, exist_ok=True)
-        np.save(out, motion.numpy())
-        console.print(f"wrote {out}")
+        array = motion.numpy()
+
+        def save(tmp: Path) -> None:
+            with tmp.open("wb") as handle:  # a handle: np.save given a name would append '.npy' to it
+                np.save(handle, array)
+
+        console.print(f"wrote {write_atomic(out, save, '--out')}")
 
 
 @prior_app.command("plot")
@@ -143,7 +146,7 @@ def prior_plot_cmd(
     data: Annotated[Path, typer.Option(help="Its dataset (held-out motions, start poses).")] = Path("data/aloha.zarr"),
     out: Annotated[Path, typer.Option(help="PNG to write.")] = Path("docs/aloha-prior.png"),
     n: Annotated[int, typer.Option("--n", min=10, help="Motions per side of the PCA.")] = 2000,
-    seed: Annotated[int, typer.Option(help="Seed of the initial noise.")] = 0,
+    seed: Annotated[int, typer.Option(min=0, max=MAX_SEED, help="Seed of the initial noise.")] = 0,
 ) -> None:
     """PCA of generated against held-out dataset motions, and a grid of sampled end-effector paths."""
     import torch
@@ -152,6 +155,7 @@ def prior_plot_cmd(
     from bisail.diffusion.data import load_motions
     from bisail.eval.prior_plots import plot_prior
 
+    check_output(out, "--out")
     prior = MotionPrior.load(checkpoint)
     motions = load_motions(data, limit=1, labels=("start_pose",))
     samples = prior.sample(n, generator=torch.Generator().manual_seed(seed)).motion
@@ -163,18 +167,23 @@ def prior_plot_cmd(
 def train_prior_cmd(
     data: Annotated[Path, typer.Option("--data", help="A dataset from 'datagen run'.")] = Path("data/aloha.zarr"),
     out: Annotated[Path, typer.Option("--out", help="Checkpoint folder.")] = Path("models/aloha-prior"),
-    steps: Annotated[int, typer.Option(help="Optimizer steps.")] = 100_000,
-    batch: Annotated[int, typer.Option(help="Batch size.")] = 256,
-    lr: Annotated[float, typer.Option(help="Peak learning rate (AdamW, cosine with warm-up).")] = 1e-4,
-    width: Annotated[int, typer.Option(help="Transformer width.")] = 64,
-    layers: Annotated[int, typer.Option(help="Transformer layers.")] = 2,
-    heads: Annotated[int, typer.Option(help="Attention heads.")] = 4,
-    lambda_diversity: Annotated[float, typer.Option(help="Weight of L_diversity (paper Eq. 15).")] = 1e-3,
-    lambda_smooth: Annotated[float, typer.Option(help="Weight of L_smooth.")] = 1e-3,
+    steps: Annotated[int, typer.Option(min=1, help="Optimizer steps.")] = 100_000,
+    batch: Annotated[int, typer.Option(min=2, help="Batch size.")] = 256,
+    lr: Annotated[
+        float,
+        typer.Option(min=1e-9, callback=finite, help="Peak learning rate (AdamW, cosine with warm-up)."),
+    ] = 1e-4,
+    width: Annotated[int, typer.Option(min=8, help="Transformer width.")] = 64,
+    layers: Annotated[int, typer.Option(min=1, help="Transformer layers.")] = 2,
+    heads: Annotated[int, typer.Option(min=1, help="Attention heads.")] = 4,
+    lambda_diversity: Annotated[
+        float, typer.Option(min=0, callback=finite, help="Weight of L_diversity (paper Eq. 15).")
+    ] = 1e-3,
+    lambda_smooth: Annotated[float, typer.Option(min=0, callback=finite, help="Weight of L_smooth.")] = 1e-3,
     checkpoint_every: Annotated[int, typer.Option(min=1, help="Steps between checkpoints.")] = 2000,
     val_every: Annotated[int, typer.Option(min=1, help="Steps between validations.")] = 1000,
-    limit: Annotated[int | None, typer.Option(help="Train on at most this many motions.")] = None,
-    seed: Annotated[int, typer.Option(help="Seed of initialisation, batches and noise.")] = 0,
+    limit: Annotated[int | None, typer.Option(min=1, help="Train on at most this many motions.")] = None,
+    seed: Annotated[int, typer.Option(min=0, max=MAX_SEED, help="Seed of initialisation, batches and noise.")] = 0,
     resume: Annotated[bool, typer.Option(help="Continue the run in OUT exactly where it stopped.")] = False,
 ) -> None:
     """Train the Bimanual Motion Prior (L_diff + lambda1 L_diversity + lambda2 L_smooth) with EMA weights."""
@@ -184,8 +193,7 @@ def train_prior_cmd(
     from bisail.diffusion.data import load_motions
     from bisail.diffusion.train import PriorTrainer, TrainConfig
 
-    if out.exists() and not out.is_dir():
-        raise CheckpointError(f"{out}: exists and is not a folder; choose another --out")
+    check_output(out, "--out", "folder")
     if out.exists() and not resume and any(out.iterdir()):
         raise CheckpointError(f"{out}: already holds a run; pass --resume to continue it, or choose another --out")
     motions = load_motions(data, limit=limit)
@@ -233,8 +241,8 @@ def train_encoder_cmd(
     out: Annotated[Path, typer.Option("--out", help="Checkpoint folder.")] = Path("models/aloha-motion-encoder"),
     steps: Annotated[int, typer.Option(min=1, help="Optimizer steps.")] = 3000,
     batch: Annotated[int, typer.Option(min=2, help="Batch size.")] = 512,
-    limit: Annotated[int | None, typer.Option(help="Train on at most this many motions.")] = None,
-    seed: Annotated[int, typer.Option(help="Seed of initialisation and batches.")] = 0,
+    limit: Annotated[int | None, typer.Option(min=1, help="Train on at most this many motions.")] = None,
+    seed: Annotated[int, typer.Option(min=0, max=MAX_SEED, help="Seed of initialisation and batches.")] = 0,
 ) -> None:
     """Train the motion encoder whose features the prior's FID is computed on (recognises each motion's
     arm pairing and gripper pattern and regresses its end displacements)."""
@@ -243,8 +251,7 @@ def train_encoder_cmd(
     from bisail.diffusion.data import load_motions
     from bisail.eval.motion_encoder import EncoderTrainConfig, MotionEncoderConfig, train_encoder
 
-    if out.exists() and not out.is_dir():
-        raise CheckpointError(f"{out}: exists and is not a folder; choose another --out")
+    check_output(out, "--out", "folder")
     motions = load_motions(data, limit=limit, labels=("pairing", "gripper"))
     cfg = EncoderTrainConfig(steps=steps, batch=batch, seed=seed)
     columns = (TextColumn("[bold]step"), BarColumn(), MofNCompleteColumn(), TextColumn("loss {task.fields[loss]:.4f}"))

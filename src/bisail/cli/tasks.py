@@ -9,7 +9,8 @@ import numpy as np
 import typer
 from rich.table import Table
 
-from bisail.cli.common import JsonOpt, console, task_app, train_app, write_json
+from bisail.cli.common import MAX_SEED, JsonOpt, console, finite, task_app, train_app, write_json
+from bisail.core.files import check_output
 
 TaskArg = Annotated[str, typer.Argument(help="A task name (see 'bisail task list').")]
 VariationOpt = Annotated[str | None, typer.Option(help="A variation of the task (default: nominal).")]
@@ -35,7 +36,7 @@ def task_list() -> None:
 def task_show(
     task: TaskArg,
     variation: VariationOpt = None,
-    seed: Annotated[int, typer.Option(help="Seed of the object poses.")] = 0,
+    seed: Annotated[int, typer.Option(min=0, max=MAX_SEED, help="Seed of the object poses.")] = 0,
     out: Annotated[Path, typer.Option(help="PNG to write.")] = Path("out/scene.png"),
 ) -> None:
     """Render the scene at the skill's start state (front and side views) and list its names."""
@@ -43,6 +44,7 @@ def task_show(
     from bisail.tasks import get_task
     from bisail.tasks.render import render_states
 
+    check_output(out, "--out")
     t = get_task(task)
     scene = t.scene(seed, variation)
     robot = t.robot_for(scene)
@@ -61,7 +63,7 @@ def task_show(
 def task_demo(
     task: TaskArg,
     variation: VariationOpt = None,
-    seed: Annotated[int, typer.Option(help="Seed of the object poses and the demo's noise.")] = 0,
+    seed: Annotated[int, typer.Option(min=0, max=MAX_SEED, help="Seed of the object poses and the demo's noise.")] = 0,
     adapted: Annotated[bool, typer.Option(help="Show the variation's hand-made adaptation instead.")] = False,
     out: Annotated[Path, typer.Option(help="Video to write (.mp4 or .gif).")] = Path("out/demo.mp4"),
     view: Annotated[str, typer.Option(help="front, side or top.")] = "front",
@@ -73,6 +75,7 @@ def task_demo(
 
     if view not in VIEWS:
         raise TaskError(f"--view {view!r}: expected one of {', '.join(VIEWS)}")
+    check_output(out, "--out")
     t = get_task(task)
     scene = t.scene(seed, variation)
     if adapted:
@@ -119,6 +122,8 @@ def task_eval(
     from bisail.eval.task_eval import evaluate_task, policy_spread, scripted
     from bisail.tasks import TASKS, get_task
 
+    if json_path is not None:
+        check_output(json_path, "--json")
     names = [task] if task else list(TASKS)
     tasks = [get_task(n) for n in names]  # unknown names fail here, before any work
     if policy not in ("auto", "none") and len(names) != 1:
@@ -208,10 +213,10 @@ def train_policy_cmd(
     out: Annotated[Path | None, typer.Option(help="Checkpoint folder (default models/policies/TASK).")] = None,
     steps: Annotated[int, typer.Option(min=1, help="Optimizer steps.")] = 12000,
     batch: Annotated[int, typer.Option(min=2, help="Batch size.")] = 256,
-    lr: Annotated[float, typer.Option(help="Peak learning rate.")] = 1e-3,
-    width: Annotated[int, typer.Option(help="Transformer width.")] = 64,
-    layers: Annotated[int, typer.Option(help="Transformer layers.")] = 3,
-    seed: Annotated[int, typer.Option(help="Seed of initialisation, batches and noise.")] = 0,
+    lr: Annotated[float, typer.Option(min=1e-9, callback=finite, help="Peak learning rate.")] = 1e-3,
+    width: Annotated[int, typer.Option(min=8, help="Transformer width.")] = 64,
+    layers: Annotated[int, typer.Option(min=1, help="Transformer layers.")] = 3,
+    seed: Annotated[int, typer.Option(min=0, max=MAX_SEED, help="Seed of initialisation, batches and noise.")] = 0,
     resume: Annotated[bool, typer.Option(help="Continue the run in OUT exactly where it stopped.")] = False,
 ) -> None:
     """Train a task's diffusion policy p(motion | observation) on its scripted demos, sharing the prior's
@@ -226,8 +231,10 @@ def train_policy_cmd(
     from bisail.tasks.demos import generate_demos, load_demos, save_demos
 
     t = get_task(task)
-    out = out or Path("models/policies") / task
+    out = check_output(out or Path("models/policies") / task, "--out", "folder")
     demos = demos or Path("data/demos") / f"{task}.zarr"
+    if not demos.exists():  # made here
+        check_output(demos, "--demos", "folder")
     if out.exists() and not resume and any(out.iterdir()):
         raise CheckpointError(f"{out}: already holds a run; pass --resume to continue it, or choose another --out")
     base = MotionPrior.load(prior)

@@ -26,7 +26,8 @@ from torch.nn import functional as F
 
 from bisail.core.errors import CheckpointError, ConfigError, ShapeError
 from bisail.core.motion import MOTION_DIM
-from bisail.diffusion.checkpoint import load_checkpoint, load_state_into, save_checkpoint
+from bisail.diffusion.checkpoint import build_for_weights, load_checkpoint, save_checkpoint
+from bisail.diffusion.configuration_bmp import check_sizes
 
 KIND = "bisail.motion_encoder"
 N_PAIRINGS, N_GRIPPER_PATTERNS = 3, 4  # bisail.datagen.pipeline.PAIRINGS / GRIPPER_PATTERNS
@@ -41,6 +42,7 @@ class MotionEncoderConfig:
     dim: int = MOTION_DIM
 
     def validate(self) -> MotionEncoderConfig:
+        check_sizes("motion encoder config", self)
         if min(self.width, self.feature, self.horizon, self.dim) < 1:
             raise ConfigError("motion encoder: expected positive width, feature, horizon and dim")
         return self
@@ -92,10 +94,10 @@ class MotionEncoder(nn.Module):
         """The encoder (in eval mode) and its config.json."""
         weights, cfg = load_checkpoint(directory, KIND)
         try:
-            encoder = cls(MotionEncoderConfig(**cfg["network"]))
+            config = MotionEncoderConfig(**cfg["network"])
         except (KeyError, TypeError) as exc:
             raise CheckpointError(f"{directory}: config.json has no valid 'network' ({exc})") from None
-        load_state_into(encoder, weights, Path(directory))
+        encoder = build_for_weights(lambda: cls(config), weights, Path(directory))
         return encoder.eval(), cfg
 
 
