@@ -356,7 +356,28 @@ def _probes(c: dict) -> list[Probe]:
         Probe(("task", "show", "bowl_shelve", "--sed", "3"), "--sed"),
         Probe(("datagen", "stats", str(c["robots"]["deep.json"])), "deep.json"),
     ]
+    # commands with a progress bar, failing on their input inside it or just before it
+    missing = str(work / "missing.zarr")
+    probes += [
+        Probe(("bench", "prior", "--quick", "--data", missing, "--work", str(work / "bp")), "missing.zarr"),
+        Probe(
+            ("bench", "modulation", "--prior", str(c["checkpoints"]["truncated"]), "--work", str(work / "bm")),
+            "truncated",
+        ),
+        Probe(("train", "prior", "--data", missing, "--out", str(work / "tp")), "missing.zarr"),
+        Probe(("train", "encoder", "--data", missing, "--out", str(work / "te")), "missing.zarr"),
+        Probe(
+            ("train", "policy", "bowl_shelve", "--prior", str(c["checkpoints"]["garbage"]), "--out", str(work / "pp")),
+            "garbage",
+        ),
+        Probe(("task", "eval", "bowl_shelve", "--policy", str(c["checkpoints"]["width_1e7"])), "width_1e7"),
+    ]
     return probes
+
+
+def _blank_or_bar(stdout: str) -> bool:
+    """Whether a failed command's stdout holds a blank line or a progress bar's remains."""
+    return any(not line.strip() for line in stdout.splitlines()) or "━" in stdout
 
 
 def _leftovers(root: Path) -> list[Path]:
@@ -375,9 +396,11 @@ def test_every_hostile_input_is_one_line_exit_2_with_nothing_half_written(corpus
         except Exception as exc:  # escaped main: the user would see a traceback
             failures.append(f"{probe.args}: traceback {type(exc).__name__}: {str(exc)[:200]}")
             continue
-        lines = [line for line in err.splitlines() if line.strip()]
+        lines = err.splitlines()  # a blank line (a progress bar's stop) is a line too
         if code != 2 or len(lines) != 1 or not lines[0].startswith("bisail: error: ") or "Traceback" in err:
             failures.append(f"{probe.args}: exit {code}, stderr {err[:300]!r}")
+        elif _blank_or_bar(_out):
+            failures.append(f"{probe.args}: stdout before the error holds {_out[-300:]!r}")
         elif probe.needle not in lines[0]:
             failures.append(f"{probe.args}: the error does not name {probe.needle!r}: {lines[0][:300]}")
         elif seconds > SECONDS_PER_PROBE:
@@ -430,6 +453,74 @@ def test_prior_sample_writes_exactly_the_path_it_names(corpus, tmp_path):
     assert out.is_file() and not (tmp_path / "motions.npy").exists() and f"wrote {out}" in stdout
     assert np.load(out).shape == (2, 16, 20)
     assert [p.name for p in tmp_path.iterdir()] == ["motions"]
+
+
+# -- progress bars: nothing of a bar is left before a command's error ---------------------------------
+
+
+def _progress_then_fail(report):
+    """A stand-in for a command's work: reports progress twice through the callback ``report`` picks
+    out of its arguments, then fails as real work does on bad input."""
+
+    def work(*args, **kwargs):
+        for done in (1, 2):
+            report(done, *args, **kwargs)
+        raise ConfigError("input.zarr: broken half-way through the work")
+
+    return work
+
+
+def _datagen_progress(done, *args, on_progress, **kwargs):
+    from bisail.datagen.run import Progress
+
+    on_progress(Progress(valid=done, attempts=2 * done, target=10))
+
+
+_FAILING_WORK = [  # (the command, the module and name of its work, how the work reports progress)
+    (("datagen", "run", "--motions", "10", "--out", "{tmp}/d.zarr"), "bisail.datagen", "run_datagen",
+     _datagen_progress),
+    (("datagen", "map", "--out", "{tmp}/m.npz"), "bisail.datagen", "build_dexterity_map",
+     lambda done, arm, cfg, progress: progress("left", done, 10)),
+    (("bench", "prior", "--work", "{tmp}/bp"), "bisail.eval.bench_prior", "bench_prior",
+     lambda done, *args: args[-1]("bmp", done, 10)),
+    (("bench", "reasoning"), "bisail.eval.bench_reasoning", "bench_reasoning",
+     lambda done, llm, rows, progress: progress("offline", done, 10)),
+    (("task", "eval", "bowl_shelve", "--policy", "none"), "bisail.eval.task_eval", "evaluate_task",
+     lambda done, *args: args[-1](done, 10)),
+]  # fmt: skip
+
+
+@pytest.mark.parametrize(
+    "command, module, name, report", _FAILING_WORK, ids=lambda v: v[1] if isinstance(v, tuple) else None
+)
+def test_a_command_failing_under_its_progress_bar_prints_only_the_error(command, module, name, report, tmp_path,
+                                                                         monkeypatch):  # fmt: skip
+    import importlib
+
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(importlib.import_module(module), name, _progress_then_fail(report))
+    code, out, err, _ = run_main(*(arg.format(tmp=tmp_path) for arg in command))
+    assert code == 2 and err == "bisail: error: input.zarr: broken half-way through the work\n", err
+    assert not _blank_or_bar(out), f"stdout before the error: {out!r}"
+
+
+def test_the_progress_bar_shows_on_success_and_only_once_work_reports(monkeypatch):
+    from rich.console import Console
+
+    from bisail.cli import common
+
+    for work_reports in (True, False):
+        sink = io.StringIO()
+        monkeypatch.setattr(common, "console", Console(file=sink, width=80))  # not a terminal: printed on stop
+        bar = common.progress_bar("step", "loss {task.fields[loss]:.2f}")
+        with bar:
+            job = bar.add_task("train", total=4, loss=0.0)
+            assert not bar.live.is_started  # nothing shown before the work starts
+            if work_reports:
+                bar.update(job, completed=4, loss=0.25)
+                assert bar.live.is_started
+        assert ("4/4 loss 0.25" in sink.getvalue()) == work_reports, sink.getvalue()
+        assert work_reports or sink.getvalue() == ""
 
 
 # -- the reader and the writer, directly ---------------------------------------------------------------

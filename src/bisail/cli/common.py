@@ -1,14 +1,16 @@
-"""The ``bisail`` command's shared pieces: the typer apps, the console, JSON output."""
+"""The ``bisail`` command's shared pieces: the typer apps, the console, the progress bar, JSON output."""
 
 from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Annotated
+from types import TracebackType
+from typing import Annotated, Any
 
 import numpy as np
 import typer
 from rich.console import Console
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TaskID, TextColumn, TimeRemainingColumn
 
 app = typer.Typer(
     no_args_is_help=True,
@@ -41,6 +43,43 @@ def finite(value: float | None) -> float | None:
     if value is not None and not math.isfinite(value):
         raise typer.BadParameter(f"{value}: expected a finite number")
     return value
+
+
+class WorkProgress(Progress):
+    """A rich progress bar that appears when the work first reports progress and, if the work fails,
+    leaves nothing behind: no bar and no blank line (rich prints one on stopping when the output is
+    not a terminal), so the one-line ``bisail: error: ...`` is all a failed command prints."""
+
+    def __enter__(self) -> WorkProgress:
+        return self  # started by the first update, not before the work can fail on its input
+
+    def update(self, task_id: TaskID, **kwargs: Any) -> None:
+        self.start()  # a no-op once started
+        super().update(task_id, **kwargs)
+
+    def advance(self, task_id: TaskID, advance: float = 1) -> None:
+        self.start()
+        super().advance(task_id, advance)
+
+    def __exit__(
+        self, exc_type: type[BaseException] | None, exc: BaseException | None, tb: TracebackType | None
+    ) -> None:
+        if not self.live.is_started:
+            return
+        if exc_type is None:
+            self.stop()
+        else:
+            self.live.transient = True  # erased on a terminal, never printed to a file
+            self.live.stop()
+
+
+def progress_bar(label: str = "{task.description}", fields: str | None = None, transient: bool = False) -> WorkProgress:
+    """The bar every long command shows: ``label``, the bar, done/total, ``fields`` (a rich format
+    of the task's fields, e.g. ``"loss {task.fields[loss]:.4f}"``) and the time left."""
+    columns = [TextColumn(f"[bold]{label}"), BarColumn(), MofNCompleteColumn()]
+    if fields is not None:
+        columns.append(TextColumn(fields))
+    return WorkProgress(*columns, TimeRemainingColumn(), console=console, transient=transient)
 
 
 def write_json(path: Path, data: dict) -> None:

@@ -12,7 +12,7 @@ import typer
 from rich.markup import escape
 from rich.table import Table
 
-from bisail.cli.common import MAX_SEED, JsonOpt, app, bench_app, console, write_json
+from bisail.cli.common import MAX_SEED, JsonOpt, app, bench_app, console, progress_bar, write_json
 from bisail.core.files import check_output
 
 TaskOpt = Annotated[str, typer.Option("--task", help="A task name (bisail task list); 'all' for bench modulation.")]
@@ -208,8 +208,6 @@ def bench_modulation_cmd(
     """Paper Table III: BMM and its ablations (post-hoc ranking, CEM, MPPI, no MCMC, classifier
     guidance, no prior score) on the task's annotated objectives: IA / TA / CS with spread over trial
     seeds, median latency with its breakdown, and network calls."""
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
-
     from bisail.core.errors import ConfigError
     from bisail.eval.bench_modulation import FULL_TRIALS, QUICK_TRIALS, BenchSetup, combine_tasks, run_bench
     from bisail.modulation import METHODS
@@ -235,16 +233,15 @@ def bench_modulation_cmd(
             t.variation(v)
         base, pol = _models(name, prior, policy)
         setups.append(BenchSetup(t, base, pol, rows, names, n_trials, config))
-    columns = (TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn())
     if diagnose:
         if len(setups) > 1:
             raise ConfigError("--diagnose: name one task with --task")
-        _print_diagnosis(setups[0], work / task, columns, json_path)
+        _print_diagnosis(setups[0], work / task, json_path)
         return
     results = {}
     for setup in setups:
         name = setup.task.name
-        with Progress(*columns, console=console) as bar:
+        with progress_bar() as bar:
             job = bar.add_task(
                 f"{name}: {len(setup.variations)} objectives x {setup.trials} trials x {len(rows)} methods"
             )
@@ -281,15 +278,13 @@ def _print_table3(result: dict, title: str) -> None:
     console.print(table)
 
 
-def _print_diagnosis(setup, work: Path, columns, json_path: Path | None) -> None:
+def _print_diagnosis(setup, work: Path, json_path: Path | None) -> None:
     from collections import Counter
-
-    from rich.progress import Progress
 
     from bisail.eval.bench_modulation import DIAGNOSIS, run_diagnosis
 
     name = setup.task.name
-    with Progress(*columns, console=console) as bar:
+    with progress_bar() as bar:
         job = bar.add_task(f"{name}: diagnosing {setup.methods[0]} on {len(setup.variations)} objectives x "
                            f"{setup.trials} trials")  # fmt: skip
         result = run_diagnosis(setup, work, on_progress=lambda k, n: bar.update(job, completed=k, total=n))

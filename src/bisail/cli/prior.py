@@ -9,7 +9,17 @@ import numpy as np
 import typer
 from rich.table import Table
 
-from bisail.cli.common import MAX_SEED, JsonOpt, bench_app, console, finite, prior_app, train_app, write_json
+from bisail.cli.common import (
+    MAX_SEED,
+    JsonOpt,
+    bench_app,
+    console,
+    finite,
+    prior_app,
+    progress_bar,
+    train_app,
+    write_json,
+)
 from bisail.core.errors import CheckpointError
 from bisail.core.files import check_output, write_atomic
 
@@ -33,8 +43,6 @@ def bench_prior_cmd(
     size/quality trade-off, and sampling time against size."""
     from dataclasses import replace
 
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
-
     from bisail.eval.bench_prior import FULL, QUICK, bench_prior
 
     if json_path is not None:
@@ -45,8 +53,7 @@ def bench_prior_cmd(
     mode = replace(mode, **{k: v for k, v in overrides.items() if v is not None})
     if checkpoint is not None and not checkpoint.exists():
         checkpoint = None
-    columns = (TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn())
-    with Progress(*columns, console=console, transient=True) as bar:
+    with progress_bar(transient=True) as bar:
         task = bar.add_task("timing", total=None)
 
         def show(run: str, step: int, total: int) -> None:
@@ -187,8 +194,6 @@ def train_prior_cmd(
     resume: Annotated[bool, typer.Option(help="Continue the run in OUT exactly where it stopped.")] = False,
 ) -> None:
     """Train the Bimanual Motion Prior (L_diff + lambda1 L_diversity + lambda2 L_smooth) with EMA weights."""
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
-
     from bisail.diffusion import BMPConfig
     from bisail.diffusion.data import load_motions
     from bisail.diffusion.train import PriorTrainer, TrainConfig
@@ -215,14 +220,8 @@ def train_prior_cmd(
         f"training on {len(motions.train)} motions of {motions.embodiment} "
         f"({sum(p.numel() for p in trainer.ema.parameters())} parameters) on {trainer.accelerator.device}"
     )
-    columns = (
-        TextColumn("[bold]step"),
-        BarColumn(),
-        MofNCompleteColumn(),
-        TextColumn("loss {task.fields[loss]:.4f} diff {task.fields[diff]:.4f} val {task.fields[val]:.4f}"),
-        TimeRemainingColumn(),
-    )
-    with Progress(*columns, console=console) as bar:
+    fields = "loss {task.fields[loss]:.4f} diff {task.fields[diff]:.4f} val {task.fields[val]:.4f}"
+    with progress_bar("step", fields) as bar:
         task = bar.add_task("train", total=steps, completed=trainer.step, loss=0.0, diff=0.0, val=float("nan"))
         last_val = [float("nan")]
 
@@ -246,16 +245,13 @@ def train_encoder_cmd(
 ) -> None:
     """Train the motion encoder whose features the prior's FID is computed on (recognises each motion's
     arm pairing and gripper pattern and regresses its end displacements)."""
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
-
     from bisail.diffusion.data import load_motions
     from bisail.eval.motion_encoder import EncoderTrainConfig, MotionEncoderConfig, train_encoder
 
     check_output(out, "--out", "folder")
     motions = load_motions(data, limit=limit, labels=("pairing", "gripper"))
     cfg = EncoderTrainConfig(steps=steps, batch=batch, seed=seed)
-    columns = (TextColumn("[bold]step"), BarColumn(), MofNCompleteColumn(), TextColumn("loss {task.fields[loss]:.4f}"))
-    with Progress(*columns, TimeRemainingColumn(), console=console) as bar:
+    with progress_bar("step", "loss {task.fields[loss]:.4f}") as bar:
         task = bar.add_task("train", total=steps, loss=float("nan"))
         encoder, figures = train_encoder(
             motions.train,

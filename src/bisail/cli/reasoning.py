@@ -9,7 +9,7 @@ import typer
 from rich.markup import escape
 from rich.table import Table
 
-from bisail.cli.common import MAX_SEED, JsonOpt, app, bench_app, console, write_json
+from bisail.cli.common import MAX_SEED, JsonOpt, app, bench_app, console, progress_bar, write_json
 from bisail.core.files import check_output
 
 BackendOpt = Annotated[str, typer.Option(help="offline (default), or openai: any OpenAI-compatible endpoint.")]
@@ -96,8 +96,6 @@ def bench_reasoning_cmd(
 ) -> None:
     """Paper Table I: Reasoning Accuracy, Executability Rate and ROUGE-L of the offline reasoner (test
     split and held-out paraphrases) and, with --backend openai, of each prompt variant."""
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
-
     from bisail.core.errors import ConfigError
     from bisail.eval.bench_reasoning import bench_reasoning
     from bisail.reasoning.esa_cot import VARIANTS
@@ -109,7 +107,7 @@ def bench_reasoning_cmd(
     unknown = [v for v in rows if v not in VARIANTS]
     if unknown:
         raise ConfigError(f"--variants: unknown {', '.join(unknown)} (expected some of {', '.join(VARIANTS)})")
-    with Progress(TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(), console=console) as bar:
+    with progress_bar() as bar:
         jobs: dict[str, int] = {}
 
         def progress(row: str, k: int, n: int) -> None:

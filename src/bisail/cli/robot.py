@@ -17,6 +17,7 @@ from bisail.cli.common import (
     datagen_app,
     finite,
     fmt_vec,
+    progress_bar,
     robot_app,
     write_json,
 )
@@ -97,8 +98,6 @@ def datagen_map(
     rolls: Annotated[int, typer.Option(min=1, help="Roll angles per direction.")] = 3,
 ) -> None:
     """Compute (or, if OUT exists, read) the dexterity map; optionally plot it."""
-    from rich.progress import Progress
-
     from bisail.datagen import DexterityConfig, DexterityMap, build_dexterity_map
     from bisail.datagen.stats import plot_dexterity
     from bisail.embodiment import DualArm
@@ -113,7 +112,7 @@ def datagen_map(
     else:
         arm = DualArm.load(robot)
         cfg = DexterityConfig(voxel=voxel, directions=directions, rolls=rolls)
-        with Progress(console=console) as bar:
+        with progress_bar() as bar:
             tasks = {side: bar.add_task(f"{side} arm IK", total=None) for side in ("left", "right")}
             dex = build_dexterity_map(
                 arm, cfg, lambda side, done, total: bar.update(tasks[side], completed=done, total=total)
@@ -164,8 +163,6 @@ def datagen_run(
     ] = 0.0,
 ) -> None:
     """Generate the motion-prior dataset: dexterity map, initial and goal poses, quintics, filter."""
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
-
     from bisail.datagen import DatagenConfig, DexterityConfig, run_datagen
 
     check_output(out, "--out", "folder")
@@ -176,14 +173,8 @@ def datagen_run(
         via_fraction=via_fraction,
         dexterity=DexterityConfig(voxel=voxel),
     ).validate()
-    columns = (
-        TextColumn("[bold]valid motions"),
-        BarColumn(),
-        MofNCompleteColumn(),
-        TextColumn("rejected {task.fields[rejected]:.1%}  {task.fields[rate]:.0f} motions/s"),
-        TimeRemainingColumn(),
-    )
-    with Progress(*columns, console=console) as bar:
+    fields = "rejected {task.fields[rejected]:.1%}  {task.fields[rate]:.0f} motions/s"
+    with progress_bar("valid motions", fields) as bar:
         task = bar.add_task("datagen", total=motions, rejected=0.0, rate=0.0)
         summary = run_datagen(
             robot,

@@ -9,7 +9,7 @@ import numpy as np
 import typer
 from rich.table import Table
 
-from bisail.cli.common import MAX_SEED, JsonOpt, console, finite, task_app, train_app, write_json
+from bisail.cli.common import MAX_SEED, JsonOpt, console, finite, progress_bar, task_app, train_app, write_json
 from bisail.core.files import check_output
 
 TaskArg = Annotated[str, typer.Argument(help="A task name (see 'bisail task list').")]
@@ -115,8 +115,6 @@ def task_eval(
 ) -> None:
     """Nominal success of the scripted skill and of the task's diffusion policy, and how often the
     unadapted skill meets each variation's intent."""
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
-
     from bisail.core.errors import TaskError
     from bisail.diffusion.policy import TaskPolicy
     from bisail.eval.task_eval import evaluate_task, policy_spread, scripted
@@ -136,8 +134,7 @@ def task_eval(
     loaded = {n: TaskPolicy.load(path) for n, path in policies.items()}  # a bad checkpoint fails before any work
     skills = {n: _policy_skill(loaded[n], path) for n, path in policies.items()}
     results = {}
-    columns = (TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn())
-    with Progress(*columns, console=console, transient=True) as bar:
+    with progress_bar(transient=True) as bar:
         for t in tasks:
             job = bar.add_task(t.name, total=None)
             show = lambda done, total, job=job: bar.update(job, completed=done, total=total)  # noqa: E731
@@ -221,8 +218,6 @@ def train_policy_cmd(
 ) -> None:
     """Train a task's diffusion policy p(motion | observation) on its scripted demos, sharing the prior's
     normaliser and noise schedule (so their scores compose)."""
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeRemainingColumn
-
     from bisail.core.errors import CheckpointError
     from bisail.diffusion import MotionPrior
     from bisail.diffusion.configuration_policy import PolicyConfig
@@ -240,9 +235,8 @@ def train_policy_cmd(
     base = MotionPrior.load(prior)
     if base.embodiment != t.embodiment:
         raise CheckpointError(f"{prior}: a prior for {base.embodiment!r}, the task runs on {t.embodiment!r}")
-    columns = (TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(), TimeRemainingColumn())
     if not demos.exists():
-        with Progress(*columns, console=console) as bar:
+        with progress_bar() as bar:
             job = bar.add_task(f"scripting {task} demos", total=seeds)
             made = generate_demos(t, seeds, per_seed, on_progress=lambda k: bar.update(job, completed=k), broad=broad)
         save_demos(made, demos, t.observation_names())
@@ -264,7 +258,7 @@ def train_policy_cmd(
     if resume:
         trainer.load_state()
     console.print(f"training the {task} policy on {len(train_rows)} demos ({len(val_rows)} validate)")
-    with Progress(*columns, TextColumn("loss {task.fields[loss]:.4f}"), console=console) as bar:
+    with progress_bar(fields="loss {task.fields[loss]:.4f}") as bar:
         job = bar.add_task("train", total=steps, completed=trainer.step, loss=float("nan"))
         result = trainer.fit(on_step=lambda step, info: bar.update(job, completed=step, loss=info["loss"]))
     trainer.save()
