@@ -6,7 +6,8 @@ names the input, no traceback, in bounded time, and nothing half-written left be
 generated: deep nesting (100,000 levels), non-UTF-8 bytes, files just over the size limit, NaN,
 infinite and huge numbers, negative and zero counts and seeds, output paths that are a folder, under a
 file or on a read-only filesystem, and corrupted checkpoints. Kill-at-random-moment tests check that
-an interrupted ``datagen run`` always resumes to the uninterrupted dataset.
+an interrupted ``datagen run`` always resumes to the uninterrupted dataset, and an interrupted
+``train prior`` to the uninterrupted run's weights, bit for bit.
 """
 
 from __future__ import annotations
@@ -640,3 +641,90 @@ def test_an_empty_shell_left_by_an_older_bisail_is_finished_by_resume(reference_
     zarr.open_group(str(shell), mode="w-")  # top-level metadata written, attributes not yet: the old kill
     run_datagen("aloha", shell, 80, cfg, workers=1, resume=True, map_path=root / "reference.zarr" / "dexterity.npz")
     assert MotionStore.open(shell).done().all()
+
+
+# -- kills at random moments of training ------------------------------------------------------------
+
+_TRAIN = "import sys; from bisail.cli import main; main(sys.argv[1:])"  # the shell's `bisail ...`
+_TRAIN_ARGS = ("--steps", "60", "--batch", "8", "--width", "16", "--layers", "1", "--heads", "2",
+               "--checkpoint-every", "4", "--val-every", "6", "--seed", "7")  # fmt: skip
+
+
+def _train(data: Path, out: Path, *extra: str) -> subprocess.Popen:
+    env = {**os.environ, "OMP_NUM_THREADS": "1"}  # one thread in every run: the same float reductions
+    args = [sys.executable, "-c", _TRAIN, "train", "prior", "--data", str(data), "--out", str(out), *_TRAIN_ARGS]
+    return subprocess.Popen([*args, *extra], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+
+def _assert_whole_checkpoints(out: Path) -> int:
+    """Every checkpoint file a kill left in ``out`` is whole (loads); returns the saved state's step."""
+    from bisail.diffusion import MotionPrior
+    from bisail.diffusion.train import STATE
+
+    kept = {p.relative_to(out).as_posix() for p in out.rglob("*") if p.is_file() and TMP_MARK not in p.name}
+    assert kept <= {"config.json", "model.safetensors", f"last/{STATE}"}, kept
+    if {"config.json", "model.safetensors"} <= kept:
+        MotionPrior.load(out)
+    if f"last/{STATE}" not in kept:
+        return 0
+    step = int(torch.load(out / "last" / STATE, weights_only=True)["step"])
+    assert step % 4 == 0, step  # saved only at a checkpoint
+    return step
+
+
+def _wait_for_checkpoint(proc: subprocess.Popen, state: Path, step: int) -> None:
+    """Until the run ``proc`` has saved its state at ``step`` or later (each save is a rename)."""
+    seen = None
+    deadline = time.monotonic() + 120
+    while True:
+        assert proc.poll() is None and time.monotonic() < deadline, f"the run ended before step {step}"
+        with contextlib.suppress(FileNotFoundError):
+            stamp = state.stat().st_mtime_ns, state.stat().st_ino
+            if stamp != seen:
+                seen = stamp
+                if int(torch.load(state, weights_only=True)["step"]) >= step:
+                    return
+        time.sleep(0.002)
+
+
+def test_training_killed_at_random_moments_resumes_to_the_same_weights(reference_dataset):
+    from safetensors.torch import load_file
+
+    from bisail.diffusion.train import STATE
+
+    root, _ = reference_dataset
+    data, straight, killed = root / "reference.zarr", root / "train-straight", root / "train-killed"
+    reference = _train(data, straight)  # beside the killed runs, which are timed by their own progress
+    rng = random.Random(15)
+    # the first kill within ~2 steps of the start (before or around the first checkpoint), then two
+    # kills a random 0-30 ms (mid-step, mid-validation or mid-save) after a random checkpoint
+    targets = (0, rng.randrange(8, 28, 4), rng.randrange(32, 56, 4))
+    steps = []
+    for target in targets:
+        proc = _train(data, killed, *(("--resume",) if steps else ()))
+        try:
+            assert proc.stdout is not None
+            while not proc.stdout.readline().startswith("training on"):  # printed just before the first step
+                assert proc.poll() is None, proc.stderr.read() if proc.stderr else ""
+            if target:
+                _wait_for_checkpoint(proc, killed / "last" / STATE, target)
+            time.sleep(rng.uniform(0.0, 0.03))
+        finally:
+            proc.send_signal(signal.SIGKILL)
+            proc.communicate()
+        assert proc.returncode == -signal.SIGKILL, "the run finished before it was killed"
+        steps.append(_assert_whole_checkpoints(killed))
+    assert steps[1] >= targets[1] and targets[2] <= steps[2] < 60, (targets, steps)
+    final = _train(data, killed, "--resume")
+    stdout, stderr = final.communicate(timeout=120)
+    assert final.returncode == 0 and "step 60:" in stdout, stderr
+    stdout, stderr = reference.communicate(timeout=120)
+    assert reference.returncode == 0, stderr
+    a, b = load_file(straight / "model.safetensors"), load_file(killed / "model.safetensors")
+    assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a), "the EMA weights differ"
+    state_a = torch.load(straight / "last" / STATE, weights_only=True)
+    state_b = torch.load(killed / "last" / STATE, weights_only=True)
+    for k in state_a["model"]:
+        assert torch.equal(state_a["model"][k], state_b["model"][k]), k
+    assert state_a["history"] == state_b["history"] and state_b["step"] == 60
+    assert not [p for p in killed.rglob("*") if TMP_MARK in p.name]  # a killed save's temporary is removed

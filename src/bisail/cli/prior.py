@@ -191,7 +191,9 @@ def train_prior_cmd(
     val_every: Annotated[int, typer.Option(min=1, help="Steps between validations.")] = 1000,
     limit: Annotated[int | None, typer.Option(min=1, help="Train on at most this many motions.")] = None,
     seed: Annotated[int, typer.Option(min=0, max=MAX_SEED, help="Seed of initialisation, batches and noise.")] = 0,
-    resume: Annotated[bool, typer.Option(help="Continue the run in OUT exactly where it stopped.")] = False,
+    resume: Annotated[
+        bool, typer.Option(help="Continue the run in OUT exactly where it stopped (at step 0 if before a checkpoint).")
+    ] = False,
 ) -> None:
     """Train the Bimanual Motion Prior (L_diff + lambda1 L_diversity + lambda2 L_smooth) with EMA weights."""
     from bisail.diffusion import BMPConfig
@@ -214,8 +216,8 @@ def train_prior_cmd(
         seed=seed,
     )
     trainer = PriorTrainer(motions.train, motions.val, motions.embodiment, out, net, cfg)
-    if resume:
-        trainer.load_state()
+    if resume and not trainer.load_state(missing_ok=True):
+        console.print(f"{out}: no checkpoint saved yet (stopped before the first), starting at step 0")
     console.print(
         f"training on {len(motions.train)} motions of {motions.embodiment} "
         f"({sum(p.numel() for p in trainer.ema.parameters())} parameters) on {trainer.accelerator.device}"

@@ -214,7 +214,9 @@ def train_policy_cmd(
     width: Annotated[int, typer.Option(min=8, help="Transformer width.")] = 64,
     layers: Annotated[int, typer.Option(min=1, help="Transformer layers.")] = 3,
     seed: Annotated[int, typer.Option(min=0, max=MAX_SEED, help="Seed of initialisation, batches and noise.")] = 0,
-    resume: Annotated[bool, typer.Option(help="Continue the run in OUT exactly where it stopped.")] = False,
+    resume: Annotated[
+        bool, typer.Option(help="Continue the run in OUT exactly where it stopped (at step 0 if before a checkpoint).")
+    ] = False,
 ) -> None:
     """Train a task's diffusion policy p(motion | observation) on its scripted demos, sharing the prior's
     normaliser and noise schedule (so their scores compose)."""
@@ -255,8 +257,8 @@ def train_policy_cmd(
         data.motion[train_rows], data.motion[val_rows], t.embodiment, out, net, cfg, base.schedule,
         base.normalizer, (data.obs[train_rows], data.obs[val_rows]), task,
     )  # fmt: skip
-    if resume:
-        trainer.load_state()
+    if resume and not trainer.load_state(missing_ok=True):
+        console.print(f"{out}: no checkpoint saved yet (stopped before the first), starting at step 0")
     console.print(f"training the {task} policy on {len(train_rows)} demos ({len(val_rows)} validate)")
     with progress_bar(fields="loss {task.fields[loss]:.4f}") as bar:
         job = bar.add_task("train", total=steps, completed=trainer.step, loss=float("nan"))

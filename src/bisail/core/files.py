@@ -238,6 +238,17 @@ def write_atomic(path: str | Path, content: str | bytes | Callable[[Path], Any],
     return path
 
 
+def remove_temporaries(folder: str | Path) -> list[Path]:
+    """Remove the temporary files ``write_atomic`` left in ``folder`` when its process was killed
+    mid-write (a kill cannot be caught); only for a folder that one process writes, such as a training
+    run's. Returns what was removed."""
+    folder = Path(folder)
+    stale = [p for p in folder.glob(f"*{TMP_MARK}*") if p.is_file()] if folder.is_dir() else []
+    for tmp in stale:
+        _remove(tmp)
+    return stale
+
+
 def _remove(tmp: Path) -> None:
     with contextlib.suppress(OSError):
         tmp.unlink()

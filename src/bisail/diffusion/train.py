@@ -18,7 +18,7 @@ from typing import Any
 import torch
 
 from bisail.core.errors import CheckpointError, ConfigError
-from bisail.core.files import write_atomic
+from bisail.core.files import remove_temporaries, write_atomic
 from bisail.core.normalizer import MotionNormalizer
 from bisail.diffusion.configuration_bmp import BMPConfig
 from bisail.diffusion.configuration_policy import PolicyConfig
@@ -213,9 +213,17 @@ class PriorTrainer:
         # one file: state, history and run identity change together
         write_atomic(last / STATE, lambda tmp: torch.save(state, tmp), "--out")
 
-    def load_state(self) -> None:
+    def load_state(self, missing_ok: bool = False) -> bool:
+        """Continue from ``out/last``: network, EMA, optimizer, scheduler, generators, step and history.
+        The temporaries of a save that was killed are removed first. Without a saved state (a run
+        killed before its first checkpoint): ``False`` if ``missing_ok``, else a ``CheckpointError``."""
         path = self.out / "last" / STATE
+        if self.accelerator.is_main_process:
+            remove_temporaries(self.out)
+            remove_temporaries(self.out / "last")
         if not path.is_file():
+            if missing_ok:
+                return False
             raise CheckpointError(f"{self.out}: nothing to resume (no last/{STATE})")
         try:
             state = torch.load(path, weights_only=True)
@@ -238,6 +246,7 @@ class PriorTrainer:
             torch.cuda.set_rng_state_all(state["cuda_rng"])
         self.step = int(state["step"])
         self.history = history
+        return True
 
     # -- the loop -----------------------------------------------------------------------------
 
