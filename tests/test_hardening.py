@@ -17,6 +17,7 @@ import io
 import json
 import os
 import random
+import re
 import resource
 import shutil
 import signal
@@ -36,7 +37,19 @@ from hypothesis import strategies as st
 
 from bisail.cli import main
 from bisail.core.errors import BisailError, ConfigError
-from bisail.core.files import MAX_DEPTH, MAX_TEXT_BYTES, TMP_MARK, loads_json, loads_yaml, read_data, write_atomic
+from bisail.core.files import (
+    MAX_DEPTH,
+    MAX_MESH_BYTES,
+    MAX_TEXT_BYTES,
+    MAX_XML_DEPTH,
+    TMP_MARK,
+    loads_json,
+    loads_yaml,
+    read_data,
+    read_xml,
+    write_atomic,
+    xml_depth,
+)
 from bisail.embodiment.spec import BUILTIN_DIR, MAX_DESCRIPTION_BYTES
 
 DEEP = 100_000
@@ -111,6 +124,53 @@ def _descriptions(root: Path) -> dict[str, Path]:
         change(d)
         (root / name).write_text(yaml.safe_dump(d))
     return {p.name: p for p in root.iterdir()}
+
+
+def _sparse(path: Path, size: int) -> Path:
+    with path.open("wb") as handle:  # a hole: the size without the disk space
+        handle.truncate(size)
+    return path
+
+
+def _models(root: Path) -> dict[str, Path]:
+    """Robot descriptions naming hostile URDF / MJCF models, each named for what is wrong with its model."""
+    import gym_aloha
+
+    root.mkdir()
+    aloha_xml = Path(gym_aloha.__file__).parent / "assets" / "bimanual_viperx_transfer_cube.xml"
+    _sparse(root / "huge.stl", MAX_MESH_BYTES + 1)
+    _sparse(root / "huge.obj", MAX_MESH_BYTES + 1)
+    (root / "inner").mkdir()
+    models: dict[str, str | bytes] = {
+        "deep.xml": "<mujoco>" + "<body>" * DEEP + "</body>" * DEEP + "</mujoco>",
+        "latin1.xml": '<mujoco model="caf\xe9"/>'.encode("latin-1"),
+        "truncated.xml": aloha_xml.read_text()[: len(aloha_xml.read_text()) // 2],
+        "entities.xml": '<!DOCTYPE m [<!ENTITY a "aaaaaaaaaa"><!ENTITY b "&a;&a;&a;&a;">]><mujoco model="&b;"/>',
+        "huge_mesh.xml": '<mujoco><asset><mesh name="m" file="huge.stl"/></asset><worldbody/></mujoco>',
+        "includes_deep.xml": '<mujoco><include file="inner/deep_include.xml"/></mujoco>',
+        "inner/deep_include.xml": "<mujoco>" + "<body>" * 1000 + "</body>" * 1000 + "</mujoco>",
+        "bad_geom.xml": '<mujoco><worldbody><geom type="teapot" size="1"/></worldbody></mujoco>',
+        "deep.urdf": '<robot name="r">' + "<link>" * DEEP + "</link>" * DEEP + "</robot>",
+        "truncated.urdf": '<robot name="r"><link name="a"><visual><geometry><box size="1 1',
+        "huge_mesh.urdf": '<robot name="r"><link name="a"><visual><geometry><mesh filename="huge.obj"/></geometry>'
+        "</visual></link></robot>",
+    }
+    descriptions = {}
+    for name, text in models.items():
+        (root / name).write_bytes(text if isinstance(text, bytes) else text.encode())
+        if name.startswith("inner/"):
+            continue
+        if name.endswith(".urdf"):  # one model per arm, as dual_panda
+            desc = yaml.safe_load((BUILTIN_DIR / "dual_panda.yaml").read_text())
+            for arm in desc["arms"].values():
+                arm["model"] = str(root / name)
+        else:
+            desc = _aloha()
+            desc["model"] = str(root / name)
+        path = root / f"robot-{name}.yaml"
+        path.write_text(yaml.safe_dump(desc))
+        descriptions[name] = path
+    return descriptions
 
 
 def _objectives(root: Path) -> dict[str, Path]:
@@ -221,6 +281,7 @@ def corpus(tmp_path_factory):
     return {
         "root": root,
         "robots": _descriptions(root / "robots"),
+        "models": _models(root / "models"),
         "objectives": _objectives(root / "objectives"),
         "good_prior": good,
         "checkpoints": broken,
@@ -237,6 +298,15 @@ def _probes(c: dict) -> list[Probe]:
             Probe(("robot", "info", p, "--samples", "10"), name),
             Probe(("datagen", "run", "--robot", p, "--motions", "10", "--out", str(work / f"{name}.zarr")), name),
             Probe(("datagen", "map", "--robot", p, "--out", str(work / f"{name}.npz")), name),
+        ]
+    for name, path in c["models"].items():  # hostile URDF / MJCF models; the error names the model file
+        needle = {"includes_deep.xml": "deep_include.xml", "huge_mesh.xml": "huge.stl", "huge_mesh.urdf": "huge.obj"}
+        needle = needle.get(name, name)
+        probes += [
+            Probe(("robot", "info", str(path), "--samples", "10"), needle),
+            Probe(
+                ("datagen", "run", "--robot", str(path), "--motions", "10", "--out", str(work / f"{name}.zarr")), needle
+            ),
         ]
     probes.append(Probe(("robot", "render", str(c["robots"]["deep.json"]), "--out", str(work / "r.png")), "deep.json"))
     prior = str(c["good_prior"])
@@ -549,6 +619,43 @@ def test_the_reader_bounds_size_encoding_and_depth_before_parsing(tmp_path):
         loads_yaml("- " * (MAX_DEPTH + 1) + "x", "x")
     with pytest.raises(ConfigError, match="not valid YAML"):
         loads_yaml("a: [", "x")
+
+
+def test_the_xml_reader_bounds_size_encoding_depth_and_entities_before_parsing(tmp_path):
+    assert xml_depth('<a><b/><c x="1>2"><d></d></c><!-- <e><e> --><![CDATA[<f>]]><?pi <g>?></a>') == 3
+    assert xml_depth("<a>" * DEEP) == DEEP and xml_depth("<!--" * DEEP) == 0  # linear, no recursion
+    path = tmp_path / "m.xml"
+    path.write_text("<r>" * MAX_XML_DEPTH + "</r>" * MAX_XML_DEPTH)  # the limit itself is accepted
+    assert read_xml(path).tag == "r"
+    for text, needle in [
+        ("<r>" * (MAX_XML_DEPTH + 1) + "</r>" * (MAX_XML_DEPTH + 1), f"nested deeper than {MAX_XML_DEPTH}"),
+        ('<!DOCTYPE r [<!ENTITY a "x">]><r>&a;</r>', "declares XML entities"),
+        ("<r><s></r>", "not valid XML (mismatched tag"),
+        ("<r>" + "x" * 200 + "</r>", "larger than the 100 bytes accepted"),
+    ]:
+        path.write_text(text)
+        with pytest.raises(ConfigError, match=re.escape(f"{path}: ")) as caught:
+            read_xml(path, max_bytes=100 if "100 bytes" in needle else None)
+        assert needle in str(caught.value) and "\n" not in str(caught.value)
+    path.write_bytes(b'<r a="\xff"/>')
+    with pytest.raises(ConfigError, match="not UTF-8"):
+        read_xml(path)
+
+
+def test_the_mesh_limit_is_a_constant_a_test_can_lower(monkeypatch, tmp_path):
+    """The built-in robots load under the real limits; lowered below their meshes, both robots' meshes
+    (read by MuJoCo from the MJCF, by bisail from the URDF's OBJ visuals) are refused by name."""
+    import bisail.core.files as files
+
+    monkeypatch.setattr(files, "MAX_MESH_BYTES", 4096)
+    for robot, mesh in (("aloha", ".stl"), ("dual_panda", ".obj")):
+        code, _, err, _ = run_main("robot", "info", robot, "--samples", "10")
+        assert code == 2 and f"{mesh}: mesh larger than the 4 KiB accepted" in err and len(err.splitlines()) == 1, err
+    mesh = _sparse(tmp_path / "m.obj", 5000)
+    from bisail.embodiment.build import read_obj
+
+    with pytest.raises(BisailError, match=re.escape("m.obj: mesh larger than the 4 KiB accepted")):
+        read_obj(mesh)
 
 
 def test_the_writer_replaces_whole_or_leaves_the_old_file(tmp_path):

@@ -4,7 +4,9 @@ Every text, JSON or YAML file bisail reads (robot descriptions, objective files,
 lexicons) goes through ``read_text`` / ``read_data``: its size is bounded before it is read, it must
 be UTF-8, its nesting is bounded by a linear scan before any recursive parser sees it (a
 100,000-deep file is a one-line error, not a ``RecursionError``), YAML aliases cannot expand it past
-a node budget, and only then is it parsed; the caller validates the schema.
+a node budget, and only then is it parsed; the caller validates the schema. The URDF and MJCF files
+a robot description names go through ``read_xml`` (the same bounds, no entity declarations), and
+the meshes they name through ``check_size`` / ``read_bytes``, before MuJoCo sees any of them.
 
 Every file bisail writes goes through ``write_atomic`` (a temporary file in the same folder, renamed
 over the target, removed on failure), after ``check_output`` has checked the path before any long
@@ -26,11 +28,16 @@ from typing import Any, Literal
 from bisail.core.errors import BisailError, ConfigError
 
 MAX_TEXT_BYTES = 1 << 20  # 1 MiB: a robot description, an objective or a checkpoint config is a few kB
+MAX_MODEL_BYTES = 16 << 20  # a URDF or MJCF file: the largest built-in one is 22 kB
+MAX_MESH_BYTES = 64 << 20  # a mesh (STL, OBJ, ...): the largest built-in one is 2.2 MB
+MAX_XML_DEPTH = 128  # element nesting of a URDF or MJCF file (a body per link); MuJoCo's parser recurses
 CACHE_BYTES = 64 << 20  # a benchmark's per-unit results, read back on resume
 MAX_DEPTH = 32  # nesting levels; the deepest built-in file has 5
 MAX_YAML_NODES = 1_000_000  # scalars and collections after expanding aliases ("billion laughs")
 TMP_MARK = ".tmp-"  # in the name of every temporary file ``write_atomic`` makes
 
+# A start tag: its name and attributes, quoted values may hold '>' (each alternative starts differently: linear).
+_XML_START_TAG = re.compile(r"""<[^"'>]*(?:(?:"[^"]*"|'[^']*')[^"'>]*)*>""")
 _JSON_TOKENS = re.compile(r'"(?:[^"\\]|\\.)*"?|[\[\]{}]')
 # YAML flow brackets outside quoted scalars and comments (a coarse bound before the event scan).
 _YAML_TOKENS = re.compile(r"\"(?:[^\"\\]|\\.)*\"?|'(?:[^']|'')*'?|#[^\n]*|[\[\]{}]")
@@ -40,6 +47,17 @@ def read_text(
     path: str | Path, what: str = "file", max_bytes: int = MAX_TEXT_BYTES, error: type[BisailError] = ConfigError
 ) -> str:
     """The UTF-8 text of ``path``, at most ``max_bytes``; one-line ``error`` naming ``what`` otherwise."""
+    data = read_bytes(path, what, max_bytes, error)
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        raise error(f"{path}: {what} is not UTF-8 text (byte 0x{data[exc.start]:02x} at offset {exc.start})") from None
+
+
+def read_bytes(
+    path: str | Path, what: str = "file", max_bytes: int = MAX_TEXT_BYTES, error: type[BisailError] = ConfigError
+) -> bytes:
+    """The bytes of ``path``, at most ``max_bytes`` (never more is read); one-line ``error`` otherwise."""
     path = Path(path)
     try:
         with path.open("rb") as handle:
@@ -52,10 +70,82 @@ def read_text(
         raise error(f"{path}: cannot read the {what} ({exc.strerror or exc})") from None
     if len(data) > max_bytes:
         raise error(f"{path}: {what} larger than the {_size(max_bytes)} accepted")
+    return data
+
+
+def check_size(
+    path: str | Path, what: str = "file", max_bytes: int = MAX_MESH_BYTES, error: type[BisailError] = ConfigError
+) -> Path:
+    """Check, without reading it, that ``path`` is a file of at most ``max_bytes`` (for a file another
+    library reads by name, such as a mesh MuJoCo loads). Returns the path."""
+    path = Path(path)
     try:
-        return data.decode("utf-8-sig")
-    except UnicodeDecodeError as exc:
-        raise error(f"{path}: {what} is not UTF-8 text (byte 0x{data[exc.start]:02x} at offset {exc.start})") from None
+        size = path.stat().st_size
+    except FileNotFoundError:
+        raise error(f"{path}: {what} not found") from None
+    except OSError as exc:
+        raise error(f"{path}: cannot read the {what} ({exc.strerror or exc})") from None
+    if not path.is_file():
+        raise error(f"{path}: is not a file, expected a {what}")
+    if size > max_bytes:
+        raise error(f"{path}: {what} larger than the {_size(max_bytes)} accepted ({size:,} bytes)")
+    return path
+
+
+def xml_depth(text: str) -> int:
+    """Deepest element nesting of XML ``text`` (a linear scan of its tags, no recursion): comments,
+    CDATA, processing instructions and declarations do not count, nor ``>`` inside quoted attributes.
+    An unterminated construct ends the scan (the parser then reports it)."""
+    depth = best = 0
+    i = text.find("<")
+    while i >= 0:
+        if text.startswith("</", i):
+            depth -= 1
+            end = text.find(">", i)
+        elif text.startswith("<!--", i):
+            end = text.find("-->", i + 4) + 2
+        elif text.startswith("<![CDATA[", i):
+            end = text.find("]]>", i + 9) + 2
+        elif text.startswith("<?", i):
+            end = text.find("?>", i + 2) + 1
+        elif text.startswith("<!", i):
+            end = text.find(">", i)
+        else:
+            match = _XML_START_TAG.match(text, i)
+            if match is None:
+                break
+            end = match.end() - 1
+            if text[end - 1] != "/":  # not self-closing
+                depth += 1
+                best = max(best, depth)
+        if end < 2:  # find() found no end
+            break
+        i = text.find("<", end + 1)
+    return best
+
+
+def read_xml(
+    path: str | Path,
+    what: str = "model file",
+    max_bytes: int | None = None,
+    max_depth: int | None = None,
+    error: type[BisailError] = ConfigError,
+) -> Any:
+    """The root ``xml.etree.ElementTree.Element`` of a URDF or MJCF file, read through every bound
+    (size, UTF-8, nesting by a linear scan, no entity declarations) before the parser sees it."""
+    import xml.etree.ElementTree as ET
+
+    max_bytes = MAX_MODEL_BYTES if max_bytes is None else max_bytes
+    max_depth = MAX_XML_DEPTH if max_depth is None else max_depth
+    text = read_text(path, what, max_bytes, error)
+    if "<!ENTITY" in text:  # entity expansion ("billion laughs"); no robot model declares entities
+        raise error(f"{path}: {what} declares XML entities, which are not accepted")
+    if xml_depth(text) > max_depth:
+        raise error(f"{path}: {what} nested deeper than {max_depth} elements")
+    try:
+        return ET.fromstring(text)
+    except ET.ParseError as exc:
+        raise error(f"{path}: not valid XML ({exc})") from None
 
 
 def json_depth(text: str) -> int:

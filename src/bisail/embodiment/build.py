@@ -1,4 +1,9 @@
-"""Assemble a dual-arm MuJoCo model from a ``RobotSpec`` (MJCF or URDF, one file or one per arm)."""
+"""Assemble a dual-arm MuJoCo model from a ``RobotSpec`` (MJCF or URDF, one file or one per arm).
+
+Every model file (the URDF or MJCF and each MJCF it includes) is read through ``bisail.core.files``'s
+bounds before MuJoCo sees it, and every mesh it names is bounded in size, so a hostile robot
+description is a one-line error, not a crash of MuJoCo's recursive parser or an unbounded read.
+"""
 
 from __future__ import annotations
 
@@ -9,6 +14,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
+from bisail.core import files
 from bisail.core.errors import EmbodimentError
 from bisail.embodiment.spec import RobotSpec
 
@@ -38,12 +44,50 @@ def _resolve_package_uri(uri: str, urdf_dir: Path) -> str:
     raise EmbodimentError(f"{urdf_dir}: mesh '{uri}' not found next to the URDF (tried {len(candidates)} places)")
 
 
+def _read_model(path: Path) -> ET.Element:
+    return files.read_xml(path, "model file", files.MAX_MODEL_BYTES, files.MAX_XML_DEPTH, EmbodimentError)
+
+
+def _check_mesh(path: Path) -> None:
+    files.check_size(path, "mesh", files.MAX_MESH_BYTES, EmbodimentError)
+
+
+# MJCF elements that name a file, and the compiler attribute (besides assetdir) of the folder it is in.
+_MJCF_FILES = {"mesh": "meshdir", "skin": "meshdir", "hfield": "meshdir", "texture": "texturedir", "model": None}
+
+
+def _check_mjcf(path: Path) -> None:
+    """Read the MJCF ``path`` and every file it includes through the bounds, and bound the size of
+    every asset file they name, before MuJoCo reads them (a worklist: includes of includes, no recursion)."""
+    todo, seen = [path], set()
+    assets: list[tuple[str, str | None]] = []
+    folders: dict[str, str] = {}
+    while todo:
+        current = todo.pop()
+        if current in seen:
+            continue
+        seen.add(current)
+        root = _read_model(current)
+        for element in root.iter():
+            if element.tag == "include" and element.get("file"):
+                name = element.get("file", "")
+                # MuJoCo resolves an include against the main file's folder (older) or the including one's
+                nearby = [d / name for d in (path.parent, current.parent)]
+                todo.append(next((c for c in nearby if c.is_file()), nearby[0]))
+            elif element.tag == "compiler":
+                folders.update({k: v for k, v in element.attrib.items() if k in ("meshdir", "texturedir", "assetdir")})
+            elif element.tag in _MJCF_FILES and element.get("file"):
+                assets.append((element.get("file", ""), _MJCF_FILES[element.tag]))
+    for name, folder in assets:
+        where = folders.get(folder or "", folders.get("assetdir", "")) if folder else ""
+        candidate = Path(name) if Path(name).is_absolute() else path.parent / where / name
+        if candidate.exists():  # one MuJoCo cannot find is its own one-line error
+            _check_mesh(candidate)
+
+
 def _parse_urdf(path: Path) -> ET.Element:
-    """The URDF's root element with every mesh path made absolute."""
-    try:
-        root = ET.parse(path).getroot()
-    except ET.ParseError as exc:
-        raise EmbodimentError(f"{path}: not valid XML ({exc})") from None
+    """The URDF's root element with every mesh path made absolute (and each mesh's size bounded)."""
+    root = _read_model(path)
     if root.tag != "robot":
         raise EmbodimentError(f"{path}: expected a URDF with a <robot> root element, got <{root.tag}>")
     for mesh in root.iter("mesh"):
@@ -52,6 +96,8 @@ def _parse_urdf(path: Path) -> ET.Element:
             mesh.set("filename", _resolve_package_uri(filename, path.parent))
         elif filename and not Path(filename).is_absolute():
             mesh.set("filename", str((path.parent / filename).resolve()))
+        if mesh.get("filename"):
+            _check_mesh(Path(mesh.get("filename", "")))
     return root
 
 
@@ -130,11 +176,8 @@ def read_obj(path: Path) -> tuple[np.ndarray, np.ndarray]:
     """
     vertices: list[list[float]] = []
     faces: list[list[int]] = []
-    try:
-        lines = path.read_text(errors="replace").splitlines()
-    except OSError as exc:
-        raise EmbodimentError(f"{path}: cannot read mesh ({exc.strerror})") from None
-    for line in lines:
+    data = files.read_bytes(path, "mesh", files.MAX_MESH_BYTES, EmbodimentError)
+    for line in data.decode(errors="replace").splitlines():
         parts = line.split()
         if not parts:
             continue
@@ -165,6 +208,7 @@ def _load_child(path: Path) -> mujoco.MjSpec:
     try:
         if path.suffix.lower() == ".urdf":
             return _load_urdf(path)
+        _check_mjcf(path)
         return mujoco.MjSpec.from_file(str(path))
     except ValueError as exc:
         raise EmbodimentError(f"{path}: MuJoCo could not load this model ({_first_line(exc)})") from None
