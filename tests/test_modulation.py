@@ -182,12 +182,12 @@ def test_adapt_returns_the_best_of_the_last_population_with_its_report(bowl):
                      observation=task.observation(scene), seed=1)  # fmt: skip
     assert composed.calls["prior"] == 10 + 40 and composed.calls["policy"] in (10 + 40, 10 + 40 + 2)  # 10 guided levels
     chosen = int(torch.nonzero((result.candidates == result.motion).flatten(1).all(1))[0])
-    assert result.candidate_rewards[chosen] >= result.candidate_rewards.max() - ModulationConfig().reward_tie
-    spread = adapt(prior, policy, objective, scene, config=method_config("tie_spread"),
-                   observation=task.observation(scene), seed=1)  # fmt: skip
-    r = spread.candidate_rewards
-    chosen = int(torch.nonzero((spread.candidates == spread.motion).flatten(1).all(1))[0])
+    r = result.candidate_rewards
     assert r[chosen] >= r.max() - 0.1 * (r.max() - r.median()) - 1e-6  # within a tenth of best - median
+    absolute = adapt(prior, policy, objective, scene, config=method_config("tie_absolute"),
+                     observation=task.observation(scene), seed=1)  # fmt: skip
+    chosen = int(torch.nonzero((absolute.candidates == absolute.motion).flatten(1).all(1))[0])
+    assert absolute.candidate_rewards[chosen] >= absolute.candidate_rewards.max() - 0.01
     original = decode_from_start(result.original, scene.start)
     by_hand = reward(objective, decode_from_start(result.motion, scene.start), scene, original)
     assert result.reward == pytest.approx(float(by_hand[0]), abs=1e-4)  # the Objective's own reward

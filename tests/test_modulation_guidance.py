@@ -156,7 +156,7 @@ def test_clearance_is_zero_on_clear_motions_and_leads_out_of_the_vase_mujoco_rep
 def test_clearance_measures_only_the_touching_triples_again_and_gets_the_dense_sum_and_gradient(bowl):
     scene = bowl.scene(0, "vase_in_path")
     nominal = bowl.demo(scene, np.random.default_rng(0), noise=0.0).double()
-    x = (nominal + 0.02 * torch.randn((8, *nominal.shape[1:]), generator=torch.Generator().manual_seed(0)))
+    x = nominal + 0.02 * torch.randn((8, *nominal.shape[1:]), generator=torch.Generator().manual_seed(0))
     x = x.requires_grad_(True)
     clearance = Clearance(scene)
     poses = decode_from_start(x, scene.start)

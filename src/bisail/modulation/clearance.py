@@ -101,7 +101,7 @@ class Clearance:
         Few are, so the distances of all are measured without autograd and those few measured again with
         it: the same sum and gradient, without a graph over every triple."""
         with torch.no_grad():  # the dense pass without a graph; the exact one, with it, on the few that touch
-            b, n, p, k = torch.nonzero((self._distances(world.detach()) < need[:, None]) & mask, as_tuple=True)
+            b, n, p, k = torch.nonzero((self._distances_fast(world.detach()) < need[:, None]) & mask, as_tuple=True)
         total = torch.zeros(len(world), dtype=world.dtype, device=world.device)
         if len(b) == 0:
             return total
@@ -126,3 +126,23 @@ class Clearance:
     def _distances(self, world: torch.Tensor) -> torch.Tensor:
         """Signed distances ``(B, N, P, K)`` from points ``(B, N, P, 3)`` to every static solid."""
         return self._signed(world)
+
+    def _distances_fast(self, world: torch.Tensor) -> torch.Tensor:
+        """``_distances`` without autograd, its norms and maxima over 2 or 3 components written out
+        (torch's reductions over a last axis that short cost more than all the rest)."""
+        centre, rot, size, box = (t.to(world.device) for t in (self.centres, self.rotations, self.sizes, self.is_box))
+        centre, rot, size = centre.to(world.dtype), rot.to(world.dtype), size.to(world.dtype)
+        local = torch.einsum("...ki,kij->...kj", world[..., None, :] - centre, rot)
+        x, y, z = local.unbind(-1)
+        sd_box = sd_cyl = None
+        if box.any():
+            qx, qy, qz = x.abs() - size[:, 0], y.abs() - size[:, 1], z.abs() - size[:, 2]
+            cx, cy, cz = qx.clamp(min=0), qy.clamp(min=0), qz.clamp(min=0)
+            sd_box = (cx * cx + cy * cy + cz * cz).sqrt() + torch.maximum(torch.maximum(qx, qy), qz).clamp(max=0)
+        if not box.all():
+            qr, qh = (x * x + y * y).sqrt() - size[:, 0], z.abs() - size[:, 1]
+            cr, ch = qr.clamp(min=0), qh.clamp(min=0)
+            sd_cyl = (cr * cr + ch * ch).sqrt() + torch.maximum(qr, qh).clamp(max=0)
+        if sd_box is None or sd_cyl is None:
+            return sd_box if sd_cyl is None else sd_cyl
+        return torch.where(box, sd_box, sd_cyl)

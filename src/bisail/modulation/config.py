@@ -49,10 +49,11 @@ class ModulationConfig:
     metric_locality: float = 0.03  # the smooth metric's cost of the displacement itself
     clearance: float = 1.0  # weight of the scene penetration (m) taken off the reward, in search and guidance
     anchor: float = 0.0  # beta of - beta / 2 |x0_hat - original|^2 beside the reward (measured: no help at 0.05)
-    reward_tie: float = 0.01  # return the likeliest motion under the task policy within this of the best reward
-    # ... in the reward's own units ("absolute"), or as a share of the last population's spread, best - median
-    # ("spread": an objective whose candidates all score within 0.01 of each other is not a tie)
-    reward_tie_scale: TieScale = "absolute"
+    # Return the likeliest motion under the task policy among those within reward_tie of the best reward, as a
+    # share of the last population's spread, best - median ("spread": scale-free, measured better than an absolute
+    # 0.01 where all candidates score within 0.01 of each other), or in the reward's own units ("absolute").
+    reward_tie: float = 0.1
+    reward_tie_scale: TieScale = "spread"
     likelihood_levels: tuple[int, ...] = (10, 30)  # timesteps of that denoising estimate of log p_theta
     first: First = "prior"  # the first population: prior samples (the paper), or the composition from noise
     first_moves: int = 1  # Langevin moves per level of that first, full chain (1: one guided DDIM step per level)
@@ -140,7 +141,7 @@ METHODS: dict[str, dict[str, Any]] = {
     "no_clearance": {"clearance": 0.0},
     "anchor": {"anchor": 0.05},  # keep what the Objective does not ask for near the policy's motion
     "reward_argmax": {"reward_tie": 0.0},  # return the argmax of the reward, not the likeliest of the near-best
-    "tie_spread": {"reward_tie": 0.1, "reward_tie_scale": "spread"},  # near-best: within 10% of best - median
+    "tie_absolute": {"reward_tie": 0.01, "reward_tie_scale": "absolute"},  # near-best: within 0.01 of the best
     "composed_first": {"first": "composed"},  # the first population from the composition (10 guided levels)
     "even_weights": {"prior_weight": 0.5, "policy_weight": 0.5},
     "bmm": {},
@@ -160,7 +161,7 @@ METHOD_TITLES = {
     "no_clearance": "BMM (w/o scene clearance)",
     "anchor": "BMM (w/ anchor 0.05)",
     "reward_argmax": "BMM (reward argmax)",
-    "tie_spread": "BMM (tie: 10% of the spread)",
+    "tie_absolute": "BMM (tie: 0.01 of the best)",
     "composed_first": "BMM (first population composed)",
     "even_weights": "BMM (w_phi = w_theta = 0.5)",
     "bmm": "BMM (ours)",
