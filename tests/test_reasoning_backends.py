@@ -13,7 +13,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from bisail.core.errors import BisailError, ObjectiveError
-from bisail.reasoning.backends import BackendError, OpenAIBackend, ask_objective
+from bisail.reasoning.backends import BackendError, EndpointError, OpenAIBackend, ask_objective
 from bisail.reasoning.objective import objective_json_schema
 from bisail.reasoning.reply import MAX_REPLY_CHARS, ReasonedObjective, parse_reply
 
@@ -255,6 +255,18 @@ def test_esa_cot_messages_and_the_llm_rows_of_table_one():
     # refuse its names, twice, and count 0), and never the whole annotated objective of any item
     canned = rows["canned: few_shot"]
     assert canned["RA"] == 0 and 10 < canned["ER"] < 25
+
+    class Unreachable:  # an endpoint that is down: the bench stops at its first item, not after every one
+        name = "down"
+        calls = 0
+
+        def complete(self, conversation, schema=None):
+            Unreachable.calls += 1
+            raise EndpointError("http://127.0.0.1:9: connection refused; gave up after 4 attempts")
+
+    with pytest.raises(EndpointError, match="connection refused"):
+        bench_reasoning(Unreachable(), ("few_shot",))
+    assert Unreachable.calls == 1
 
 
 def test_review_regressions_truncated_replies_units_schema_and_markup(tmp_path):

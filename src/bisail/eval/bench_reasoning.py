@@ -20,6 +20,7 @@ import torch
 
 from bisail.core.errors import BisailError
 from bisail.core.files import read_data
+from bisail.reasoning.backends import EndpointError
 from bisail.reasoning.dataset import ReasoningItem, reasoning_items, score, split
 from bisail.reasoning.objective import Objective
 from bisail.reasoning.rewards import reward
@@ -72,7 +73,9 @@ def evaluate(
         scene = scenes[key]
         try:
             result = answer(item.feedback, scene)
-        except BisailError:
+        except EndpointError:
+            raise  # the endpoint is unreachable or keeps failing: no item can be scored, so stop at the first
+        except BisailError:  # a reply that is not an Objective scores 0
             ra.append(0.0), er.append(0.0), rouge.append(0.0), precision.append(0.0)
         else:
             correct, prec = score(result.objective, Objective.parse(item.objective))

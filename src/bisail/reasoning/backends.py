@@ -37,7 +37,12 @@ Message = dict[str, Any]
 
 
 class BackendError(BisailError):
-    """An LLM endpoint could not be reached or kept failing (after the bounded retries)."""
+    """An LLM backend gave no usable answer."""
+
+
+class EndpointError(BackendError):
+    """The LLM endpoint could not be reached, refused the request or kept failing (after the bounded
+    retries): no other request to it would fare better, so a benchmark stops here."""
 
 
 class LLMBackend(Protocol):
@@ -123,7 +128,7 @@ class OpenAIBackend:
         while attempt <= self.retries:
             limit = min(self.timeout, end - time.monotonic())
             if limit <= 0:
-                raise BackendError(f"{where}: {last or 'no reply'}; gave up at the {self.deadline:g} s deadline")
+                raise EndpointError(f"{where}: {last or 'no reply'}; gave up at the {self.deadline:g} s deadline")
             wait = self.backoff * 2**attempt
             kwargs: dict[str, Any] = {"model": self.model, "messages": messages, "temperature": self.temperature}
             if schema is not None and self.structured:
@@ -143,9 +148,9 @@ class OpenAIBackend:
                     self.structured, switched = False, True  # no structured output here: plain text, then extract
                     self.log.append(f"attempt {attempt + 1}: response_format refused, asking again as text")
                     continue  # not counted as an attempt
-                raise BackendError(f"{where}: request refused (HTTP 400)") from None
+                raise EndpointError(f"{where}: request refused (HTTP 400)") from None
             except (openai.AuthenticationError, openai.PermissionDeniedError, openai.NotFoundError) as exc:
-                raise BackendError(f"{where}: {type(exc).__name__} (HTTP {exc.status_code})") from None
+                raise EndpointError(f"{where}: {type(exc).__name__} (HTTP {exc.status_code})") from None
             except openai.RateLimitError as exc:
                 last = "rate limited (HTTP 429)"
                 wait = self._retry_after(exc, wait, where, last)
@@ -161,10 +166,10 @@ class OpenAIBackend:
             self.log.append(f"attempt {attempt + 1}: {last}")
             if attempt < self.retries:
                 if time.monotonic() + wait >= end:
-                    raise BackendError(f"{where}: {last}; gave up at the {self.deadline:g} s deadline")
+                    raise EndpointError(f"{where}: {last}; gave up at the {self.deadline:g} s deadline")
                 time.sleep(wait)
             attempt += 1
-        raise BackendError(f"{where}: {last}; gave up after {self.retries + 1} attempts")
+        raise EndpointError(f"{where}: {last}; gave up after {self.retries + 1} attempts")
 
     def _retry_after(self, exc: Any, wait: float, where: str, last: str) -> float:
         """The wait before the next attempt: the backoff, or the server's ``Retry-After`` when it asks
@@ -173,7 +178,7 @@ class OpenAIBackend:
         if asked is None:
             return wait
         if asked > self.max_retry_after:
-            raise BackendError(
+            raise EndpointError(
                 f"{where}: {last}; the server asks to retry after {asked:g} s, more than the "
                 f"{self.max_retry_after:g} s this client waits"
             ) from None
@@ -215,12 +220,12 @@ def ask_objective(
     says so), else the last reason as a ``BisailError``."""
     log: list[str] = []
     conversation = list(messages)
-    reason = ""
+    reason, unreachable = "", False
     for k in range(attempts):
         try:
             reply = backend.complete(conversation, schema)
         except BackendError as exc:
-            reason = str(exc)
+            reason, unreachable = str(exc), isinstance(exc, EndpointError)
             log.append(f"{backend.name}: {reason}")
             break
         try:
@@ -236,4 +241,4 @@ def ask_objective(
     if on_failure is not None:
         log.append(f"falling back: {reason}")
         return on_failure(reason), log
-    raise BackendError(f"{backend.name}: no usable objective ({reason})")
+    raise (EndpointError if unreachable else BackendError)(f"{backend.name}: no usable objective ({reason})")
