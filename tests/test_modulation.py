@@ -20,7 +20,7 @@ from bisail.diffusion.policy import TaskPolicy
 from bisail.diffusion.schedule import ScheduleConfig
 from bisail.modulation import METHODS, LevelSampler, ModulationConfig, adapt, coordination_energy, method_config
 from bisail.modulation.energies import coordination_residual
-from bisail.modulation.search import diffusion_mutation, search
+from bisail.modulation.search import INVALID, diffusion_mutation, search
 from bisail.reasoning.objective import Objective
 
 # -- the sampler on two Gaussian "denoisers" ---------------------------------------------------------
@@ -183,7 +183,8 @@ def test_adapt_returns_the_best_of_the_last_population_with_its_report(bowl):
     assert composed.calls["prior"] == 10 + 40 and composed.calls["policy"] in (10 + 40, 10 + 40 + 2)  # 10 guided levels
     chosen = int(torch.nonzero((result.candidates == result.motion).flatten(1).all(1))[0])
     r = result.candidate_rewards
-    assert r[chosen] >= r.max() - 0.1 * (r.max() - r.median()) - 1e-6  # within a tenth of best - median
+    valid = r[r > INVALID / 2]
+    assert r[chosen] >= r.max() - 0.1 * (r.max() - valid.median()) - 1e-6  # within a tenth of best - median
     absolute = adapt(prior, policy, objective, scene, config=method_config("tie_absolute"),
                      observation=task.observation(scene), seed=1)  # fmt: skip
     chosen = int(torch.nonzero((absolute.candidates == absolute.motion).flatten(1).all(1))[0])
@@ -308,3 +309,30 @@ def test_the_diagnosis_accounts_for_the_chosen_motion_and_tasks_combine_by_their
     b = {"rows": {"bmm": {"ALL": 30.0, "IA": 70.0}}}
     both = combine_tasks({"x": a, "y": b}, 3, {})
     assert both["rows"]["all/bmm"] == {"ALL": 20.0, "IA": 60.0} and both["rows"]["y/bmm"]["IA"] == 70.0
+
+
+def test_the_near_best_window_is_a_share_of_the_valid_spread_and_the_likeliest_in_it_is_returned():
+    from types import SimpleNamespace
+
+    from bisail.modulation.search import Modulator
+
+    # best 10, median of the valid ones 5 (the four INVALID ones left out; with them it would be 1): the window
+    # is 10 - 0.1 * (10 - 5) = 9.5, so 9.3 is outside it
+    r = torch.tensor([10.0, 9.9, 9.3, 5.0, 3.0, 1.0, INVALID, INVALID, INVALID, INVALID])
+    likelihood = torch.tensor([0.0, 1.0, 5.0, 9.0, 9.0, 9.0, 9.0, 9.0, 9.0, 9.0])
+    seen = []
+
+    def task_likelihood(x):
+        seen.append(x.clone())
+        return likelihood[x[:, 0, 0].long()]
+
+    x = torch.arange(10.0)[:, None, None].expand(10, 16, 20)
+    fake = SimpleNamespace(config=ModulationConfig(), task_likelihood=task_likelihood)
+    assert ModulationConfig().reward_tie == 0.1 and ModulationConfig().reward_tie_scale == "spread"
+    assert Modulator.choose(fake, x, r) == 1  # of 10 and 9.9 the likelier
+    assert seen[-1][:, 0, 0].tolist() == [0.0, 1.0]
+    absolute = SimpleNamespace(config=ModulationConfig().with_(reward_tie=0.8, reward_tie_scale="absolute"),
+                               task_likelihood=task_likelihood)  # fmt: skip
+    assert Modulator.choose(absolute, x, r) == 2  # within 0.8 of 10: 10, 9.9 and 9.3
+    argmax = SimpleNamespace(config=ModulationConfig().with_(reward_tie=0.0), task_likelihood=task_likelihood)
+    assert Modulator.choose(argmax, x, r) == 0

@@ -172,8 +172,22 @@ def test_clearance_measures_only_the_touching_triples_again_and_gets_the_dense_s
         dense = dense + gap.sum(dim=(1, 2, 3))
     (dense_grad,) = torch.autograd.grad(dense.sum(), x)
     assert (dense > 0).sum() >= 4  # the perturbed motions do touch the vase
-    torch.testing.assert_close(cost, dense)
-    torch.testing.assert_close(grad, dense_grad)
+    torch.testing.assert_close(cost, dense, rtol=0, atol=1e-12)  # a missed shallow triple would show
+    torch.testing.assert_close(grad, dense_grad, rtol=0, atol=1e-12)
+    # the graph-free pass's written-out formulas equal the dense ones on boxes only, cylinders only and both,
+    # on random points, points on the cylinder's axis and points inside
+    pts = torch.as_tensor(np.random.default_rng(1).uniform([-0.1, -0.3, 0.0], [0.6, 0.3, 0.4], (2, 3, 400, 3)))
+    vase = clearance.static[int(torch.nonzero(~clearance.is_box)[0])]
+    up = np.array([0.0, 0.0, 0.2])
+    axis = np.linspace(np.asarray(vase.pos) - up, np.asarray(vase.pos) + up, 40)
+    pts = torch.cat([pts, torch.as_tensor(np.broadcast_to(axis, (2, 3, 40, 3)).copy())], dim=2)
+    full = (clearance.centres, clearance.rotations, clearance.sizes, clearance.is_box)
+    for keep in (clearance.is_box, ~clearance.is_box, torch.ones_like(clearance.is_box)):
+        clearance.centres, clearance.rotations, clearance.sizes, clearance.is_box = (t[keep] for t in full)
+        exact = clearance._distances(pts)
+        assert (exact < 0).any()
+        torch.testing.assert_close(clearance._distances_fast(pts), exact, rtol=0, atol=1e-12)
+        clearance.centres, clearance.rotations, clearance.sizes, clearance.is_box = full
 
 
 def test_broad_demonstrations_reach_every_goal_surface_and_succeed(bowl):

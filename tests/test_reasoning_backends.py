@@ -196,7 +196,7 @@ def test_timeouts_500s_and_429s_are_retried_with_backoff_then_succeed():
 def test_a_failing_endpoint_gives_up_after_the_bounded_retries_with_one_line():
     with Replay([(503, {"error": {"message": "down"}}, 0.0)] * 5) as server:
         backend = _backend(server, retries=2)
-        with pytest.raises(BackendError) as info:
+        with pytest.raises(EndpointError) as info:  # the endpoint, not this request: a benchmark stops here
             backend.complete(MESSAGES)
     assert len(server.requests) == 3
     message = str(info.value)
@@ -205,8 +205,9 @@ def test_a_failing_endpoint_gives_up_after_the_bounded_retries_with_one_line():
 
 def test_malformed_bodies_are_retried_and_then_refused_cleanly():
     with Replay([(200, "this is not json", 0.0), (200, {"choices": []}, 0.0), (200, {"nope": 1}, 0.0)]) as server:
-        with pytest.raises(BackendError, match="malformed response body; gave up after 3 attempts"):
+        with pytest.raises(BackendError, match="malformed response body; gave up after 3 attempts") as info:
             _backend(server, retries=2).complete(MESSAGES)
+    assert type(info.value) is BackendError  # about these replies: a benchmark scores the item 0 and goes on
 
 
 def test_a_server_without_structured_output_is_asked_again_in_plain_text():
@@ -226,8 +227,9 @@ def test_unusable_replies_are_retried_with_the_reason_then_handed_to_the_fallbac
     assert result is fallback and log[-1].startswith("falling back: ")
     assert "was refused" in server.requests[1]["body"]["messages"][-1]["content"]
     with Replay([(200, _completion(bad), 0.0)] * 2) as server:
-        with pytest.raises(BackendError, match="no usable objective"):
+        with pytest.raises(BackendError, match="no usable objective") as info:
             ask_objective(_backend(server), MESSAGES, attempts=2)
+    assert type(info.value) is BackendError
 
 
 def test_esa_cot_messages_and_the_llm_rows_of_table_one():

@@ -238,7 +238,8 @@ class Modulator:
 
         def run() -> torch.Tensor:
             r = self.score(self.decode(x)).float()
-            return torch.where(valid_rotations(x), torch.nan_to_num(r, nan=INVALID, neginf=INVALID), INVALID)
+            r = torch.nan_to_num(r, nan=INVALID, posinf=INVALID, neginf=INVALID)
+            return torch.where(valid_rotations(x), r, INVALID)
 
         return self.clock.run("reward", run)
 

@@ -148,7 +148,7 @@ class OpenAIBackend:
                     self.structured, switched = False, True  # no structured output here: plain text, then extract
                     self.log.append(f"attempt {attempt + 1}: response_format refused, asking again as text")
                     continue  # not counted as an attempt
-                raise EndpointError(f"{where}: request refused (HTTP 400)") from None
+                raise BackendError(f"{where}: request refused (HTTP 400)") from None  # this request, not the endpoint
             except (openai.AuthenticationError, openai.PermissionDeniedError, openai.NotFoundError) as exc:
                 raise EndpointError(f"{where}: {type(exc).__name__} (HTTP {exc.status_code})") from None
             except openai.RateLimitError as exc:
@@ -169,7 +169,9 @@ class OpenAIBackend:
                     raise EndpointError(f"{where}: {last}; gave up at the {self.deadline:g} s deadline")
                 time.sleep(wait)
             attempt += 1
-        raise EndpointError(f"{where}: {last}; gave up after {self.retries + 1} attempts")
+        # a body without text (a model that declines this one prompt) is about the request, not the endpoint
+        error = BackendError if last == "malformed response body" else EndpointError
+        raise error(f"{where}: {last}; gave up after {self.retries + 1} attempts")
 
     def _retry_after(self, exc: Any, wait: float, where: str, last: str) -> float:
         """The wait before the next attempt: the backoff, or the server's ``Retry-After`` when it asks
