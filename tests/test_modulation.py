@@ -336,3 +336,22 @@ def test_the_near_best_window_is_a_share_of_the_valid_spread_and_the_likeliest_i
     assert Modulator.choose(absolute, x, r) == 2  # within 0.8 of 10: 10, 9.9 and 9.3
     argmax = SimpleNamespace(config=ModulationConfig().with_(reward_tie=0.0), task_likelihood=task_likelihood)
     assert Modulator.choose(argmax, x, r) == 0
+
+
+def test_the_clearance_held_per_level_is_measured_once_a_level_instead_of_at_every_move(bowl, monkeypatch):
+    from bisail.modulation.clearance import Clearance
+
+    task, scene, prior, objective = bowl
+    policy = _policy(prior)
+    calls = []
+    measure = Clearance.__call__
+    monkeypatch.setattr(Clearance, "__call__", lambda self, poses: calls.append(len(poses.pos)) or measure(self, poses))
+    counts = {}
+    for every in ("move", "level"):
+        calls.clear()
+        config = ModulationConfig().with_(clearance_every=every)
+        adapt(prior, policy, objective, scene, config=config, observation=task.observation(scene), seed=1)
+        counts[every] = len(calls)
+    # by hand: the 5 populations are scored once each (first + K = 4 rounds); the rounds denoise mu = 4, 3, 2, 1
+    # levels of J = 4 moves each: 40 guided moves, that is 40 measurements per move or 10 per level
+    assert counts == {"move": 5 + 40, "level": 5 + 10}

@@ -21,6 +21,7 @@ RewardSchedule = Literal["annealed", "posterior"]
 RewardMetric = Literal["smooth", "euclidean"]
 First = Literal["prior", "composed"]
 TieScale = Literal["absolute", "spread"]
+ClearanceEvery = Literal["move", "level"]
 
 
 @dataclass(frozen=True)
@@ -48,6 +49,7 @@ class ModulationConfig:
     reward_metric: RewardMetric = "smooth"  # in the motion's acceleration metric (CHOMP), or "euclidean"
     metric_locality: float = 0.03  # the smooth metric's cost of the displacement itself
     clearance: float = 1.0  # weight of the scene penetration (m) taken off the reward, in search and guidance
+    clearance_every: ClearanceEvery = "move"  # its gradient at every move, or once per level, held over its moves
     anchor: float = 0.0  # beta of - beta / 2 |x0_hat - original|^2 beside the reward (measured: no help at 0.05)
     # Return the likeliest motion under the task policy among those within reward_tie of the best reward, as a
     # share of the last population's spread, best - median ("spread": scale-free, measured better than an absolute
@@ -82,6 +84,7 @@ class ModulationConfig:
             (self.mcmc_steps >= 1 and self.first_moves >= 1, "mcmc_steps and first_moves must be >= 1"),
             (self.first in ("prior", "composed"), f"unknown first population {self.first!r}"),
             (self.reward_tie_scale in ("absolute", "spread"), f"unknown reward_tie_scale {self.reward_tie_scale!r}"),
+            (self.clearance_every in ("move", "level"), f"unknown clearance_every {self.clearance_every!r}"),
             (1 <= self.mu <= self.sample_steps, f"mu must be in [1, sample_steps={self.sample_steps}]"),
             (self.mu_final is None or 1 <= self.mu_final <= self.mu, "mu_final must be in [1, mu]"),
             (self.zeta >= 0, "zeta must be >= 0"),
@@ -139,6 +142,7 @@ METHODS: dict[str, dict[str, Any]] = {
     "free_gradient": {"reward_frame": "free"},  # the reward's raw gradient, not projected on the category
     "euclidean_gradient": {"reward_metric": "euclidean"},  # the gradient step by step, not spread over the motion
     "no_clearance": {"clearance": 0.0},
+    "clearance_per_level": {"clearance_every": "level"},  # the clearance's gradient once per level
     "anchor": {"anchor": 0.05},  # keep what the Objective does not ask for near the policy's motion
     "reward_argmax": {"reward_tie": 0.0},  # return the argmax of the reward, not the likeliest of the near-best
     "tie_absolute": {"reward_tie": 0.01, "reward_tie_scale": "absolute"},  # near-best: within 0.01 of the best
@@ -159,6 +163,7 @@ METHOD_TITLES = {
     "free_gradient": "BMM (raw reward gradient)",
     "euclidean_gradient": "BMM (per-step reward gradient)",
     "no_clearance": "BMM (w/o scene clearance)",
+    "clearance_per_level": "BMM (clearance once per level)",
     "anchor": "BMM (w/ anchor 0.05)",
     "reward_argmax": "BMM (reward argmax)",
     "tie_absolute": "BMM (tie: 0.01 of the best)",

@@ -122,6 +122,7 @@ class Modulator:
             original = self._policy_motion() if policy is not None else stand_still(start)
         self.original = original
         self.clearance = Clearance(scene) if config.clearance > 0 else None
+        self._clearance_held: tuple[int, int, torch.Tensor] | None = None  # (timestep, calls, gradient)
         self.original_x = prior.normalizer.transform(original)
         self.original_poses = self.decode(self.original_x)
         self.category = objective.coordination
@@ -177,10 +178,16 @@ class Modulator:
             x0 = ((x - math.sqrt(1 - ab) * eps_mix) / math.sqrt(ab)).detach().requires_grad_(True)
             poses = self.decode(x0)
             if rewarded:
-                r = torch.nan_to_num(self.score(poses))
+                held = self.config.clearance_every == "level" and self.clearance is not None
+                r = torch.nan_to_num(reward(self.objective, poses, self.scene, self.original_poses) if held
+                                     else self.score(poses))  # fmt: skip
                 if self.config.anchor > 0:  # what the objective does not ask for stays as the task policy had it
                     r = r - self.config.anchor / 2 * ((x0 - self.original_x) ** 2).sum(dim=(1, 2))
+                if held:  # the clearance's push once per level (its first move), held over the level's moves
+                    g_clear = self._held_clearance(x0, poses, t)
                 (g,) = torch.autograd.grad(r.sum(), x0, retain_graph=energy)
+                if held:
+                    g = g - g_clear
                 g = coordinated_gradient(self.category, torch.nan_to_num(g), self.scale, self.config.reward_frame)
                 g = precondition(g, self.config.reward_metric, self.config.metric_locality)
                 grad_r = tilt(g, ab, reward_weight(self.config.reward_guidance, 1 - ab, self.config.reward_schedule))
@@ -195,6 +202,17 @@ class Modulator:
                 self.clock.seconds["energy"] += time.perf_counter() - t0
                 self.clock.calls["energy"] += 1
         return grad_c, grad_r
+
+    def _held_clearance(self, x0: torch.Tensor, poses: BimanualPoses, t: int) -> torch.Tensor:
+        """``clearance * grad c_scene(x0)``, measured at a level's first call and reused for the rest of
+        its ``mcmc_steps`` moves (a new level: another timestep, or as many calls as a level makes)."""
+        held = self._clearance_held
+        if held is None or held[0] != t or held[1] >= self.config.mcmc_steps or held[2].shape != x0.shape:
+            c = self.config.clearance * self.clearance(poses)
+            (g,) = torch.autograd.grad(c.sum(), x0, retain_graph=True)
+            held = (t, 0, torch.nan_to_num(g))
+        self._clearance_held = (held[0], held[1] + 1, held[2])
+        return held[2]
 
     def score_fn(
         self, with_prior: bool = True, with_policy: bool = True, with_energy: bool = True, with_reward: bool = True
