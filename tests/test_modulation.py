@@ -355,3 +355,14 @@ def test_the_clearance_held_per_level_is_measured_once_a_level_instead_of_at_eve
     # by hand: the 5 populations are scored once each (first + K = 4 rounds); the rounds denoise mu = 4, 3, 2, 1
     # levels of J = 4 moves each: 40 guided moves, that is 40 measurements per move or 10 per level
     assert counts == {"move": 5 + 40, "level": 5 + 10}
+    # a reward of step functions only (PlateWiping's coverage) has no gradient of its own: held clearance still runs
+    from bisail.tasks import get_task
+
+    plate = get_task("plate_wiping")
+    wipe = plate.scene(0, "left_half")
+    term = {"kind": "coverage", "point": "sponge.bottom", "region": "plate.surface.left", "radius": 0.03,
+            "height": 0.015}  # fmt: skip
+    coverage = Objective.parse({"coordination": "uni_r", "terms": [term]})
+    config = ModulationConfig(population=8).with_(clearance_every="level")
+    result = adapt(prior, None, coverage, wipe, config=config, seed=0)
+    assert torch.isfinite(result.motion).all()

@@ -185,7 +185,10 @@ class Modulator:
                     r = r - self.config.anchor / 2 * ((x0 - self.original_x) ** 2).sum(dim=(1, 2))
                 if held:  # the clearance's push once per level (its first move), held over the level's moves
                     g_clear = self._held_clearance(x0, poses, t)
-                (g,) = torch.autograd.grad(r.sum(), x0, retain_graph=energy)
+                # a reward of step functions only (coverage) has no gradient of its own
+                g = torch.zeros_like(x0)
+                if r.requires_grad:
+                    (g,) = torch.autograd.grad(r.sum(), x0, retain_graph=energy)
                 if held:
                     g = g - g_clear
                 g = coordinated_gradient(self.category, torch.nan_to_num(g), self.scale, self.config.reward_frame)
