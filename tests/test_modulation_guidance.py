@@ -153,6 +153,12 @@ def test_clearance_is_zero_on_clear_motions_and_leads_out_of_the_vase_mujoco_rep
     assert Clearance(s)(decode_from_start(cut.demo(s, np.random.default_rng(0)).double(), s.start))[0] == 0
 
 
+def _every_solid(clearance, pts):
+    """The autograd distances of points ``(..., 3)`` to every static solid, ``(..., K)``."""
+    k = torch.arange(len(clearance.is_box))
+    return clearance._signed(pts[..., None, :].expand(*pts.shape[:-1], len(k), 3), k.expand(*pts.shape[:-1], -1))
+
+
 def test_clearance_measures_only_the_touching_triples_again_and_gets_the_dense_sum_and_gradient(bowl):
     scene = bowl.scene(0, "vase_in_path")
     nominal = bowl.demo(scene, np.random.default_rng(0), noise=0.0).double()
@@ -168,7 +174,7 @@ def test_clearance_measures_only_the_touching_triples_again_and_gets_the_dense_s
         world = poses.pos[:, :, arm, None] + torch.einsum("bnij,pj->bnpi", poses.rot[:, :, arm], clearance.points[arm])
         need = clearance.skin + clearance.radii[arm]
         dense = dense + (torch.clamp(need - world[..., 2], min=0) * clearance.table[arm]).sum(dim=(1, 2))
-        gap = torch.clamp(need[:, None] - clearance._distances(world), min=0) * clearance.masks[arm]
+        gap = torch.clamp(need[:, None] - _every_solid(clearance, world), min=0) * clearance.masks[arm]
         dense = dense + gap.sum(dim=(1, 2, 3))
     (dense_grad,) = torch.autograd.grad(dense.sum(), x)
     assert (dense > 0).sum() >= 4  # the perturbed motions do touch the vase
@@ -184,9 +190,9 @@ def test_clearance_measures_only_the_touching_triples_again_and_gets_the_dense_s
     full = (clearance.centres, clearance.rotations, clearance.sizes, clearance.is_box)
     for keep in (clearance.is_box, ~clearance.is_box, torch.ones_like(clearance.is_box)):
         clearance.centres, clearance.rotations, clearance.sizes, clearance.is_box = (t[keep] for t in full)
-        exact = clearance._distances(pts)
+        exact = _every_solid(clearance, pts)
         assert (exact < 0).any()
-        torch.testing.assert_close(clearance._distances_fast(pts), exact, rtol=0, atol=1e-12)
+        torch.testing.assert_close(clearance._distances(pts), exact, rtol=0, atol=1e-12)
         clearance.centres, clearance.rotations, clearance.sizes, clearance.is_box = full
 
 

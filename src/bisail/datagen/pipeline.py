@@ -204,7 +204,7 @@ class ChunkGenerator:
                 via = rng.random(k) < cfg.via_fraction
                 via_time = rng.uniform(*cfg.via_time, size=k)
                 step_pos, step_rot = self._paired_goals(
-                    [(p - p, np.broadcast_to(np.eye(3), r.shape)) for p, r in starts], pairing, rng, lattice
+                    [(np.zeros_like(p), np.broadcast_to(np.eye(3), r.shape)) for p, r in starts], pairing, rng, lattice
                 )
                 goal_pos = [np.where(via[:, None], vp + sp, vp) for vp, sp in zip(via_pos, step_pos, strict=True)]
                 goal_rot = [np.where(via[:, None, None], sr @ vr, vr) for vr, sr in zip(via_rot, step_rot, strict=True)]

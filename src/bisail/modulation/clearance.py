@@ -101,35 +101,28 @@ class Clearance:
         Few are, so the distances of all are measured without autograd and those few measured again with
         it: the same sum and gradient, without a graph over every triple."""
         with torch.no_grad():  # the dense pass without a graph; the exact one, with it, on the few that touch
-            b, n, p, k = torch.nonzero((self._distances_fast(world.detach()) < need[:, None]) & mask, as_tuple=True)
+            b, n, p, k = torch.nonzero((self._distances(world) < need[:, None]) & mask, as_tuple=True)
         total = torch.zeros(len(world), dtype=world.dtype, device=world.device)
         if len(b) == 0:
             return total
         gap = torch.clamp(need[p] - self._signed(world[b, n, p], k), min=0)
         return total.index_add(0, b, gap)
 
-    def _signed(self, pts: torch.Tensor, k: torch.Tensor | None = None) -> torch.Tensor:
-        """Signed distances of points to static solids (``rewards.object_distance``, both shapes' formulas
-        evaluated and the solid's kept): ``pts (E, 3)`` to the solids ``k (E,)``, or with ``k`` None
-        ``pts (..., 3)`` to every solid, ``(..., K)``."""
-        centre, rot, size, box = (t.to(pts.device) for t in (self.centres, self.rotations, self.sizes, self.is_box))
-        centre, rot, size = centre.to(pts.dtype), rot.to(pts.dtype), size.to(pts.dtype)
-        if k is None:
-            local = torch.einsum("...ki,kij->...kj", pts[..., None, :] - centre, rot)  # R^T (p - c) as rows
-        else:
-            centre, rot, size, box = centre[k], rot[k], size[k], box[k]
-            local = torch.einsum("ei,eij->ej", pts - centre, rot)
+    def _signed(self, pts: torch.Tensor, k: torch.Tensor) -> torch.Tensor:
+        """Signed distances ``(...)`` of points ``(..., 3)`` to the static solids ``k (...)`` (indices), with
+        autograd: ``rewards.object_distance``, both shapes' formulas evaluated and the solid's kept."""
+        centre, rot, size, box = (t.to(pts.device)[k] for t in (self.centres, self.rotations, self.sizes, self.is_box))
+        local = torch.einsum("...i,...ij->...j", pts - centre.to(pts.dtype), rot.to(pts.dtype))  # R^T (p - c)
+        size = size.to(pts.dtype)
         sd_box = signed_distance(local.abs() - size)
         radial = torch.stack([local[..., :2].norm(dim=-1) - size[..., 0], local[..., 2].abs() - size[..., 1]], -1)
         return torch.where(box, sd_box, signed_distance(radial))
 
     def _distances(self, world: torch.Tensor) -> torch.Tensor:
-        """Signed distances ``(B, N, P, K)`` from points ``(B, N, P, 3)`` to every static solid."""
-        return self._signed(world)
-
-    def _distances_fast(self, world: torch.Tensor) -> torch.Tensor:
-        """``_distances`` without autograd, its norms and maxima over 2 or 3 components written out
-        (torch's reductions over a last axis that short cost more than all the rest)."""
+        """Signed distances ``(B, N, P, K)`` from points ``(B, N, P, 3)`` to every static solid, for a pass
+        without autograd (``_signed``'s formulas with the norms and maxima over 2 or 3 components written
+        out: torch's reductions over a last axis that short cost more than all the rest; their gradient
+        is not finite at a zero norm)."""
         centre, rot, size, box = (t.to(world.device) for t in (self.centres, self.rotations, self.sizes, self.is_box))
         centre, rot, size = centre.to(world.dtype), rot.to(world.dtype), size.to(world.dtype)
         local = torch.einsum("...ki,kij->...kj", world[..., None, :] - centre, rot)
