@@ -327,15 +327,41 @@ def test_the_near_best_window_is_a_share_of_the_valid_spread_and_the_likeliest_i
         return likelihood[x[:, 0, 0].long()]
 
     x = torch.arange(10.0)[:, None, None].expand(10, 16, 20)
-    fake = SimpleNamespace(config=ModulationConfig(), task_likelihood=task_likelihood)
+    every = lambda x: torch.ones(len(x), dtype=torch.bool)  # noqa: E731 (all within the coordination tolerance)
+    fake = SimpleNamespace(config=ModulationConfig(), task_likelihood=task_likelihood, coordinated=every)
     assert ModulationConfig().reward_tie == 0.1 and ModulationConfig().reward_tie_scale == "spread"
     assert Modulator.choose(fake, x, r) == 1  # of 10 and 9.9 the likelier
     assert seen[-1][:, 0, 0].tolist() == [0.0, 1.0]
     absolute = SimpleNamespace(config=ModulationConfig().with_(reward_tie=0.8, reward_tie_scale="absolute"),
-                               task_likelihood=task_likelihood)  # fmt: skip
+                               task_likelihood=task_likelihood, coordinated=every)  # fmt: skip
     assert Modulator.choose(absolute, x, r) == 2  # within 0.8 of 10: 10, 9.9 and 9.3
-    argmax = SimpleNamespace(config=ModulationConfig().with_(reward_tie=0.0), task_likelihood=task_likelihood)
+    argmax = SimpleNamespace(config=ModulationConfig().with_(reward_tie=0.0), task_likelihood=task_likelihood,
+                             coordinated=every)  # fmt: skip
     assert Modulator.choose(argmax, x, r) == 0
+
+
+def test_the_returned_motion_is_chosen_among_those_that_keep_the_category_within_tolerance(bowl):
+    from bisail.modulation.search import Modulator, stand_still
+
+    task, scene, prior, objective = bowl  # carry_higher: sym
+    still = stand_still(scene.start)
+    moved = still.repeat(4, 1, 1)
+    moved[0, 8:, 10:13] += torch.tensor([0.0, 0.02, 0.0])  # the right hand alone 2 cm aside: the grip tears (> 1 cm)
+    moved[1, 8:, [0, 1, 2, 10, 11, 12]] += 0.02  # both hands 2 cm along each axis: a rigid carry, coordinated
+    moved[2, 8:, 12] += 0.006  # the right hand alone 6 mm up: within 1 cm
+    moved[3, 8:, 10] += 0.03  # the right hand 3 cm forward
+    mod = Modulator(prior, None, objective, scene, scene.start, ModulationConfig(), None, still,
+                    torch.Generator().manual_seed(0))  # fmt: skip
+    x = prior.normalizer.transform(moved)
+    assert mod.coordinated(x).tolist() == [False, True, True, False]
+    r = torch.tensor([10.0, 1.0, 0.5, 9.0])
+    # among the coordinated 1 and 0.5 the window is 1 - 0.1 * (1 - 0.75): only the first of them
+    assert mod.choose(x, r) == 1
+    mod.config = ModulationConfig().with_(choose_coordinated=False, reward_tie=0.0)
+    assert mod.choose(x, r) == 0  # not held to the category: the reward's argmax
+    mod.config = ModulationConfig().with_(reward_tie=0.0)
+    assert mod.choose(x[[0, 3]], r[[0, 3]]) == 0  # none coordinated: the best of all
+    assert method_config("paper").choose_coordinated is False
 
 
 def test_the_clearance_held_per_level_is_measured_once_a_level_instead_of_at_every_move(bowl, monkeypatch):

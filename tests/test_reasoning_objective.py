@@ -163,6 +163,55 @@ def test_pass_above_orientation_gripper_and_coverage():
     assert reward(cover, lifted, scene).item() == 0.0  # too high above the pad to wipe it
 
 
+def _soft_share_numpy(path: np.ndarray, region: np.ndarray, radius: float, height: float, softness: float) -> float:
+    """The soft share of ``coverage_share``'s docstring, written out cell by cell and point by point."""
+    dense = [path[i] * (1 - w) + path[i + 1] * w for i in range(len(path) - 1) for w in (0, 0.25, 0.5, 0.75)]
+    dense.append(path[-1])
+    total = 0.0
+    for i in range(8):
+        for j in range(8):
+            cx = region[0, 0] + (i + 0.5) / 8 * (region[1, 0] - region[0, 0])
+            cy = region[0, 1] + (j + 0.5) / 8 * (region[1, 1] - region[0, 1])
+            best = np.inf
+            for p in dense:
+                out = max(region[0, 2] - 0.01 - p[2], 0.0) + max(p[2] - region[0, 2] - height, 0.0)
+                best = min(best, float(np.sqrt((p[0] - cx) ** 2 + (p[1] - cy) ** 2 + out**2)))
+            total += 1 / (1 + np.exp(-(radius - best) / softness))
+    return total / 64
+
+
+def test_coverage_keeps_its_value_and_gets_the_gradient_of_a_soft_share():
+    scene = _scene()
+    cover = Objective.parse(
+        {"coordination": "uni_l", "terms": [{"kind": "coverage", "point": "left", "region": "pad", "radius": 0.013}]}
+    )
+    g = torch.Generator().manual_seed(3)
+    left = (_line([0.2, 0.0125, 0.01], [0.4, 0.0125, 0.01]) + 0.01 * torch.randn(1, 16, 3, generator=g)).double()
+    left.requires_grad_(True)
+    right = _line([0.0, -0.2, 0.2], [0.0, -0.2, 0.2]).double()
+    hard = reward(cover, _poses(left.detach(), right), scene)
+    soft = reward(cover, _poses(left, right), scene, coverage_softness=0.005)
+    assert soft.item() == hard.item()  # the value is the share itself, to the bit
+    (grad,) = torch.autograd.grad(soft.sum(), left)
+    assert grad.abs().max() > 0  # the hard share's gradient is zero
+    # a path 4.5 cm above the pad, over the 4 cm band: pulled down
+    high = (left.detach() + torch.tensor([0.0, 0.0, 0.045], dtype=torch.float64)).requires_grad_(True)
+    (down,) = torch.autograd.grad(reward(cover, _poses(high, right), scene, coverage_softness=0.005).sum(), high)
+    assert (down[0, :, 2] < 0).sum() >= 8
+    # against finite differences of the soft share written out in numpy, at a few coordinates
+    region = scene.regions["pad"]
+    for path, g, (step, axis) in [(left, grad, (3, 1)), (left, grad, (8, 0)), (left, grad, (12, 1)),
+                                  (high, down, (3, 2)), (high, down, (9, 0))]:  # fmt: skip
+        path = path.detach()[0].numpy()
+        assert abs(g[0, step, axis].item()) > 1e-3
+        bumped = [path.copy(), path.copy()]
+        bumped[0][step, axis] += 1e-6
+        bumped[1][step, axis] -= 1e-6
+        fd = (_soft_share_numpy(bumped[0], region, 0.013, 0.04, 0.005)
+              - _soft_share_numpy(bumped[1], region, 0.013, 0.04, 0.005)) / 2e-6  # fmt: skip
+        assert g[0, step, axis].item() == pytest.approx(fd, rel=1e-4, abs=1e-6)
+
+
 def test_reward_is_vectorised_over_the_batch():
     scene = _scene()
     obj = Objective.parse(

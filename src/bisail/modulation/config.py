@@ -49,6 +49,9 @@ class ModulationConfig:
     reward_metric: RewardMetric = "smooth"  # in the motion's acceleration metric (CHOMP), or "euclidean"
     metric_locality: float = 0.03  # the smooth metric's cost of the displacement itself
     clearance: float = 1.0  # weight of the scene penetration (m) taken off the reward, in search and guidance
+    # coverage terms are step functions: their gradient in the sampler is a soft share's, cells within this many
+    # metres of the path's reach counting in part (rewards.coverage_share; the value is the exact share; 0: none)
+    coverage_softness: float = 0.01
     clearance_every: ClearanceEvery = "move"  # its gradient at every move, or once per level, held over its moves
     anchor: float = 0.0  # beta of - beta / 2 |x0_hat - original|^2 beside the reward (measured: no help at 0.05)
     # Return the likeliest motion under the task policy among those within reward_tie of the best reward, as a
@@ -56,6 +59,11 @@ class ModulationConfig:
     # 0.01 where all candidates score within 0.01 of each other), or in the reward's own units ("absolute").
     reward_tie: float = 0.1
     reward_tie_scale: TieScale = "spread"
+    # The category is a constraint: the returned motion is chosen among the candidates whose planned worst-step
+    # coordination residual is within this tolerance (the one the CS metric checks), unless none is.
+    choose_coordinated: bool = True
+    coordination_pos_tol: float = 0.01  # m
+    coordination_rot_tol: float = 0.05  # rad
     likelihood_levels: tuple[int, ...] = (10, 30)  # timesteps of that denoising estimate of log p_theta
     first: First = "prior"  # the first population: prior samples (the paper), or the composition from noise
     first_moves: int = 1  # Langevin moves per level of that first, full chain (1: one guided DDIM step per level)
@@ -71,7 +79,8 @@ class ModulationConfig:
         if self.mu_final is not None and not isinstance(self.mu_final, int):
             raise ConfigError(f"modulation config: mu_final must be an integer or None, got {self.mu_final!r}")
         numbers = ("zeta", "prior_weight", "policy_weight", "guidance", "reward_guidance", "metric_locality", "anchor",
-                   "clearance", "reward_tie", "step_scale", "cem_elites", "mppi_sigma")  # fmt: skip
+                   "clearance", "reward_tie", "step_scale", "cem_elites", "mppi_sigma", "coordination_pos_tol", "coverage_softness",
+                   "coordination_rot_tol")  # fmt: skip
         for name in numbers:
             if not isinstance(getattr(self, name), (int, float)) or isinstance(getattr(self, name), bool):
                 raise ConfigError(f"modulation config: {name} must be a number, got {getattr(self, name)!r}")
@@ -96,6 +105,11 @@ class ModulationConfig:
                 "reward_guidance, anchor, clearance must be >= 0",
             ),
             (self.metric_locality > 0, "metric_locality must be > 0"),
+            (isinstance(self.choose_coordinated, bool), "choose_coordinated must be true or false"),
+            (
+                min(self.coordination_pos_tol, self.coordination_rot_tol, self.coverage_softness) >= 0,
+                "coordination_pos_tol, coordination_rot_tol and coverage_softness must be >= 0",
+            ),
             (self.reward_frame in FRAMES, f"unknown reward_frame {self.reward_frame!r}"),
             (self.reward_metric in METRICS, f"unknown reward_metric {self.reward_metric!r}"),
             (self.reward_schedule in SCHEDULES, f"unknown reward_schedule {self.reward_schedule!r}"),
@@ -126,7 +140,7 @@ class ModulationConfig:
 
 # Paper Sec. V-D, Table III: each baseline is BMM with one piece swapped.
 # The paper's BMM: the reward only selects, the first population is the prior's, equal expert weights.
-PAPER = {"reward_guidance": 0.0, "clearance": 0.0, "reward_tie": 0.0,
+PAPER = {"reward_guidance": 0.0, "clearance": 0.0, "reward_tie": 0.0, "choose_coordinated": False,
          "prior_weight": 0.5, "policy_weight": 0.5}  # fmt: skip
 # Paper Sec. V-D, Table III: each baseline is BMM with one piece swapped; then our levers, one removed at a time.
 METHODS: dict[str, dict[str, Any]] = {
@@ -146,7 +160,9 @@ METHODS: dict[str, dict[str, Any]] = {
     "anchor": {"anchor": 0.05},  # keep what the Objective does not ask for near the policy's motion
     "reward_argmax": {"reward_tie": 0.0},  # return the argmax of the reward, not the likeliest of the near-best
     "tie_absolute": {"reward_tie": 0.01, "reward_tie_scale": "absolute"},  # near-best: within 0.01 of the best
-    "composed_first": {"first": "composed"},  # the first population from the composition (10 guided levels)
+    "composed_first": {"first": "composed"},
+    "any_coordination": {"choose_coordinated": False},
+    "hard_coverage": {"coverage_softness": 0.0},  # coverage terms without a gradient (selection only)  # choose among all candidates, coordinated or not  # the first population from the composition (10 guided levels)
     "even_weights": {"prior_weight": 0.5, "policy_weight": 0.5},
     "bmm": {},
 }
@@ -168,6 +184,8 @@ METHOD_TITLES = {
     "reward_argmax": "BMM (reward argmax)",
     "tie_absolute": "BMM (tie: 0.01 of the best)",
     "composed_first": "BMM (first population composed)",
+    "any_coordination": "BMM (choice not held to the category)",
+    "hard_coverage": "BMM (coverage without gradient)",
     "even_weights": "BMM (w_phi = w_theta = 0.5)",
     "bmm": "BMM (ours)",
 }

@@ -29,7 +29,7 @@ from bisail.diffusion.prior import MotionPrior
 from bisail.diffusion.schedule import NoiseSchedule
 from bisail.modulation.clearance import Clearance
 from bisail.modulation.config import ModulationConfig
-from bisail.modulation.energies import coordination_energy, has_energy
+from bisail.modulation.energies import coordination_energy, coordination_error, has_energy
 from bisail.modulation.guidance import coordinated_gradient, precondition, reward_weight, tilt
 from bisail.modulation.sampler import LevelSampler, ScoreFn
 from bisail.reasoning.objective import Objective, Offset
@@ -179,7 +179,8 @@ class Modulator:
             poses = self.decode(x0)
             if rewarded:
                 held = self.config.clearance_every == "level" and self.clearance is not None
-                r = torch.nan_to_num(reward(self.objective, poses, self.scene, self.original_poses) if held
+                r = torch.nan_to_num(reward(self.objective, poses, self.scene, self.original_poses,
+                                            self.config.coverage_softness) if held
                                      else self.score(poses))  # fmt: skip
                 if self.config.anchor > 0:  # what the objective does not ask for stays as the task policy had it
                     r = r - self.config.anchor / 2 * ((x0 - self.original_x) ** 2).sum(dim=(1, 2))
@@ -251,7 +252,7 @@ class Modulator:
     def score(self, poses: BimanualPoses) -> torch.Tensor:
         """The search's score ``(B,)`` of absolute poses: the Objective's reward minus ``clearance`` times
         the scene penetration. The elites, the returned motion and the reward guidance all use it."""
-        r = reward(self.objective, poses, self.scene, self.original_poses)
+        r = reward(self.objective, poses, self.scene, self.original_poses, self.config.coverage_softness)
         return r if self.clearance is None else r - self.config.clearance * self.clearance(poses)
 
     def rewards(self, x: torch.Tensor) -> torch.Tensor:
@@ -287,7 +288,12 @@ class Modulator:
     def choose(self, x: torch.Tensor, r: torch.Tensor) -> int:
         """The index of the returned motion: among the candidates within ``reward_tie`` of the best
         reward (or that share of best - median, ``reward_tie_scale`` "spread"), the one the task policy
-        finds most likely (``reward_tie`` 0: the argmax of the reward)."""
+        finds most likely (``reward_tie`` 0: the argmax of the reward). With ``choose_coordinated``, only
+        the candidates within the coordination tolerance take part, unless none is."""
+        if self.config.choose_coordinated:
+            ok = self.coordinated(x) & (r > INVALID / 2)
+            if ok.any():
+                r = torch.where(ok, r, torch.full_like(r, INVALID))
         best = int(torch.argmax(r))
         if self.config.reward_tie <= 0 or not self.config.likelihood_levels:
             return best
@@ -299,6 +305,13 @@ class Modulator:
         if len(near) == 1:
             return best
         return int(near[torch.argmax(self.task_likelihood(x[near]))])
+
+    def coordinated(self, x: torch.Tensor) -> torch.Tensor:
+        """``(B,)`` whether each normalised motion's worst-step coordination residual (planned, on the
+        decoded poses) is within ``coordination_pos_tol`` m and ``coordination_rot_tol`` rad."""
+        with torch.no_grad():
+            pos, rot = coordination_error(self.category, self.decode(x), self.original_poses, self.config.hold_other)
+        return (pos <= self.config.coordination_pos_tol) & (rot <= self.config.coordination_rot_tol)
 
     def residuals(self, x: torch.Tensor) -> torch.Tensor:
         with torch.no_grad():

@@ -93,8 +93,14 @@ def _over_time(cost: torch.Tensor, when: str) -> torch.Tensor:
     return cost[:, -1] if when == "end" else cost.min(dim=1).values if when == "any" else cost.mean(dim=1)
 
 
-def term_reward(term: RewardTerm, poses: BimanualPoses, scene: Scene, original: BimanualPoses | None) -> torch.Tensor:
-    """One term's contribution ``(B,)``."""
+def term_reward(
+    term: RewardTerm,
+    poses: BimanualPoses,
+    scene: Scene,
+    original: BimanualPoses | None,
+    coverage_softness: float = 0.0,
+) -> torch.Tensor:
+    """One term's contribution ``(B,)`` (``coverage_softness``: see ``coverage_share``)."""
     if isinstance(term, Reach):
         d = target_distance(term.target, point_path(term.point, poses, scene), scene)
         return -term.weight * _over_time(torch.clamp(d - term.tolerance, min=0), term.when)
@@ -134,14 +140,23 @@ def term_reward(term: RewardTerm, poses: BimanualPoses, scene: Scene, original: 
         target = 1.0 if term.state == "open" else 0.0
         return -term.weight * _over_time((g - target).abs(), term.when)
     if isinstance(term, Coverage):
-        return term.weight * coverage_share(point_path(term.point, poses, scene), scene.regions[term.region], term)
+        path = point_path(term.point, poses, scene)
+        return term.weight * coverage_share(path, scene.regions[term.region], term, softness=coverage_softness)
     raise ObjectiveError(f"objective: no reward for term kind {getattr(term, 'kind', type(term).__name__)!r}")
 
 
-def coverage_share(path: torch.Tensor, region: np.ndarray, term: Coverage, cells: int = 8) -> torch.Tensor:
+def coverage_share(
+    path: torch.Tensor, region: np.ndarray, term: Coverage, cells: int = 8, softness: float = 0.0
+) -> torch.Tensor:
     """Share ``(B,)`` of a ``cells x cells`` grid over the region's x-y that the path ``(B, N, 3)``
     (densified 4x by linear interpolation) passes within ``radius`` of, at most ``height`` above the
-    region's floor (the surface)."""
+    region's floor (the surface).
+
+    The share is a sum of step functions: its gradient is zero almost everywhere. With ``softness`` > 0
+    (metres) and a path that needs a gradient, the value is still exactly the share, but its gradient is
+    a soft share's (straight-through): each cell counts ``sigmoid((radius - d) / softness)``, ``d`` the
+    distance from the cell's column over the height band to the nearest point of the path, so a path
+    is pulled toward the cells just out of its reach."""
     box = torch.as_tensor(region, dtype=path.dtype, device=path.device)
     u = (torch.arange(cells, dtype=path.dtype, device=path.device) + 0.5) / cells
     gx, gy = box[0, 0] + u * (box[1, 0] - box[0, 0]), box[0, 1] + u * (box[1, 1] - box[0, 1])
@@ -151,19 +166,32 @@ def coverage_share(path: torch.Tensor, region: np.ndarray, term: Coverage, cells
     dense = torch.cat([dense, path[:, -1:]], dim=1)  # (B, T, 3)
     low = (dense[..., 2] >= box[0, 2] - 0.01) & (dense[..., 2] <= box[0, 2] + term.height)  # (B, T)
     d = torch.cdist(grid[None].expand(len(path), -1, -1), dense[..., :2])  # (B, C, T)
-    d = torch.where(low[:, None, :], d, torch.full_like(d, float("inf")))
-    return (d.amin(dim=-1) <= term.radius).to(path.dtype).mean(dim=-1)
+    hard = (torch.where(low[:, None, :], d, torch.full_like(d, float("inf"))).amin(dim=-1) <= term.radius)
+    share = hard.to(path.dtype).mean(dim=-1)
+    if softness <= 0 or not path.requires_grad:
+        return share
+    z = dense[..., 2]
+    out = torch.clamp(box[0, 2] - 0.01 - z, min=0) + torch.clamp(z - box[0, 2] - term.height, min=0)  # (B, T)
+    flat = ((grid[None, :, None] - dense[:, None, :, :2]) ** 2).sum(-1)  # (B, C, T) squared, without cdist
+    reach = (flat + out[:, None, :] ** 2 + 1e-12).sqrt().amin(dim=-1)  # (B, C)
+    soft = torch.sigmoid((term.radius - reach) / softness).mean(dim=-1)
+    return share + (soft - soft.detach())
 
 
 def reward(
-    objective: Objective, poses: BimanualPoses, scene: Scene, original: BimanualPoses | None = None
+    objective: Objective,
+    poses: BimanualPoses,
+    scene: Scene,
+    original: BimanualPoses | None = None,
+    coverage_softness: float = 0.0,
 ) -> torch.Tensor:
     """The objective's reward ``(B,)`` for absolute motions ``poses`` (``pos (B, N, 2, 3)``, ...);
-    ``original`` (batch 1 or B) is the unadapted motion that offset terms are measured from."""
+    ``original`` (batch 1 or B) is the unadapted motion that offset terms are measured from. The value
+    does not depend on ``coverage_softness``, only its gradient does (``coverage_share``)."""
     if original is not None and original.pos.shape[0] == 1 and poses.pos.shape[0] > 1:
         n = poses.pos.shape[0]
         original = BimanualPoses(*(x.expand(n, *x.shape[1:]) for x in original))
     total = torch.zeros(poses.pos.shape[0], dtype=poses.pos.dtype, device=poses.pos.device)
     for term in objective.terms:
-        total = total + term_reward(term, poses, scene, original)
+        total = total + term_reward(term, poses, scene, original, coverage_softness)
     return total
