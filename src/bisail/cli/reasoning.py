@@ -123,6 +123,19 @@ def bench_reasoning_cmd(
         table.add_row(name, f"{row['n']:.0f}", f"{row['RA']:.1f}", f"{row['ER']:.1f}", f"{row['ROUGE_L']:.3f}",
                       f"{row['precision']:.1f}")  # fmt: skip
     console.print(table)
+    from bisail.eval.bench_reasoning import PATTERNS
+
+    patterned = {name: row for name, row in result["rows"].items() if any(f"RA {p}" in row for p in PATTERNS)}
+    if patterned:
+        kinds = [p for p in PATTERNS if any(f"RA {p}" in row for row in patterned.values())]
+        by = Table(title="RA % per kind of phrasing (items)")
+        by.add_column("method")
+        for p in kinds:
+            by.add_column(p.replace("_", " "), justify="right")
+        for name, row in patterned.items():
+            by.add_row(name, *(f"{row[f'RA {p}']:.0f} ({row[f'n {p}']:.0f})" if f"RA {p}" in row else "-"
+                               for p in kinds))  # fmt: skip
+        console.print(by)
     if llm is None:
         console.print(
             "LLM rows: set BISAIL_LLM_MODEL (and BISAIL_LLM_BASE_URL, OPENAI_API_KEY) and pass --backend openai"

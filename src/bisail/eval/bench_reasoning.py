@@ -27,6 +27,10 @@ from bisail.reasoning.rewards import reward
 from bisail.tasks.execution import decode_from_start
 
 HELDOUT = Path(__file__).parents[1] / "reasoning" / "data" / "heldout.yaml"
+PEOPLE = Path(__file__).parents[1] / "reasoning" / "data" / "heldout_people.yaml"
+PATTERNS = ("held_object", "deixis", "negation", "amount", "vocabulary", "language", "multi_clause")
+LANGUAGES = {"fr": "French", "de": "German", "es": "Spanish", "it": "Italian", "pt": "Portuguese", "nl": "Dutch"}
+AMOUNT_TOLERANCE = 0.3  # a stated amount is met when every offset along the annotated direction is within 30%
 
 
 def heldout_items() -> list[ReasoningItem]:
@@ -40,6 +44,42 @@ def heldout_items() -> list[ReasoningItem]:
         out.append(ReasoningItem(base.task, base.variation, base.kind, raw["feedback"], 100 + i, base.objective,
                                  base.chain))  # fmt: skip
     return out
+
+
+def people_items(path: Path = PEOPLE) -> list[ReasoningItem]:
+    """The second held-out file (issue 14): items annotated by a variation or by their own objective,
+    each with its pattern, an optional stated amount and an optional expected refusal."""
+    from bisail.tasks import get_task
+
+    by_key = {(it.task, it.variation): it for it in reasoning_items() if it.phrasing == 0}
+    out = []
+    for i, raw in enumerate(read_data(path, "held-out items", "yaml")["items"]):
+        task = get_task(raw["task"])
+        variation = raw.get("variation")
+        if variation is not None:
+            task.variation(variation)  # a typo in the file fails here, by name
+        if raw["pattern"] not in PATTERNS:
+            raise BisailError(f"{path}: item {i}: pattern {raw['pattern']!r} (expected one of {', '.join(PATTERNS)})")
+        if "objective" in raw or "refuse" in raw:
+            objective = raw.get("objective") or {"coordination": task.coordination, "terms": [], "rationale": ""}
+            chain = {"intent": raw["feedback"], "context": f"{task.name}: {task.description}",
+                     "augmentation": ", ".join(sorted({str(t.get(k)) for t in objective["terms"]
+                                                      for k in ("target", "obstacle", "region") if t.get(k)})),
+                     "objective": objective.get("rationale", "")}  # fmt: skip
+        else:
+            base = by_key[(raw["task"], variation)]
+            objective, chain = base.objective, base.chain
+        out.append(ReasoningItem(task.name, variation, "people", raw["feedback"], 200 + i, objective, chain,
+                                 raw["pattern"], raw.get("amount"), raw.get("refuse")))  # fmt: skip
+    return out
+
+
+def amount_met(predicted: Objective, annotated: Objective, amount: float) -> bool:
+    """Every predicted offset along an annotated offset's direction moves ``amount`` (within 30%),
+    and there is at least one."""
+    directions = {str(t.direction) for t in annotated.terms if t.kind == "offset"}
+    offsets = [t for t in predicted.terms if t.kind == "offset" and str(t.direction) in directions]
+    return bool(offsets) and all(abs(abs(t.distance) - amount) <= AMOUNT_TOLERANCE * amount for t in offsets)
 
 
 def _executable(objective: Objective, scene: Any, task: Any) -> bool:
@@ -57,13 +97,17 @@ def evaluate(
     answer: Callable[[str, Any], Any],
     on_progress: Callable[[int, int], None] | None = None,
 ) -> dict[str, float]:
-    """``answer(feedback, scene) -> Reasoning`` on every item -> {RA, ER, ROUGE_L, precision, n} (%)."""
+    """``answer(feedback, scene) -> Reasoning`` on every item -> {RA, ER, ROUGE_L, precision, n} (%),
+    and ``RA <pattern>`` per pattern when the items have patterns. An item that expects a refusal
+    (``refuse``) is right when the answer is a one-line error naming the language; it is left out of
+    ER, precision and ROUGE-L, which are about objectives."""
     from rouge_score import rouge_scorer
 
     from bisail.tasks import get_task
 
     scorer = rouge_scorer.RougeScorer(["rougeL"], use_stemmer=True)
     ra, er, rouge, precision = [], [], [], []
+    by_pattern: dict[str, list[float]] = {}
     scenes: dict[tuple[str, str], Any] = {}
     for k, item in enumerate(items, 1):
         task = get_task(item.task)
@@ -75,19 +119,37 @@ def evaluate(
             result = answer(item.feedback, scene)
         except EndpointError:
             raise  # the endpoint is unreachable or keeps failing: no item can be scored, so stop at the first
-        except BisailError:  # a reply that is not an Objective scores 0
-            ra.append(0.0), er.append(0.0), rouge.append(0.0), precision.append(0.0)
+        except BisailError as exc:  # a reply that is not an Objective scores 0, unless a refusal was the answer
+            if item.refuse is not None:
+                message = str(exc)
+                ra.append(float("\n" not in message and LANGUAGES.get(item.refuse, item.refuse) in message))
+            else:
+                ra.append(0.0), er.append(0.0), rouge.append(0.0), precision.append(0.0)
         else:
-            correct, prec = score(result.objective, Objective.parse(item.objective))
-            ra.append(float(correct))
-            precision.append(prec)
-            er.append(float(_executable(result.objective, scene, task)))
-            gold = " ".join(item.chain.values())
-            rouge.append(scorer.score(gold, " ".join(result.steps.values()))["rougeL"].fmeasure)
+            if item.refuse is not None:
+                ra.append(0.0)
+            else:
+                gold = Objective.parse(item.objective)
+                correct, prec = score(result.objective, gold)
+                if item.amount is not None:
+                    correct = correct and amount_met(result.objective, gold, item.amount)
+                ra.append(float(correct))
+                precision.append(prec)
+                er.append(float(_executable(result.objective, scene, task)))
+                chain = " ".join(item.chain.values())
+                rouge.append(scorer.score(chain, " ".join(result.steps.values()))["rougeL"].fmeasure)
+        if item.pattern:
+            by_pattern.setdefault(item.pattern, []).append(ra[-1])
         if on_progress:
             on_progress(k, len(items))
-    return {"RA": 100 * float(np.mean(ra)), "ER": 100 * float(np.mean(er)), "ROUGE_L": float(np.mean(rouge)),
-            "precision": 100 * float(np.mean(precision)), "n": float(len(items))}  # fmt: skip
+    row = {"RA": 100 * float(np.mean(ra)), "ER": 100 * float(np.mean(er or [0.0])),
+           "ROUGE_L": float(np.mean(rouge or [0.0])), "precision": 100 * float(np.mean(precision or [0.0])),
+           "n": float(len(items))}  # fmt: skip
+    for pattern in PATTERNS:
+        if pattern in by_pattern:
+            row[f"RA {pattern}"] = 100 * float(np.mean(by_pattern[pattern]))
+            row[f"n {pattern}"] = float(len(by_pattern[pattern]))
+    return row
 
 
 def bench_reasoning(
@@ -106,6 +168,7 @@ def bench_reasoning(
     rows = {
         "offline": evaluate(test, offline.reason, progress("offline")),
         "offline (held-out paraphrases)": evaluate(heldout_items(), offline.reason, progress("held-out")),
+        "offline (held-out, people)": evaluate(people_items(), offline.reason, progress("held-out, people")),
     }
     for variant in variants:
         answer = lambda text, scene, v=variant: reason(text, scene, backend, v, fallback=False)[0]  # noqa: E731

@@ -29,6 +29,9 @@ class ReasoningItem:
     phrasing: int
     objective: dict[str, Any]
     chain: dict[str, str]
+    pattern: str = ""  # a held-out item's kind of phrasing (issue 14's patterns), "" for the variation dataset
+    amount: float | None = None  # metres every offset of the annotated direction must move (within 30%)
+    refuse: str | None = None  # a language code: the right answer is a refusal naming that language
 
 
 def reasoning_items() -> list[ReasoningItem]:
