@@ -252,7 +252,7 @@ def test_esa_cot_messages_and_the_llm_rows_of_table_one():
             return json.dumps(GOOD["objective"])
 
     rows = bench_reasoning(Canned(), ("few_shot",))["rows"]
-    assert set(rows) == {"offline", "offline (held-out paraphrases)", "canned: few_shot"}
+    assert set(rows) == {"offline", "offline (held-out paraphrases)", "offline (held-out, people)", "canned: few_shot"}
     # the canned answer names BowlShelve's shelf: executable in BowlShelve scenes only (the other tasks
     # refuse its names, twice, and count 0), and never the whole annotated objective of any item
     canned = rows["canned: few_shot"]

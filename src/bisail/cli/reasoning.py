@@ -117,11 +117,11 @@ def bench_reasoning_cmd(
 
         result = bench_reasoning(llm, rows, progress)
     table = Table(title=f"Table I: {result['test_items']} test items, {result['demonstrations']} demonstrations")
-    for col in ("method", "items", "RA %", "ER %", "ROUGE-L", "term precision %"):
+    for col in ("method", "items", "RA %", "ER %", "ROUGE-L", "term precision %", "s/phrase (median, max)"):
         table.add_column(col, justify="left" if col == "method" else "right")
     for name, row in result["rows"].items():
         table.add_row(name, f"{row['n']:.0f}", f"{row['RA']:.1f}", f"{row['ER']:.1f}", f"{row['ROUGE_L']:.3f}",
-                      f"{row['precision']:.1f}")  # fmt: skip
+                      f"{row['precision']:.1f}", f"{row['median_s']:.3f}, {row['max_s']:.2f}")  # fmt: skip
     console.print(table)
     from bisail.eval.bench_reasoning import PATTERNS
 

@@ -105,7 +105,10 @@ def evaluate(
 
     from bisail.tasks import get_task
 
+    import time
+
     scorer = rouge_scorer.RougeScorer(["rougeL"], use_stemmer=True)
+    seconds: list[float] = []
     ra, er, rouge, precision = [], [], [], []
     by_pattern: dict[str, list[float]] = {}
     scenes: dict[tuple[str, str], Any] = {}
@@ -115,6 +118,7 @@ def evaluate(
         if key not in scenes:
             scenes[key] = task.scene(0, item.variation)
         scene = scenes[key]
+        start = time.perf_counter()
         try:
             result = answer(item.feedback, scene)
         except EndpointError:
@@ -138,13 +142,17 @@ def evaluate(
                 er.append(float(_executable(result.objective, scene, task)))
                 chain = " ".join(item.chain.values())
                 rouge.append(scorer.score(chain, " ".join(result.steps.values()))["rougeL"].fmeasure)
+        seconds.append(time.perf_counter() - start)
         if item.pattern:
             by_pattern.setdefault(item.pattern, []).append(ra[-1])
         if on_progress:
             on_progress(k, len(items))
     row = {"RA": 100 * float(np.mean(ra)), "ER": 100 * float(np.mean(er or [0.0])),
            "ROUGE_L": float(np.mean(rouge or [0.0])), "precision": 100 * float(np.mean(precision or [0.0])),
-           "n": float(len(items))}  # fmt: skip
+           "n": float(len(items)),
+           # the answer's time per phrase after the first (which loads the models): median and slowest
+           "median_s": float(np.median(seconds[1:] or seconds or [0.0])),
+           "max_s": float(max(seconds[1:] or seconds or [0.0]))}  # fmt: skip
     for pattern in PATTERNS:
         if pattern in by_pattern:
             row[f"RA {pattern}"] = 100 * float(np.mean(by_pattern[pattern]))

@@ -63,7 +63,10 @@ def scene_summary(scene: Any) -> dict[str, str]:
         "regions": ", ".join(f"{k} [{_fmt(v[0])} .. {_fmt(v[1])}]" for k, v in scene.regions.items()),
         "points": ", ".join(["left", "right", *scene.held_points]),
         "hands": f"left {_fmt(scene.start.pos[0])}, right {_fmt(scene.start.pos[1])}",
-    }
+        "person": _fmt(scene.keypoints["person"]) if "person" in scene.keypoints else "an unknown place",
+        "holding": ", ".join(f"the {('left', 'right')[o.holder]} hand holds {o.name}"
+                             for o in scene.objects.values() if o.holder is not None) or "nothing",
+    }  # fmt: skip
 
 
 def scene_image(scene: Any, width: int = 640, height: int = 480) -> bytes:

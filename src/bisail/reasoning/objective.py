@@ -50,7 +50,9 @@ class Reach(_Term):
 
     kind: Literal["reach"] = "reach"
     point: str = Field(description="'left', 'right' (end effectors) or a held point such as 'bowl.center'.")
-    target: str = Field(description="A keypoint, region or object name of the scene.")
+    target: str = Field(
+        description="A keypoint, region or object name of the scene ('person' is where the person stands)."
+    )
     when: When = "end"
     tolerance: float = Field(0.0, ge=0, le=1, description="Distance (m) that counts as reached.")
 
@@ -102,7 +104,8 @@ class _Directed(_Term):
 
 
 class Offset(_Directed):
-    """Move ``point`` by ``distance`` along ``direction`` relative to the original motion."""
+    """Move ``point`` by ``distance`` along ``direction`` relative to the original motion (a point held by
+    the non-tool hand moves the held object: with an asym category the other hand follows it)."""
 
     kind: Literal["offset"] = "offset"
     point: str

@@ -28,6 +28,7 @@ from bisail.tasks.scene import HeldPoint, Scene, SceneObject, StartState
 from bisail.tasks.variations import Variation, load_variations
 
 HORIZON = 16
+PERSON = "person"  # the keypoint of the person's position in every scene
 
 
 @dataclass
@@ -121,6 +122,9 @@ class KitchenTask:
     category: ClassVar[Literal["sym", "asym"]]
     coordination: ClassVar[str]
     description: ClassVar[str]
+    # where the person who talks to the robot stands (world frame, head height): the operator's place at
+    # the near edge of the table, behind the line of the arm bases; "toward me" resolves against it
+    person_at: ClassVar[tuple[float, float, float]] = (-0.45, 0.0, 0.45)
     # Body pairs that may touch without that being a collision (the second hand on a carried pot's
     # handle, the sponge on the held plate); ``left_hand`` / ``right_hand`` stand for every body of
     # that gripper (the end-effector body and below).
@@ -168,7 +172,7 @@ class KitchenTask:
             task=self.name,
             embodiment=self.embodiment,
             objects=layout.objects,
-            keypoints=layout.keypoints,
+            keypoints={**layout.keypoints, PERSON: np.asarray(self.person_at, dtype=np.float64)},
             held_points=layout.held_points,
             regions=layout.regions,
             start=StartState(q0, layout.start_pos, layout.start_rot, layout.start_grip),

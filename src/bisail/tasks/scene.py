@@ -1,7 +1,8 @@
 """The ``Scene`` a task hands to the rest of the system: named objects, keypoints, regions, obstacles,
 the points that move with the grippers, and the skill's start state.
 
-Everything is numpy, float64, world frame (x forward, y left, z up, metres). Object names may hold
+Everything is numpy, float64, world frame (x forward, y left, z up, metres). Every task scene has
+the keypoint ``person``: where the person talking to the robot stands. Object names may hold
 dots (``shelf.top``); keypoint names are ``<object>.<where>`` (``shelf.top.center``, ``bowl.rim``).
 """
 

@@ -7,20 +7,22 @@
 version: 1
 general:
   default_distance: 0.05
+  # deictic_<side>: "toward me", "away from you" ... resolved against the person's / robot's position
   sides:
-    left: [left]
-    right: [right]
-    near: [near, front, closest to me, closer to me, toward me, towards me]
-    far: [far, back, away from me]
+    left: [left, deictic_left]
+    right: [right, deictic_right]
+    near: [near, front, closest to me, closer to me, toward me, towards me, deictic_near]
+    far: [far, back, rear, away from me, deictic_far]
   side_nouns: [side, half, part, end]
   side_directions: {left: left, right: right, near: backward, far: forward}
   directions:
-    left: [to the left, further left, more left, left]
-    right: [to the right, further right, more right, right]
+    left: [to the left, further left, more left, left, deictic_left]
+    right: [to the right, further right, more right, right, deictic_right]
     up: [higher, up, raise, lift]
     down: [lower, down]
-    backward: [closer to me, toward me, towards me, nearer]
-    forward: [further away, further from me, away from me]
+    backward: [closer to me, toward me, towards me, nearer, deictic_near]
+    forward: [further away, further from me, away from me, further back, to the back, toward the back,
+              towards the back, deictic_far, back]
   arms:
     uni_l: [use your left hand, with your left hand, only your left, left hand only, just the left arm]
     uni_r: [use your right hand, with your right hand, only your right, right hand only, just the right arm]
@@ -160,6 +162,8 @@ tasks:
     point: sponge.bottom
     surface: plate.surface
     nominal: []
+    goal_terms:  # what the skill is for, when the words change only who does it
+      - {kind: coverage, point: sponge.bottom, region: plate.surface, weight: 3.0}
     obstacle_above:
       - {kind: keep_away, point: right, obstacle: "{obstacle}", margin: 0.03}
       - {use_side: "{away}"}
@@ -246,6 +250,8 @@ tasks:
     point: spatula.tip
     surface: pan.surface
     nominal: []
+    goal_terms:
+      - {kind: coverage, point: spatula.tip, region: pan.surface, weight: 3.0}
     obstacle_above:
       - {kind: keep_away, point: spatula.tip, obstacle: "{obstacle}", margin: 0.03}
       - {use_side: "{away}"}

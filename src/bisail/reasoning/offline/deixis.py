@@ -1,0 +1,49 @@
+"""Deixis: "closer to me", "toward you", "the side facing away from me" resolved against where the
+person stands (the scene's ``person`` keypoint) and where the robot is (the midpoint of its arm
+bases, the world origin), from the point the change is about. The result is a named direction
+snapped to the dominant horizontal axis (and the side of a surface that lies that way), so the rest of
+the reasoner and the annotations speak of forward / backward / left / right as before.
+"""
+
+from __future__ import annotations
+
+import re
+from typing import Any
+
+import numpy as np
+
+from bisail.tasks.base import PERSON
+
+ROBOT = np.zeros(3)  # the world origin: midway between the arm bases, on the table top
+TOWARD = r"(?:toward|towards|closer to|nearer to|nearer|close to|nearest to|nearest|closest to|closest|next to|by|facing)"
+AWAY = r"(?:away from|further from|farther from|furthest from|farthest from|facing away from|far from)"
+ME = r"(?:me|us|myself|where i am|where i stand|my side)"
+YOU = r"(?:you|yourself|the robot|your body|your base)"
+SIDE_OF = {"backward": "near", "forward": "far", "left": "left", "right": "right"}
+
+
+def direction_to(target: np.ndarray, origin: np.ndarray) -> str:
+    """The named horizontal direction (forward, backward, left, right) nearest to ``target - origin``."""
+    d = np.asarray(target, dtype=float)[:2] - np.asarray(origin, dtype=float)[:2]
+    if abs(d[0]) >= abs(d[1]):
+        return "forward" if d[0] > 0 else "backward"
+    return "left" if d[1] > 0 else "right"
+
+
+def resolve(text: str, scene: Any, origin: np.ndarray) -> tuple[str, list[str]]:
+    """Rewrite the deictic phrases of a normalised clause as ``deictic_<side>`` words (a side the
+    lexicon knows, and through it a direction), measured from ``origin`` (3,); returns the text and
+    what was resolved."""
+    person = scene.keypoints.get(PERSON)
+    referents = [(ME, person), (YOU, ROBOT)]
+    said = []
+    for words, where in referents:
+        if where is None:
+            continue
+        toward = SIDE_OF[direction_to(where, origin)]
+        away = SIDE_OF[direction_to(origin + (origin - where), origin)]
+        for pattern, side in ((rf"\b{AWAY}\s+{words}\b", away), (rf"\b{TOWARD}\s+{words}\b", toward)):
+            for m in list(re.finditer(pattern, text))[::-1]:
+                said.append(f"{m.group(0)} -> {side}")
+                text = text[: m.start()] + f"deictic_{side}" + text[m.end() :]
+    return text, said[::-1]

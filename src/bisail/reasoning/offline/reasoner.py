@@ -1,0 +1,476 @@
+"""The offline reasoner: feedback -> the four ESA-CoT steps and an Objective, deterministic, grounded
+in the scene, no network. It runs as small steps, each its own module:
+
+1. ``text.tokenise``: bounds, other languages refused by name, clauses, "all right" is not a side;
+2. ``deixis.resolve``: "toward me" / "away from you" against the person's and the robot's positions;
+3. ``negation.apply``: "never on the right half" -> the left half, "not so high" -> lower;
+4. ``quantities.amounts``: "three inches", "half a centimetre" in metres (quantulum3, pint, word2number);
+5. grounding (here): the task's concepts, the obstacles the words name, a side of the work surface, a
+   plain direction — the lexicon (``reasoning/data/lexicon.yaml``) first, the sentence-embedding
+   layer (``embedding``) for what the lexicon does not know, with a threshold below which it refuses;
+6. ``coordination``: which arm the change moves, hence the category (a held object moved: asym);
+7. terms: assembled, deduplicated and validated into an ``Objective`` checked against the scene.
+
+What it cannot ground it says (``understood`` and ``ungrounded`` of the result); with nothing grounded
+it refuses with a one-line ``ReasoningError`` instead of guessing.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from bisail.reasoning.objective import Objective
+from bisail.reasoning.offline import coordination, deixis, embedding, negation, quantities
+from bisail.reasoning.offline.lexicon import fill, find, has, lexicon
+from bisail.reasoning.offline.text import ReasoningError, normalise, tokenise
+
+STOP = set(
+    "the a an it its is this that please to of and you your i me my so be there there's it's on in at for with just "
+    "one now".split()
+)
+RETURN = re.compile(r"\b(?:bring|pull|draw|take)\b(?:\s+\w+){0,3}?\s+back\b(?!\s+(?:of|half|side|part|edge))")
+OPPOSITE = {"left": "right", "right": "left", "near": "far", "far": "near"}
+ROLE_SWAP_NOTE = (
+    "the hands' roles would swap, which modulation cannot do online (each hand keeps its grasp): "
+    "re-grasp, or record a demonstration with the roles swapped"
+)
+
+
+@dataclass
+class Reasoning:
+    """An answer in the four ESA-CoT steps, the Objective, and what was (not) understood."""
+
+    steps: dict[str, str]
+    objective: Objective
+    understood: list[str] = field(default_factory=list)
+    ungrounded: list[str] = field(default_factory=list)
+    backend: str = "offline"
+
+    def text(self) -> str:
+        return "\n".join(f"{k}: {v}" for k, v in self.steps.items())
+
+
+@dataclass
+class Clause:
+    """One clause through the steps: its text after deixis and negation, where negation reaches,
+    the amounts it states and what it moves."""
+
+    text: str
+    said: str = ""  # the clause before deixis (negation applied): lexicon phrases such as "further from me"
+    scopes: tuple[tuple[int, int], ...] = ()
+    amounts: list[float] = field(default_factory=list)
+    mover: coordination.Mover = None
+    notes: list[str] = field(default_factory=list)
+
+
+class OfflineReasoner:
+    """``reason(feedback, scene) -> Reasoning`` (see the module docstring)."""
+
+    name = "offline"
+
+    def __init__(self, data: dict[str, Any] | None = None, embeddings: bool = True) -> None:
+        self.data = data or lexicon()
+        self.embeddings = embeddings
+
+    def _task(self, scene: Any) -> dict[str, Any]:
+        tasks = self.data["tasks"]
+        if scene.task not in tasks:
+            raise ReasoningError(
+                f"offline reasoning: no lexicon for task {scene.task!r} (expected one of {', '.join(tasks)})"
+            )
+        return tasks[scene.task]
+
+    def _names(self, name: str) -> list[str]:
+        """Words that refer to scene object ``name``: its own words and the lexicon's synonyms."""
+        words = [name.replace(".", " ").replace("_", " "), name.split(".")[0]]
+        return words + list(self.data["synonyms"].get(name.split(".")[0], []))
+
+    # -- the steps before grounding ----------------------------------------------------------------
+
+    def clauses(self, feedback: str, scene: Any, task: dict[str, Any]) -> list[Clause]:
+        """Steps 1-4 and the mover of each clause."""
+        utterance = tokenise(feedback)
+        origin = self._work_point(scene, task)
+        r = coordination.roles(scene, task, self.data["synonyms"])
+        out = []
+        for raw in utterance.clauses:
+            text, said = deixis.resolve(raw, scene, origin)
+            neg = negation.apply(text)
+            clause = Clause(neg.text, negation.apply(raw).text, neg.scopes,
+                            [a.metres for a in quantities.amounts(neg.text)], coordination.mover(neg.text, r),
+                            [*said, *neg.flipped])  # fmt: skip
+            out.append(clause)
+        return out
+
+    def _work_point(self, scene: Any, task: dict[str, Any]) -> np.ndarray:
+        if "surface" in task:
+            return np.asarray(scene.regions[task["surface"]]).mean(axis=0)
+        point = task["point"]
+        if point in scene.held_points:
+            return scene.held_start(point)
+        return scene.start.pos[0 if point == "left" else 1]
+
+    # -- grounding -----------------------------------------------------------------------------------
+
+    def reason(
+        self, feedback: str, scene: Any, nominal: list[str] | None = None, perceived: dict[str, Any] | None = None
+    ) -> Reasoning:
+        """Ground ``feedback`` in ``scene``. ``nominal`` names the objects of the unvaried scene (those
+        are fixtures, not news); by default every ``obstacle``-role object counts as news."""
+        task = self._task(scene)
+        clauses = self.clauses(feedback, scene, task)
+        r = coordination.roles(scene, task, self.data["synonyms"])
+        holder = [c for c in clauses if c.mover == "holder"]
+        rest = [c for c in clauses if c.mover not in ("holder", "swap")]
+        said: list[str] = []
+        understood: list[str] = [n for c in clauses for n in c.notes]
+        terms: list[dict[str, Any]] = []
+        keep_goal = True
+
+        # the held object moved by its hand: that hand's point, in the direction said
+        for c in holder:
+            t, u, s = self._held_move(c, scene, task, r, nominal)
+            terms += t
+            understood += u
+            said += s
+        tool_terms: list[dict[str, Any]] = []
+        if rest:
+            tool_terms, u, s, keep_goal = self._ground(rest, scene, task, nominal, allow_empty=bool(terms))
+            understood += u
+            said += s
+        terms += tool_terms
+        movers = [c.mover for c in clauses]
+        if "swap" in movers:
+            said.append(ROLE_SWAP_NOTE)
+            if not terms:
+                terms += task.get("goal_terms", task.get("nominal", []))
+            if not terms:
+                raise ReasoningError(f"offline reasoning: {ROLE_SWAP_NOTE} ({scene.task})")
+        if not terms:
+            known = [w for w in normalise(feedback).split() if w not in STOP]
+            raise ReasoningError(
+                f"offline reasoning: could not ground {feedback.strip()!r} in {scene.task} "
+                f"(understood: {', '.join(known[:8]) or 'nothing'}; name an object, a side, a direction or a height)"
+            )
+        if keep_goal:
+            terms += task.get("nominal", [])
+        arms = self._arms(" ".join(c.text for c in clauses))
+        changed = any(t.get("kind") != "reach" or t not in task.get("nominal", []) for t in tool_terms)
+        category = coordination.category(movers, task, arms, r, tool_terms=bool(holder) and changed)
+        clean, seen = [], set()
+        for t in terms:
+            t = {k: v for k, v in t.items() if k != "side"}
+            key = tuple(sorted((k, str(v)) for k, v in t.items() if k != "weight"))
+            if key not in seen:
+                seen.add(key)
+                clean.append(t)
+        rationale = "; ".join(said)[:2000]
+        objective = Objective.parse({"coordination": category, "terms": clean[:16], "rationale": rationale},
+                                    source="offline objective").check(scene)  # fmt: skip
+        steps = self._steps(feedback, scene, task, said, objective, perceived or {})
+        text = normalise(" ".join(c.text for c in clauses))
+        ungrounded = [w for w in text.split() if w not in STOP and not any(w in u.split() for u in understood)]
+        return Reasoning(steps, objective, understood, ungrounded)
+
+    def _held_move(self, c: Clause, scene: Any, task: dict[str, Any], r: Any, nominal: list[str] | None) -> tuple:
+        """Terms of a clause that moves the held object: keep it from an obstacle the clause names, or
+        move it the way the clause says."""
+        terms, understood, said = [], [], []
+        point = r.holder_point
+        for obj, word in self._news(c.text, scene, nominal):
+            terms.append({"kind": "keep_away", "point": point, "obstacle": obj.name, "margin": 0.05, "weight": 2.0})
+            understood.append(word)
+            said.append(f"keep the held {point} away from the {obj.name}")
+        if not terms:
+            direction, word = self._direction(c.text)
+            if direction is not None:
+                distance = c.amounts[0] if c.amounts else self.data["general"]["default_distance"]
+                terms.append({"kind": "offset", "point": point, "direction": direction, "distance": distance,
+                              "weight": 2.0})  # fmt: skip
+                understood.append(word)
+                said.append(f"move the held object ({point}) {distance * 100:.3g} cm {direction}; the other hand follows")
+        return terms, understood, said
+
+    def _direction(self, text: str) -> tuple[str | None, str]:
+        """The first plain direction the words say ("higher", "to the left", "back" ...); "bring it
+        back" is toward the robot, "further back" away from it."""
+        m = RETURN.search(text)
+        if m is not None:
+            return "backward", m.group(0).strip()
+        hits = []
+        for direction, words in self.data["general"]["directions"].items():
+            for w in words:
+                m = find(text, w)
+                if m is not None:
+                    hits.append((m.start(), -len(w), direction, w))
+        if not hits:
+            return None, ""
+        _, _, direction, word = min(hits)
+        return direction, word
+
+    def _ground(self, clauses: list[Clause], scene: Any, task: dict[str, Any], nominal: list[str] | None,
+                allow_empty: bool) -> tuple:  # fmt: skip
+        """The tool's terms from the clauses that do not move the held object: concepts, obstacles,
+        sides, a plain direction (lexicon first, then the embedding layer)."""
+        text = normalise(" ".join(c.text for c in clauses))
+        scopes = []
+        offset = 1
+        for c in clauses:  # the clauses' negation scopes, in the joined text
+            inner = c.text.strip()
+            scopes += [(a - 1 + offset, b - 1 + offset) for a, b in c.scopes]
+            offset += len(inner) + 1
+        general = self.data["general"]
+        terms: list[dict[str, Any]] = []
+        understood: list[str] = []
+        said: list[str] = []
+        keep_goal = True
+        news = self._news(text, scene, nominal)
+
+        # the task's concepts (a concept the words rule out keeps the task's own goal)
+        exclusive, ruled_out = False, False
+        before_deixis = normalise(" ".join(c.said for c in clauses))
+        for concept in task.get("concepts", []):
+            hit = self._concept_hit(text, concept, scopes) or self._concept_hit(before_deixis, concept, [])
+            if hit is None or any(has(text, p) for p in concept.get("unless", [])):
+                continue
+            if hit == "negated":
+                ruled_out |= concept.get("goal", False)
+                continue
+            if concept.get("unless_news", False) and news:
+                continue
+            terms += concept["terms"]
+            understood.append(hit)
+            said.append(concept["means"])
+            keep_goal &= not concept.get("goal", False)
+            exclusive |= concept.get("exclusive", False)
+            if exclusive:
+                break
+
+        # obstacles: what the words name, by where they are
+        sides = self._sides(text)
+        side_word = sides[0] if sides else None
+        for obj, word in news:
+            where = self._where(obj, scene, task)
+            away = self._away(obj, scene, task)
+            named = [s for s in sides if s != OPPOSITE[away]]  # a side for the work, not the obstacle's
+            away = named[0] if named else away
+            values = {"obstacle": obj.name, "away": away, "away_direction": general["side_directions"][away]}
+            rule = task.get(f"obstacle_{where}", task.get("obstacle", []))
+            for t in fill(rule, values):
+                terms += self._side_terms(task, t["use_side"]) if "use_side" in t else [t]
+            understood.append(word)
+            said.append(
+                f"{'pass over' if where == 'in_path' and 'pass_above' in str(rule) else 'keep away from'} "
+                f"the {obj.name} ({where.replace('_', ' ')})"
+            )
+            if where == "on_surface" and task.get("obstacle_on_surface_goal", False):
+                keep_goal = False
+            if "use_side" in str(rule):
+                side_word = None  # the side is used up by the obstacle rule
+                keep_goal = False
+
+        # a side of the work surface
+        side_terms = self._side_terms(task, side_word) if side_word else []
+        if (
+            side_terms
+            and not exclusive
+            and (task.get("bare_sides", False) or any(has(text, w) for w in general["side_nouns"]))
+        ):
+            terms += side_terms
+            understood.append(side_word)
+            said.append(f"work on the {side_word} side")
+            keep_goal &= not task.get("side_changes_goal", False)
+
+        # a plain direction ("more to the left", "higher", "5 cm closer")
+        stated = next((a for c in clauses for a in c.amounts), None)
+        plain = False
+        if not terms or (stated is not None and not any(t.get("kind") == "offset" for t in terms)):
+            direction, word = self._direction(text)
+            if direction is not None:
+                distance = stated or general["default_distance"]
+                understood.append(word)
+                terms.append({"kind": "offset", "point": task["point"], "direction": direction, "distance": distance,
+                              "weight": 2.0})  # fmt: skip
+                said.append(f"move {distance * 100:.3g} cm {direction}")
+                plain = not terms[:-1]
+
+        # a bare direction word with no amount may be shorthand for a concept near in meaning
+        bare = plain and stated is None and not news
+        if bare and self.embeddings:
+            for c in clauses:
+                match = self._nearest_concept(c.text, task, news)
+                if match is not None and match.score >= embedding.STRONG and not negation.negated(c.scopes, 1):
+                    concept = task["concepts"][int(match.key)]
+                    terms = list(concept["terms"])
+                    understood.append(f"{c.text.strip()} ~ {match.phrase} ({match.score:.2f})")
+                    said[-1] = concept["means"]
+                    keep_goal &= not concept.get("goal", False)
+                    break
+
+        # what the lexicon does not know: the nearest concept in meaning, above the threshold
+        if not terms and self.embeddings:
+            for c in clauses:
+                match = self._nearest_concept(c.text, task, news)
+                if match is None:
+                    continue
+                concept = task["concepts"][int(match.key)]
+                if negation.negated(c.scopes, 1):  # "anywhere but the upper board": ruled out
+                    ruled_out |= concept.get("goal", False)
+                    continue
+                terms += concept["terms"]
+                understood.append(f"{c.text.strip()} ~ {match.phrase} ({match.score:.2f})")
+                said.append(concept["means"])
+                keep_goal &= not concept.get("goal", False)
+                break
+        if ruled_out and not terms:
+            terms += task.get("nominal", [])
+            said.append("the ruled-out place leaves the task's own goal")
+            understood.append("ruled out")
+            keep_goal = False
+        if stated is not None and terms:  # "3 cm to the left": a stated amount sets every offset's distance
+            terms = [{**t, "distance": stated} if t.get("kind") == "offset" else t for t in terms]
+            understood.append(f"{stated * 100:g} cm")
+        if not terms and not allow_empty:
+            return [], understood, said, keep_goal
+        return terms, understood, said, keep_goal
+
+    def _concept_hit(self, text: str, concept: dict[str, Any], scopes: list[tuple[int, int]]) -> str | None:
+        """The concept's phrase the words say, "negated" when a goal concept ("the top shelf") is said
+        only inside a negation (a phrase that holds its own negation, "don't drop", is the concept
+        itself), or None."""
+        negated_hit = False
+        for phrase in concept["when"]:
+            m = find(text, phrase)
+            if m is None:
+                continue
+            if not concept.get("goal", False) or negation.CUE.search(phrase) or not negation.negated(scopes, m.start()):
+                return phrase  # a constraint's phrase ("past the edge") already means what is unwanted
+            negated_hit = True
+        return "negated" if negated_hit else None
+
+    def _nearest_concept(self, text: str, task: dict[str, Any], news: list) -> embedding.Match | None:
+        candidates = {
+            str(i): [c["means"], *c["when"]]
+            for i, c in enumerate(task.get("concepts", []))
+            if not (c.get("unless_news", False) and news)
+        }
+        return embedding.nearest([text.strip()], candidates, embedding.CONCEPT_THRESHOLD, embedding.MARGIN)
+
+    def _news(self, text: str, scene: Any, nominal: list[str] | None) -> list[tuple[Any, str]]:
+        """The objects the skill did not know (obstacles) that the words name, with the word; an
+        obstacle at the goal also counts when the words say the place is taken. A word the lexicon
+        does not have for the object may still name it by meaning (the embedding layer)."""
+        found = []
+        candidates = [o for o in scene.objects.values() if o.holder is None
+                      and (o.role == "obstacle" or (nominal is not None and o.name not in nominal))]  # fmt: skip
+        for obj in candidates:
+            word = next((w for w in self._names(obj.name) if has(text, w)), None)
+            if word is None and any(has(text, w) for w in self.data["general"]["taken"]):
+                if self._where(obj, scene, self._task(scene)) == "on_surface":
+                    word = "taken"
+            if word is not None:
+                found.append((obj, word))
+        missing = [o for o in candidates if o not in [f[0] for f in found]]
+        if missing and self.embeddings:
+            found += self._news_by_meaning(text, scene, missing)
+        return found
+
+    def _news_by_meaning(self, text: str, scene: Any, missing: list[Any]) -> list[tuple[Any, str]]:
+        """A content word (or two) of the text nearest in meaning to an unnamed obstacle, and nearer to
+        it than to every other object of the scene."""
+        words = [w for w in text.split() if w not in STOP and len(w) > 2 and not w.startswith("deictic")]
+        grams = words + [f"{a} {b}" for a, b in zip(words, words[1:], strict=False)]
+        if not grams:
+            return []
+        out = []
+        every = {o.name: self._names(o.name) for o in scene.objects.values()}
+        for obj in missing:
+            match = embedding.nearest(grams, {obj.name: every[obj.name]}, embedding.OBJECT_THRESHOLD)
+            if match is None:
+                continue
+            word = match.query
+            rival = embedding.nearest([word], {k: v for k, v in every.items() if k != obj.name}, match.score)
+            if rival is None:
+                out.append((obj, word))
+        return out
+
+    def _where(self, obj: Any, scene: Any, task: dict[str, Any]) -> str:
+        """``above`` the hands, ``on_surface`` (on the work surface or at the goal) or ``in_path``."""
+        half = obj.size[2] if obj.shape == "box" else obj.size[1]
+        if obj.pos[2] - half > scene.start.pos[:, 2].max():
+            return "above"
+        if "surface" in task:
+            box = np.asarray(scene.regions[task["surface"]])
+            if np.all(obj.pos[:2] >= box[0, :2] - 0.02) and np.all(obj.pos[:2] <= box[1, :2] + 0.02):
+                return "on_surface"
+        if "goal" in task and np.linalg.norm(obj.pos[:2] - scene.keypoints[task["goal"]][:2]) < 0.12:
+            return "on_surface"
+        return "in_path"
+
+    def _away(self, obj: Any, scene: Any, task: dict[str, Any]) -> str:
+        """The side of the work surface (or goal) away from the obstacle."""
+        if "surface" in task:
+            centre = np.asarray(scene.regions[task["surface"]]).mean(axis=0)
+        else:
+            centre = scene.keypoints.get(task.get("goal", ""), obj.pos)
+        d = obj.pos[:2] - centre[:2]
+        if abs(d[0]) >= abs(d[1]):
+            return "near" if d[0] > 0 else "far"
+        return "right" if d[1] > 0 else "left"
+
+    def _sides(self, text: str) -> list[str]:
+        """The sides the words name (left, right, near, far), in the order they are said."""
+        found = []
+        for side, words in self.data["general"]["sides"].items():
+            for w in words:
+                for m in re.finditer(r"\b" + re.escape(w) + r"\b", text):
+                    found.append((m.start(), side))
+        return [side for _, side in sorted(found)]
+
+    def _side_terms(self, task: dict[str, Any], side: str) -> list[dict[str, Any]]:
+        template = task.get("sides", {}).get(side)
+        if template is None:
+            return []
+        direction = self.data["general"]["side_directions"][side]
+        return [{**t, "side": True} for t in fill(template, {"side": side, "direction": direction})]
+
+    def _arms(self, text: str) -> str | None:
+        for category, words in self.data["general"]["arms"].items():
+            if any(has(text, w) for w in words):
+                return category
+        return None
+
+    def _steps(
+        self, feedback: str, scene: Any, task: dict[str, Any], said: list[str], objective: Objective, perceived: dict
+    ) -> dict:
+        names = {n for t in objective.terms for n in (getattr(t, "target", None), getattr(t, "obstacle", None),
+                                                      getattr(t, "region", None)) if n}  # fmt: skip
+        points = []
+        for n in sorted(names):
+            p = scene.keypoints.get(n)
+            if p is None and n in scene.regions:
+                p = np.asarray(scene.regions[n]).mean(axis=0)
+            if p is None and n in scene.objects:
+                p = scene.objects[n].pos
+            if p is not None:
+                points.append(f"{n} at ({p[0]:.2f}, {p[1]:.2f}, {p[2]:.2f})")
+        for n in sorted(names):  # what the cameras saw of the objects the terms name
+            for suffix in ("top", "highest"):
+                p = perceived.get(f"{n}.{suffix}")
+                if p is not None:
+                    points.append(f"perceived {n}.{suffix} at ({p[0]:.2f}, {p[1]:.2f}, {p[2]:.2f})")
+        hands = zip(("left", "right"), scene.start.pos, strict=True)
+        ee = ", ".join(f"{side} hand at ({p[0]:.2f}, {p[1]:.2f}, {p[2]:.2f})" for side, p in hands)
+        if deixis.PERSON in scene.keypoints:
+            p = scene.keypoints[deixis.PERSON]
+            ee += f", the person at ({p[0]:.2f}, {p[1]:.2f}, {p[2]:.2f})"
+        return {
+            "intent": f"the user says {feedback.strip()!r}: " + "; ".join(said),
+            "context": f"{scene.task}: {task['context']}; coordination {objective.coordination}",
+            "augmentation": "; ".join([ee, *points]),
+            "objective": objective.rationale,
+        }

@@ -1,0 +1,143 @@
+"""Step 1 of the offline reasoner: the words. Bounds and cleans the feedback, tells other languages
+apart, splits it into clauses and takes out what only sounds like a direction ("all right", "right
+there": not a side).
+
+``tokenise(feedback) -> Utterance``: ``text`` (lower case, letters, digits and ``.`` ``'`` only, one
+space between words, a space at either end so phrases match on word boundaries) and ``clauses`` (the
+same, one per clause, split at punctuation and at "and then" / "then" / "and" before a verb).
+"""
+
+from __future__ import annotations
+
+import re
+import unicodedata
+from dataclasses import dataclass
+
+from bisail.core.errors import ObjectiveError
+
+MAX_CHARS = 2000
+LANGUAGE_NAMES = {
+    "fr": "French", "de": "German", "es": "Spanish", "it": "Italian", "pt": "Portuguese", "nl": "Dutch",
+    "sv": "Swedish", "da": "Danish", "no": "Norwegian", "fi": "Finnish", "pl": "Polish", "cs": "Czech",
+    "ru": "Russian", "uk": "Ukrainian", "tr": "Turkish", "ro": "Romanian", "hu": "Hungarian", "el": "Greek",
+    "zh-cn": "Chinese", "zh-tw": "Chinese", "ja": "Japanese", "ko": "Korean", "ar": "Arabic", "he": "Hebrew",
+    "hi": "Hindi", "ca": "Catalan", "id": "Indonesian", "vi": "Vietnamese", "th": "Thai",
+}  # fmt: skip
+# words that start a new clause after "and" / "then" (so "salt and pepper" stays one clause)
+VERBS = set(
+    "put set place lift raise lower move bring slide push pull keep hold go stay stir wipe clean cut slice flip "
+    "turn carry avoid make use do shift press drop leave land aim work scrub mind watch stop take give tilt".split()
+)
+# "right" that is not a side: an interjection or an intensifier ("right there", "right above")
+NOT_A_SIDE = re.compile(
+    r"\b(?:all right|alright|that's right|thats right|right away|right now|right then)\b"
+    r"|^\s*right\b(?=\s*$)"
+    r"|\bright(?=\s+(?:there|here|away|above|below|next|under|over|up|down|beside|behind|in front|on top|through)\b)"
+)
+
+
+class ReasoningError(ObjectiveError):
+    """Feedback the reasoning stage cannot ground in the scene (one line: what it understood)."""
+
+
+@dataclass(frozen=True)
+class Utterance:
+    feedback: str  # as said, stripped
+    text: str  # normalised, the interjections taken out
+    clauses: tuple[str, ...]  # normalised, in the order said
+
+
+def normalise(text: str) -> str:
+    text = unicodedata.normalize("NFKC", text).lower().replace("’", "'")
+    text = re.sub(r"[^a-z0-9.' ]+", " ", text)
+    return " " + re.sub(r"\s+", " ", text).strip() + " "
+
+
+def _clean_side_words(clause: str) -> str:
+    return normalise(NOT_A_SIDE.sub(" ", clause))
+
+
+def split_clauses(text: str) -> list[str]:
+    """Clauses at ``, ; . ! ?`` and at "and then", "then", "and" / "but" followed by a verb."""
+    parts = re.split(r"[,;!?]|\.(?!\d)|\band then\b|\bthen\b|\bafter that\b", text.lower().replace("’", "'"))
+    out = []
+    for part in parts:
+        words = part.split()
+        start = 0
+        for k, w in enumerate(words):
+            if w in ("and", "but") and k + 1 < len(words) and words[k + 1] in VERBS | {"separately", "also"}:
+                out.append(" ".join(words[start:k]))
+                start = k + 1
+        out.append(" ".join(words[start:]))
+    return [c for c in (_clean_side_words(p) for p in out) if c.strip()]
+
+
+def detect_language(text: str) -> str:
+    """An ISO code of the language the words are in ("en" when they are English or too few to tell)."""
+    letters = [c for c in text if c.isalpha()]
+    if not letters:
+        return "en"
+    if sum(ord(c) > 0x24F for c in letters) > len(letters) / 2:  # mostly non-Latin script
+        return _langdetect(text) or "und"
+    words = re.findall(r"[a-zA-Z\u00C0-\u024F']+", text)
+    if len(words) < 3:
+        return "en"
+    code = _langdetect(text)
+    if code is None or code == "en":
+        return "en"
+    # Latin-script text: only refuse when English words are rare in it (names like "steak" are shared)
+    english = sum(w.lower() in _english_words() for w in words)
+    return code if english <= len(words) / 3 else "en"
+
+
+def _langdetect(text: str) -> str | None:
+    from langdetect import DetectorFactory, detect_langs
+    from langdetect.lang_detect_exception import LangDetectException
+
+    DetectorFactory.seed = 0  # langdetect samples; a fixed seed makes it deterministic
+    try:
+        best = detect_langs(text)[0]
+    except LangDetectException:
+        return None
+    return best.lang if best.prob >= 0.7 else None
+
+
+_ENGLISH: set[str] = set()
+
+
+def _english_words() -> set[str]:
+    """English function words and the lexicon's own words (a short word list is enough to tell
+    English kitchen talk from another language's)."""
+    if not _ENGLISH:
+        from bisail.reasoning.offline.lexicon import lexicon
+
+        _ENGLISH.update(
+            "the a an it its is this that please to of and you your i me my so be there it's on in at for with "
+            "just one now not no don't do more less bit little over under up down left right back front near far "
+            "side half top bottom higher lower put set move keep stay go make cut slice stir wipe flip lift hold "
+            "bring slide away toward towards from into onto off around again too very".split()
+        )
+        _ENGLISH.update(w for w in re.findall(r"[a-z']+", str(lexicon())) if len(w) > 2)
+    return _ENGLISH
+
+
+def tokenise(feedback: object) -> Utterance:
+    """Bound and clean ``feedback``; refuse it (``ReasoningError``, one line) when it is empty, too
+    long, or in another language than English."""
+    if not isinstance(feedback, str) or not feedback.strip():
+        raise ReasoningError("feedback: expected some words")
+    if len(feedback) > MAX_CHARS:
+        raise ReasoningError(f"feedback: {len(feedback)} characters, more than the {MAX_CHARS} accepted")
+    stripped = "".join(c if c.isprintable() else " " for c in feedback).strip()
+    if not stripped:
+        raise ReasoningError("feedback: expected some words (got only control characters)")
+    code = detect_language(stripped)
+    if code != "en":
+        name = LANGUAGE_NAMES.get(code, code)
+        raise ReasoningError(
+            f"offline reasoning: the feedback looks {name} ({code}); the offline reasoner understands English "
+            "only: say it in English, or use an LLM backend (--backend openai), which reads other languages"
+        )
+    clauses = tuple(split_clauses(stripped))
+    text = normalise(" ".join(clauses)) if clauses else normalise(stripped)
+    return Utterance(stripped, text, clauses or (text,))
