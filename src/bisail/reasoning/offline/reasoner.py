@@ -123,6 +123,8 @@ class OfflineReasoner:
         are fixtures, not news); by default every ``obstacle``-role object counts as news."""
         task = self._task(scene)
         clauses = self.clauses(feedback, scene, task)
+        if self.embeddings:
+            embedding.encoder()  # loaded once, by the first phrase, so every later one is quick
         r = coordination.roles(scene, task, self.data["synonyms"])
         holder = [c for c in clauses if c.mover == "holder"]
         rest = [c for c in clauses if c.mover not in ("holder", "swap")]
