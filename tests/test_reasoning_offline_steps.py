@@ -9,8 +9,7 @@ import numpy as np
 import pytest
 
 from bisail.reasoning.dataset import term_key
-from bisail.reasoning.offline import OfflineBackend, OfflineReasoner, ReasoningError
-from bisail.reasoning.offline import deixis, negation, quantities
+from bisail.reasoning.offline import OfflineBackend, OfflineReasoner, ReasoningError, deixis, negation, quantities
 from bisail.reasoning.offline.text import normalise, split_clauses, tokenise
 from bisail.tasks import get_task
 
@@ -98,7 +97,9 @@ def test_deixis_resolves_against_the_persons_keypoint(scenes):
     text, _ = deixis.resolve(normalise("away from me"), scene, origin)
     assert "deictic_far" in text
     # moved to the person's left, "toward me" is to the left: resolved from geometry, not a word list
-    moved = type(scene)(**{**scene.__dict__, "keypoints": {**scene.keypoints, "person": origin + [0.0, 2.0, 0.0]}})
+    moved = type(scene)(
+        **{**scene.__dict__, "keypoints": {**scene.keypoints, "person": origin + np.array([0.0, 2.0, 0.0])}}
+    )
     assert "deictic_left" in deixis.resolve(normalise("toward me"), moved, origin)[0]
 
 

@@ -101,11 +101,11 @@ def evaluate(
     and ``RA <pattern>`` per pattern when the items have patterns. An item that expects a refusal
     (``refuse``) is right when the answer is a one-line error naming the language; it is left out of
     ER, precision and ROUGE-L, which are about objectives."""
+    import time
+
     from rouge_score import rouge_scorer
 
     from bisail.tasks import get_task
-
-    import time
 
     scorer = rouge_scorer.RougeScorer(["rougeL"], use_stemmer=True)
     seconds: list[float] = []

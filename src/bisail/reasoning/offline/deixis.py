@@ -15,7 +15,9 @@ import numpy as np
 from bisail.tasks.base import PERSON
 
 ROBOT = np.zeros(3)  # the world origin: midway between the arm bases, on the table top
-TOWARD = r"(?:toward|towards|closer to|nearer to|nearer|close to|nearest to|nearest|closest to|closest|next to|by|facing)"
+TOWARD = (
+    r"(?:toward|towards|closer to|nearer to|nearer|close to|nearest to|nearest|closest to|closest|next to|by|facing)"
+)
 AWAY = r"(?:away from|further from|farther from|furthest from|farthest from|facing away from|far from)"
 ME = r"(?:me|us|myself|where i am|where i stand|my side)"
 YOU = r"(?:you|yourself|the robot|your body|your base)"

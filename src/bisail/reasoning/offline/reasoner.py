@@ -17,6 +17,7 @@ it refuses with a one-line ``ReasoningError`` instead of guessing.
 
 from __future__ import annotations
 
+import itertools
 import re
 from dataclasses import dataclass, field
 from typing import Any
@@ -194,7 +195,7 @@ class OfflineReasoner:
                 terms.append({"kind": "offset", "point": point, "direction": direction, "distance": distance,
                               "weight": 2.0})  # fmt: skip
                 understood.append(word)
-                said.append(f"move the held object ({point}) {distance * 100:.3g} cm {direction}; the other hand follows")
+                said.append(f"move the held object ({point}) {distance * 100:.3g} cm {direction}; the other follows")
         return terms, understood, said
 
     def _direction(self, text: str) -> tuple[str | None, str]:
@@ -385,7 +386,7 @@ class OfflineReasoner:
         """A content word (or two) of the text nearest in meaning to an unnamed obstacle, and nearer to
         it than to every other object of the scene."""
         words = [w for w in text.split() if w not in STOP and len(w) > 2 and not w.startswith("deictic")]
-        grams = words + [f"{a} {b}" for a, b in zip(words, words[1:], strict=False)]
+        grams = words + [f"{a} {b}" for a, b in itertools.pairwise(words)]
         if not grams:
             return []
         out = []
