@@ -117,12 +117,25 @@ def bench_reasoning_cmd(
 
         result = bench_reasoning(llm, rows, progress)
     table = Table(title=f"Table I: {result['test_items']} test items, {result['demonstrations']} demonstrations")
-    for col in ("method", "items", "RA %", "ER %", "ROUGE-L", "term precision %"):
+    for col in ("method", "items", "RA %", "ER %", "ROUGE-L", "term precision %", "s/phrase (median, max)"):
         table.add_column(col, justify="left" if col == "method" else "right")
     for name, row in result["rows"].items():
         table.add_row(name, f"{row['n']:.0f}", f"{row['RA']:.1f}", f"{row['ER']:.1f}", f"{row['ROUGE_L']:.3f}",
-                      f"{row['precision']:.1f}")  # fmt: skip
+                      f"{row['precision']:.1f}", f"{row['median_s']:.3f}, {row['max_s']:.2f}")  # fmt: skip
     console.print(table)
+    from bisail.eval.bench_reasoning import PATTERNS
+
+    patterned = {name: row for name, row in result["rows"].items() if any(f"RA {p}" in row for p in PATTERNS)}
+    if patterned:
+        kinds = [p for p in PATTERNS if any(f"RA {p}" in row for row in patterned.values())]
+        by = Table(title="RA % per kind of phrasing (items)")
+        by.add_column("method")
+        for p in kinds:
+            by.add_column(p.replace("_", " "), justify="right")
+        for name, row in patterned.items():
+            by.add_row(name, *(f"{row[f'RA {p}']:.0f} ({row[f'n {p}']:.0f})" if f"RA {p}" in row else "-"
+                               for p in kinds))  # fmt: skip
+        console.print(by)
     if llm is None:
         console.print(
             "LLM rows: set BISAIL_LLM_MODEL (and BISAIL_LLM_BASE_URL, OPENAI_API_KEY) and pass --backend openai"
