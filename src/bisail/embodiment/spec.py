@@ -77,8 +77,14 @@ class Gripper(_Strict):
         return self
 
 
+PositiveRate = Annotated[float, Field(gt=0, le=1e4)]  # rad/s or rad/s^2 (m/s, m/s^2 for a prismatic joint)
+
+
 class ArmSpec(_Strict):
-    """One arm. ``model``/``base`` only when each arm is its own file (e.g. one URDF used twice)."""
+    """One arm. ``model``/``base`` only when each arm is its own file (e.g. one URDF used twice).
+    ``max_velocity`` (rad/s) and ``max_acceleration`` (rad/s^2), one per joint, are what the safety
+    gate holds every executed motion to (MuJoCo models carry no velocity limits); ``min_position`` /
+    ``max_position`` (rad) narrow the model's joint ranges for the gate (a maker's published limits)."""
 
     joints: list[str] = Field(min_length=1)
     ee: EndEffector
@@ -86,11 +92,23 @@ class ArmSpec(_Strict):
     home: list[float] | None = None
     model: str | None = None
     base: Pose | None = None
+    max_velocity: list[PositiveRate] | None = None
+    max_acceleration: list[PositiveRate] | None = None
+    min_position: list[Metres] | None = None
+    max_position: list[Metres] | None = None
 
     @model_validator(mode="after")
     def _home_length(self) -> ArmSpec:
         if self.home is not None and len(self.home) != len(self.joints):
             raise ValueError(f"home has {len(self.home)} values for {len(self.joints)} joints")
+        for key in ("max_velocity", "max_acceleration", "min_position", "max_position"):
+            values = getattr(self, key)
+            if values is not None and len(values) != len(self.joints):
+                raise ValueError(f"{key} has {len(values)} values for {len(self.joints)} joints")
+        if self.min_position is not None and self.max_position is not None:
+            for name, lo, hi in zip(self.joints, self.min_position, self.max_position, strict=True):
+                if not lo < hi:
+                    raise ValueError(f"joint {name!r}: min_position {lo:g} is not below max_position {hi:g}")
         repeated = sorted({j for j in self.joints if self.joints.count(j) > 1})
         if repeated:
             raise ValueError(f"joint {repeated[0]!r} is listed twice")
@@ -108,6 +126,19 @@ class Table(_Strict):
     thickness: float = 0.04
 
 
+class Box(_Strict):
+    """An axis-aligned box in the world frame (m): ``min`` and ``max`` corners."""
+
+    min: Vec3
+    max: Vec3
+
+    @model_validator(mode="after")
+    def _ordered(self) -> Box:
+        if not all(lo < hi for lo, hi in zip(self.min, self.max, strict=True)):
+            raise ValueError(f"expected min < max on every axis, got min {list(self.min)} and max {list(self.max)}")
+        return self
+
+
 class RobotSpec(_Strict):
     """A dual-arm robot: either one ``model`` holding both arms, or one ``model`` per arm."""
 
@@ -117,6 +148,8 @@ class RobotSpec(_Strict):
     remove_bodies: list[str] = []
     arms: dict[Literal["left", "right"], ArmSpec]
     table: Table | None = None
+    # Where the end effectors may go (the safety gate's workspace box); default: over the table.
+    workspace: Box | None = None
     source: Path | None = None  # the file this was read from; relative paths resolve against it
 
     @model_validator(mode="after")
