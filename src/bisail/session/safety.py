@@ -189,6 +189,7 @@ class Violation:
     joint: str | None = None
     bodies: tuple[str, str] | None = None
     count: int = 1  # states at which this check fails
+    pairs: tuple[tuple[str, str], ...] = ()  # a collision check's every body pair in contact (first: ``bodies``)
 
     def describe(self) -> str:
         what = f" {self.joint}" if self.joint else f" {self.bodies[0]} - {self.bodies[1]}" if self.bodies else ""
@@ -198,6 +199,7 @@ class Violation:
             f"{self.check}{what} at state {self.state} (t {self.time:.2f} s, step {self.step:.2f}): "
             f"{self.value:.4g} {self.unit} against {self.limit:.4g}"
             + (f" ({self.count} states)" if self.count > 1 else "")
+            + (f"; also {', '.join(f'{a} - {b}' for a, b in self.pairs[1:4])}" if len(self.pairs) > 1 else "")
         )
 
 
@@ -316,8 +318,9 @@ class SafetyGate:
             if hits:
                 deepest_first = min(hits, key=lambda c: (c[0], -c[4]))
                 state = deepest_first[0]
+                pairs = tuple(dict.fromkeys([tuple(deepest_first[2:4])] + [(c[2], c[3]) for c in hits]))
                 found.append(place.at(check, state, deepest_first[4], 0.0, "m deep", bodies=deepest_first[2:4],
-                                      count=len({c[0] for c in hits})))  # fmt: skip
+                                      count=len({c[0] for c in hits}), pairs=pairs))  # fmt: skip
         # workspace and tracking, on the achieved end-effector poses
         pos, rot = robot.fk(q)  # (T, 2, 3), (T, 2, 3, 3)
         box = limits.workspace
@@ -350,10 +353,11 @@ class _Placer:
         self.traj, self.names = traj, joint_names
 
     def at(self, check: str, state: int, value: float, limit: float, unit: str, joint: str | None = None,
-           bodies: tuple[str, str] | None = None, count: int = 1) -> Violation:  # fmt: skip
+           bodies: tuple[str, str] | None = None, count: int = 1, pairs: tuple = ()) -> Violation:  # fmt: skip
         t = self.traj
         return Violation(check, state, state * t.dt, state / t.substeps, float(value), float(limit), unit, joint,
-                         None if bodies is None else (str(bodies[0]), str(bodies[1])), count)  # fmt: skip
+                         None if bodies is None else (str(bodies[0]), str(bodies[1])), count,
+                         tuple((str(a), str(b)) for a, b in pairs))  # fmt: skip
 
     def joint(self, check: str, excess: np.ndarray, values: np.ndarray, limits: np.ndarray, unit: str) -> Violation:
         """The first state where ``excess (T, nq) > 0``, at its worst joint there."""
