@@ -13,6 +13,7 @@ from rich.markup import escape
 from rich.table import Table
 
 from bisail.cli.common import MAX_SEED, JsonOpt, app, bench_app, console, progress_bar, write_json
+from bisail.cli.safety import DurationOpt
 from bisail.core.files import check_output
 
 TaskOpt = Annotated[str, typer.Option("--task", help="A task name (bisail task list); 'all' for bench modulation.")]
@@ -82,13 +83,19 @@ def adapt_cmd(
     out: Annotated[Path, typer.Option(help="Folder for the video, the plot and report.json.")] = Path("out/adapt"),
     video: Annotated[bool, typer.Option(help="Render original vs adapted (headless MuJoCo).")] = True,
     overrides: SetOpt = None,
+    export: Annotated[
+        Path | None, typer.Option(help="The last round's executed motion as a timed joint trajectory (.json, .csv).")
+    ] = None,
+    duration: DurationOpt = 12.0,
 ) -> None:
     """Adapt the task's skill: to what a person says (--feedback: reason, modulate, execute, reflect,
-    up to --retries more rounds), to a variation's annotated objective, or to an Objective file."""
+    up to --retries more rounds), to a variation's annotated objective, or to an Objective file. Every
+    round's motion passes the safety gate before it is executed (else the best passing candidate of
+    the final population, else the original; nothing when none passes)."""
     import torch
 
     from bisail.cli.reasoning import make_backend, print_reasoning
-    from bisail.core.errors import ObjectiveError, TaskError
+    from bisail.core.errors import ConfigError, ObjectiveError, TaskError
     from bisail.core.files import read_text
     from bisail.eval.bench_modulation import BenchSetup, original_motion
     from bisail.eval.modulation_plots import plot_population
@@ -97,11 +104,17 @@ def adapt_cmd(
     from bisail.reasoning.objective import Objective
     from bisail.reasoning.reflection import reflect
     from bisail.reasoning.rewards import reward
+    from bisail.session import SafetyConfig, SafetyGate, select
+    from bisail.session.export import check_export_path, write_trajectory
+    from bisail.session.safety import Limits
     from bisail.tasks import get_task
     from bisail.tasks.execution import decode_from_start
     from bisail.tasks.predicates import intent_holds
 
     check_output(out, "--out", "folder")
+    if export is not None:
+        check_output(check_export_path(export), "--export")
+    gate = SafetyGate(SafetyConfig(duration=duration))
     # an objective file is read and validated before any model is loaded
     from_file = None
     if objective is not None and feedback is None:
@@ -130,15 +143,26 @@ def adapt_cmd(
     for k in range(1 + (retries if feedback is not None else 0)):
         result = adapt(base, pol, goal, scene, config=config, observation=t.observation(scene), original=original,
                        seed=seed + k)  # fmt: skip
-        ex = t.execute(torch.cat([result.motion, original]), scene)
+        safe = select(gate, t, scene, result.motion, result.candidates, result.candidate_rewards, original)
+        console.print(escape(safe.line()))
+        if safe.motion is None:  # nothing may be executed: the round ends here
+            rounds.append({"objective": goal.model_dump(), **result.summary(), "safety": safe.to_dict(),
+                           "executed": None, "executed_motion": None, "motion": result.motion[0].tolist()})  # fmt: skip
+            console.print("stopping: no motion passes the safety gate")
+            break
+        executed = safe.motion
+        ex = t.execute(torch.cat([executed, original]), scene)
         task_ok = t.success(ex, scene)
         intent = intent_holds(var.intent, ex, scene) if var is not None else None
         pos_err, rot_err = coordination_error(goal.coordination, ex.poses(0), ex.poses(1), config.hold_other)
         orig_reward = float(reward(goal, orig_poses, scene, orig_poses)[0])
-        table = Table(title=f"{task} / {variation or 'nominal scene'} (seed {seed}, {method}) — round {k + 1}")
-        for col in ("", "original", "adapted"):
+        run_reward = result.reward if safe.source == "adapted" else float(
+            reward(goal, decode_from_start(executed, scene.start), scene, orig_poses)[0])  # fmt: skip
+        title = f"{task} / {variation or 'nominal scene'} (seed {seed}, {method}) — round {k + 1}"
+        table = Table(title=title if safe.source == "adapted" else f"{title}, executing the {safe.source}")
+        for col in ("", "original", "adapted" if safe.source == "adapted" else safe.source):
             table.add_column(col, justify="right" if col else "left")
-        table.add_row("reward", f"{orig_reward:.4f}", f"{result.reward:.4f}")
+        table.add_row("reward", f"{orig_reward:.4f}", f"{run_reward:.4f}")
         if intent is not None:
             table.add_row("intent (IA, ground truth)", str(bool(intent[1])), str(bool(intent[0])))
         table.add_row("task (TA)", str(bool(task_ok.ok[1])), str(bool(task_ok.ok[0])))
@@ -151,6 +175,8 @@ def adapt_cmd(
         times = " ".join(f"{name} {1000 * v:.0f} ms" for name, v in result.timings.items())
         console.print(f"timings: {times}; network calls {result.calls}")
         entry = {"objective": goal.model_dump(), **result.summary(), "original_reward": orig_reward,
+                 "safety": safe.to_dict(), "executed": safe.source, "executed_reward": run_reward,
+                 "executed_motion": executed[0].tolist(),
                  "intent": None if intent is None else bool(intent[0]), "task_success": bool(task_ok.ok[0]),
                  "task_reasons": task_ok.reasons[0], "coordination_error": [float(pos_err[0]), float(rot_err[0])],
                  "motion": result.motion[0].tolist()}  # fmt: skip
@@ -172,6 +198,19 @@ def adapt_cmd(
         goal = verdict.objective
 
     out.mkdir(parents=True, exist_ok=True)
+    if rounds[-1]["executed"] is None:  # nothing executed: the report says why, no plot or video
+        report = {"task": task, "variation": variation, "seed": seed, "method": method, "feedback": feedback,
+                  "rounds": rounds, "original": original[0].tolist()}  # fmt: skip
+        write_json(out / "report.json", report)
+        console.print(f"wrote {out / 'report.json'}")
+        if export is not None:
+            raise ConfigError(f"--export {export}: no motion of the last round passed the safety gate; nothing written")
+        return
+    if export is not None:
+        robot = t.robot_for(scene)
+        meta = {"robot": robot.name, "task": task, "variation": variation, "seed": seed, "feedback": feedback,
+                "source": f"bisail adapt, round {len(rounds)}: the {safe.source} motion"}  # fmt: skip
+        console.print(f"wrote {write_trajectory(export, safe.trajectory, Limits.of(robot), safe.verdict, meta)}")
     plot = plot_population(
         result, scene, out / "population.png", f"{task} / {variation or feedback or objective} — {method}"
     )

@@ -120,16 +120,16 @@ def cartesian_faults(task: KitchenTask, scene: Scene, nominal: torch.Tensor, rng
     faults["acceleration"] = _relative(poses)
     # the two hands driven to the point midway between them
     mid = start.mean(axis=0)
-    poses = _absolute(_reach(nominal, scene, 0, mid + [0, 0.01, 0]), scene)
+    poses = _absolute(_reach(nominal, scene, 0, mid + np.array([0, 0.01, 0])), scene)
     w = _profile(3, 9)[None, :, None]
-    poses.pos[:, :, 1] = poses.pos[:, :, 1] + w * (torch.as_tensor(mid - [0, 0.01, 0]) - poses.pos[:, :, 1])
+    poses.pos[:, :, 1] = poses.pos[:, :, 1] + w * (torch.as_tensor(mid - np.array([0, 0.01, 0])) - poses.pos[:, :, 1])
     faults["inter_arm_collision"] = _relative(poses)
     # the right hand 5 cm into the table below where it starts
     faults["through_table"] = _reach(nominal, scene, 1, np.array([start[1, 0], start[1, 1], -0.05]))
     # out of the workspace box: 5 cm behind its back edge, at the start's height
     faults["workspace"] = _reach(nominal, scene, 1, np.array([box[0, 0] - 0.05, start[1, 1], start[1, 2]]))
     # out of reach: 0.7 m further forward than the start
-    faults["ik_error"] = _reach(nominal, scene, 1, start[1] + [0.7, 0.0, 0.0])
+    faults["ik_error"] = _reach(nominal, scene, 1, start[1] + np.array([0.7, 0.0, 0.0]))
     return faults
 
 
@@ -251,7 +251,7 @@ def run_bench(tasks: tuple[str, ...] = tuple(TASKS), seeds: int = DEFAULT_SEEDS,
         if on_progress is not None:
             on_progress(i + 1, len(tasks))
     rows: dict[str, dict[str, float]] = {}
-    for kind, check in FAULTS.items():
+    for kind in FAULTS:
         mine = [f for f in faults if f.kind == kind]
         n = max(len(mine), 1)
         rows[kind] = {

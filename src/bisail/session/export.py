@@ -80,19 +80,26 @@ def trajectory_csv(traj: JointTrajectory, limits: Limits) -> str:
 
 
 def write_trajectory(
-    path: str | Path, traj: JointTrajectory, limits: Limits, verdict: Verdict, meta: dict[str, Any] | None = None
+    path: str | Path,
+    traj: JointTrajectory | None,
+    limits: Limits,
+    verdict: Verdict,
+    meta: dict[str, Any] | None = None,
+    option: str = "--export",
 ) -> Path:
     """Write an accepted trajectory to ``path`` (``.json`` or ``.csv``), atomically. A trajectory the
     gate failed is refused: only what passed may be sent to a robot."""
-    path = check_export_path(path)
-    if not verdict.ok:
-        raise ConfigError(f"--export {path}: the motion failed the safety gate ({', '.join(verdict.failed)}); not written")
+    path = check_export_path(path, option)
+    if not verdict.ok or traj is None:
+        raise ConfigError(
+            f"{option} {path}: the motion failed the safety gate ({', '.join(verdict.failed)}); nothing written"
+        )
     if path.suffix.lower() == ".json":
         text = json.dumps(finite_or_null(trajectory_document(traj, limits, verdict, meta or {})), indent=1,
                           allow_nan=False)  # fmt: skip
     else:
         text = trajectory_csv(traj, limits)
-    return write_atomic(path, text, "--export")
+    return write_atomic(path, text, option)
 
 
 def read_trajectory(path: str | Path) -> tuple[JointTrajectory, list[str]]:

@@ -109,9 +109,7 @@ class Limits:
             parts["upper"].append(hi)
             parts["velocity"].append(np.asarray(spec.max_velocity, dtype=np.float64))
             parts["acceleration"].append(np.asarray(spec.max_acceleration, dtype=np.float64))
-        return cls(
-            tuple(robot.joint_names), *(np.concatenate(parts[k]) for k in parts), workspace=_workspace(robot)
-        )
+        return cls(tuple(robot.joint_names), *(np.concatenate(parts[k]) for k in parts), workspace=_workspace(robot))
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -253,7 +251,9 @@ class SafetyGate:
 
     # -- motions in a task scene -------------------------------------------------------------------
 
-    def check_motions(self, task: Any, motion: torch.Tensor, scene: Scene) -> tuple[list[Verdict], list[JointTrajectory | None]]:
+    def check_motions(
+        self, task: Any, motion: torch.Tensor, scene: Scene
+    ) -> tuple[list[Verdict], list[JointTrajectory | None]]:
         """Check relative motions ``(B, 16, 20)`` in ``task``'s ``scene``: each is tracked as
         ``task.execute`` tracks it, then checked. Returns a verdict per motion and its trajectory
         (None for a motion that does not decode)."""
@@ -264,7 +264,9 @@ class SafetyGate:
         good = finite.clone()
         if finite.any():
             good[finite] = valid_rotations(motion[finite])
-        verdicts: list[Verdict | None] = [None if g else _undecodable(m) for g, m in zip(good.tolist(), motion, strict=True)]
+        verdicts: list[Verdict | None] = [
+            None if g else _undecodable(m) for g, m in zip(good.tolist(), motion, strict=True)
+        ]
         trajectories: list[JointTrajectory | None] = [None] * len(motion)
         index = torch.nonzero(good).flatten().tolist()
         if index:
@@ -290,15 +292,18 @@ class SafetyGate:
             )
         if not (np.isfinite(q).all() and np.isfinite(grip).all()):
             state = int(np.argmax(~np.isfinite(q).all(axis=1) | ~np.isfinite(grip).all(axis=1)))
-            return Verdict((Violation("finite", state, state * traj.dt, state / traj.substeps, np.nan, 0.0,
-                                      f"joint state {state} holds NaN or infinite values"),), duration=traj.duration)  # fmt: skip
+            text = f"joint state {state} holds NaN or infinite values"
+            bad = Violation("finite", state, state * traj.dt, state / traj.substeps, np.nan, 0.0, text)
+            return Verdict((bad,), duration=traj.duration)
         place = _Placer(traj, limits.joint_names)
         found: list[Violation] = []
         tol = cfg.tolerance
         # joint limits: the largest excursion beyond either bound
         beyond = np.maximum(limits.lower - tol - q, q - limits.upper - tol)  # (T, nq), > 0 outside
         if (beyond > 0).any():
-            found.append(place.joint("joint_limits", beyond, q, np.where(q < limits.lower, limits.lower, limits.upper), "rad"))
+            found.append(
+                place.joint("joint_limits", beyond, q, np.where(q < limits.lower, limits.lower, limits.upper), "rad")
+            )
         # velocity and acceleration of the streamed states, at rest before and after
         padded = np.concatenate([q[:1], q, q[-1:]])
         vel = np.diff(padded, axis=0)[1:] / traj.dt  # (T, nq): state k -> k + 1 (the last: 0)
@@ -327,8 +332,9 @@ class SafetyGate:
         out = np.maximum(box[0] - tol - pos, pos - box[1] - tol).max(axis=-1)  # (T, 2) metres outside
         if (out > 0).any():
             state, arm = np.unravel_index(int(np.argmax(out > 0)), out.shape)
+            n_out = int((out > 0).any(axis=1).sum())
             found.append(place.at("workspace", int(state), float(out[state, arm]), 0.0, "m outside the box",
-                                  joint=f"{SIDES[arm]} end effector", count=int((out > 0).any(axis=1).sum())))  # fmt: skip
+                                  joint=f"{SIDES[arm]} end effector", count=n_out))  # fmt: skip
         if traj.target_pos is not None and traj.target_rot is not None:
             pos_err = np.linalg.norm(pos - traj.target_pos, axis=-1)  # (T, 2)
             rel = np.swapaxes(traj.target_rot, -1, -2) @ rot
@@ -338,9 +344,9 @@ class SafetyGate:
                 state, arm = np.unravel_index(int(np.argmax(bad)), bad.shape)
                 in_pos = pos_err[state, arm] > cfg.max_position_error
                 value, limit = (pos_err, cfg.max_position_error) if in_pos else (rot_err, cfg.max_rotation_error)
-                found.append(place.at("tracking", int(state), float(value[state, arm]), limit,
-                                      "m from the target" if in_pos else "rad from the target",
-                                      joint=f"{SIDES[arm]} end effector", count=int(bad.any(axis=1).sum())))  # fmt: skip
+                unit, n_bad = "m from the target" if in_pos else "rad from the target", int(bad.any(axis=1).sum())
+                found.append(place.at("tracking", int(state), float(value[state, arm]), limit, unit,
+                                      joint=f"{SIDES[arm]} end effector", count=n_bad))  # fmt: skip
         order = {c: i for i, c in enumerate(CHECKS)}
         found.sort(key=lambda v: order[v.check])
         return Verdict(tuple(found), peaks, traj.duration, float(min_duration))
@@ -364,7 +370,9 @@ class _Placer:
         rows = (excess > 0).any(axis=1)
         state = int(np.argmax(rows))
         j = int(np.argmax(excess[state]))
-        return self.at(check, state, values[state, j], limits[state, j], unit, joint=self.names[j], count=int(rows.sum()))
+        return self.at(
+            check, state, values[state, j], limits[state, j], unit, joint=self.names[j], count=int(rows.sum())
+        )
 
 
 def _undecodable(motion: torch.Tensor) -> Verdict:
@@ -389,7 +397,9 @@ def from_execution(execution: Execution, motion: torch.Tensor, scene: Scene, dur
     substeps = (states - 1) // (HORIZON - 1)
     pos, rot, _ = densify(*absolute_poses(motion, scene), substeps)
     return [
-        JointTrajectory(execution.q[i], execution.grip[i], duration, substeps, pos[i], rot[i], list(execution.contacts[i]))
+        JointTrajectory(
+            execution.q[i], execution.grip[i], duration, substeps, pos[i], rot[i], list(execution.contacts[i])
+        )
         for i in range(execution.batch)
     ]
 
@@ -436,18 +446,18 @@ def select(
 ) -> Selection:
     """Check the ``adapted (1, 16, 20)`` motion, the final population ``candidates (M, 16, 20)`` (with
     ``candidate_rewards (M,)``) and the ``original (1, 16, 20)`` in one batch; return the adapted motion
-    if it passes, else the best-rewarded passing candidate, else the original, else nothing."""
+    if it passes, else the best-rewarded passing candidate, else the original, else nothing. What is
+    returned has passed again as ``task.execute`` tracks it, beside the original (``[motion, original]``)."""
     batch = torch.cat([adapted, candidates, original]).float()
-    verdicts, trajs = gate.check_motions(task, batch, scene)
+    verdicts, _ = gate.check_motions(task, batch, scene)
     m = len(candidates)
-    passing = [i for i in range(m) if verdicts[1 + i].ok]
-    if verdicts[0].ok:
-        pick, source = 0, "adapted"
-    elif passing:
-        best = max(passing, key=lambda i: float(candidate_rewards[i]))
-        pick, source = 1 + best, f"candidate {best}"
-    elif verdicts[-1].ok:
-        pick, source = len(batch) - 1, "original"
-    else:
-        return Selection(None, "none", None, None, verdicts[0], 0, m)
-    return Selection(batch[pick : pick + 1], source, verdicts[pick], trajs[pick], verdicts[0], len(passing), m)
+    passing = sorted((i for i in range(m) if verdicts[1 + i].ok), key=lambda i: -float(candidate_rewards[i]))
+    options = ([(0, "adapted")] if verdicts[0].ok else []) + [(1 + i, f"candidate {i}") for i in passing]
+    options += [(len(batch) - 1, "original")] if verdicts[-1].ok else []
+    for pick, source in options:
+        # confirmed in the batch it is executed in, [motion, original]: the IK's restarts draw from one
+        # generator per batch, so another batch may track a motion onto another branch
+        confirmed, trajs = gate.check_motions(task, torch.cat([batch[pick : pick + 1], original.float()]), scene)
+        if confirmed[0].ok:
+            return Selection(batch[pick : pick + 1], source, confirmed[0], trajs[0], verdicts[0], len(passing), m)
+    return Selection(None, "none", None, None, verdicts[0], len(passing), m)
