@@ -348,6 +348,7 @@ def _probes(c: dict) -> list[Probe]:
         ("train", "prior"),
         ("train", "encoder"),
         ("train", "policy", "bowl_shelve"),
+        ("export", "--out", str(work / "seed.json")),
     ]
     for args in seeded:
         for seed in ("-1", str(2**63), str(2**64 + 1), "one", "1.5"):
@@ -368,6 +369,7 @@ def _probes(c: dict) -> list[Probe]:
         (("train", "prior"), "--limit", ("0",)),
         (("adapt",), "--retries", ("-1",)),
         (("task", "eval"), "--seeds", ("0",)),
+        (("bench", "safety"), "--seeds", ("0", "-1", "1000")),
         (("robot", "render", "aloha"), "--width", ("0", "100000")),
     ]
     for args, option, values in counts:
@@ -382,6 +384,9 @@ def _probes(c: dict) -> list[Probe]:
         (("train", "prior"), "--lr", ("nan", "0", "-1")),
         (("train", "prior"), "--lambda-smooth", ("nan", "-1")),
         (("train", "policy", "bowl_shelve"), "--lr", ("inf",)),
+        (("export", "--out", str(work / "d.json")), "--duration", ("nan", "0", "-1", "inf")),
+        (("adapt", "--variation", "top_shelf", "--prior", prior), "--duration", ("nan", "0")),
+        (("bench", "safety"), "--duration", ("inf",)),
     ]
     for args, option, values in floats:
         probes += [Probe((*args, option, v), option) for v in values]
@@ -409,6 +414,9 @@ def _probes(c: dict) -> list[Probe]:
         (("task", "show", "bowl_shelve"), "--out", "file"),
         (("task", "demo", "bowl_shelve"), "--out", "file"),
         (("task", "eval", "bowl_shelve"), "--json", "file"),
+        (("export",), "--out", "file"),
+        (("bench", "safety"), "--json", "file"),
+        (("adapt", "--variation", "top_shelf", "--prior", prior), "--export", "file"),
     ]
     for args, option, kind in writers:
         bad = ["under_file", "read_only", "folder" if kind == "file" else "file_as_folder"]
@@ -426,6 +434,11 @@ def _probes(c: dict) -> list[Probe]:
         Probe(("robot", "nope"), "nope"),
         Probe(("task", "show", "bowl_shelve", "--sed", "3"), "--sed"),
         Probe(("datagen", "stats", str(c["robots"]["deep.json"])), "deep.json"),
+        Probe(("export", "--out", str(work / "e.json"), "--task", "juggling"), "juggling"),
+        Probe(("export", "--out", str(work / "e.json"), "--report", str(c["robots"]["deep.json"])), "deep.json"),
+        Probe(("export", "--out", str(work / "e.json"), "--report", str(Path(prior) / "config.json")), "--report"),
+        Probe(("export", "--out", str(work / "e.txt")), "--out"),
+        Probe(("bench", "safety", "--tasks", "juggling"), "juggling"),
     ]
     # commands with a progress bar, failing on their input inside it or just before it
     missing = str(work / "missing.zarr")
