@@ -343,7 +343,7 @@ def test_the_near_best_window_is_a_share_of_the_valid_spread_and_the_likeliest_i
 def test_the_returned_motion_is_chosen_among_those_that_keep_the_category_within_tolerance(bowl):
     from bisail.modulation.search import Modulator, stand_still
 
-    task, scene, prior, objective = bowl  # carry_higher: sym
+    _, scene, prior, objective = bowl  # carry_higher: sym
     still = stand_still(scene.start)
     moved = still.repeat(4, 1, 1)
     moved[0, 8:, 10:13] += torch.tensor([0.0, 0.02, 0.0])  # the right hand alone 2 cm aside: the grip tears (> 1 cm)

@@ -49,9 +49,10 @@ class ModulationConfig:
     reward_metric: RewardMetric = "smooth"  # in the motion's acceleration metric (CHOMP), or "euclidean"
     metric_locality: float = 0.03  # the smooth metric's cost of the displacement itself
     clearance: float = 1.0  # weight of the scene penetration (m) taken off the reward, in search and guidance
-    # coverage terms are step functions: their gradient in the sampler is a soft share's, cells within this many
-    # metres of the path's reach counting in part (rewards.coverage_share; the value is the exact share; 0: none)
-    coverage_softness: float = 0.01
+    # coverage terms are step functions; > 0: their gradient in the sampler is a soft share's, cells within about
+    # this many metres of the path's reach counting in part (rewards.coverage_share; the value stays the exact
+    # share). Off: measured no better on PlateWiping and StirFry (the row soft_coverage) and 90 ms slower.
+    coverage_softness: float = 0.0
     clearance_every: ClearanceEvery = "move"  # its gradient at every move, or once per level, held over its moves
     anchor: float = 0.0  # beta of - beta / 2 |x0_hat - original|^2 beside the reward (measured: no help at 0.05)
     # Return the likeliest motion under the task policy among those within reward_tie of the best reward, as a
@@ -79,8 +80,8 @@ class ModulationConfig:
         if self.mu_final is not None and not isinstance(self.mu_final, int):
             raise ConfigError(f"modulation config: mu_final must be an integer or None, got {self.mu_final!r}")
         numbers = ("zeta", "prior_weight", "policy_weight", "guidance", "reward_guidance", "metric_locality", "anchor",
-                   "clearance", "reward_tie", "step_scale", "cem_elites", "mppi_sigma", "coordination_pos_tol", "coverage_softness",
-                   "coordination_rot_tol")  # fmt: skip
+                   "clearance", "reward_tie", "step_scale", "cem_elites", "mppi_sigma", "coordination_pos_tol",
+                   "coordination_rot_tol", "coverage_softness")  # fmt: skip
         for name in numbers:
             if not isinstance(getattr(self, name), (int, float)) or isinstance(getattr(self, name), bool):
                 raise ConfigError(f"modulation config: {name} must be a number, got {getattr(self, name)!r}")
@@ -160,9 +161,9 @@ METHODS: dict[str, dict[str, Any]] = {
     "anchor": {"anchor": 0.05},  # keep what the Objective does not ask for near the policy's motion
     "reward_argmax": {"reward_tie": 0.0},  # return the argmax of the reward, not the likeliest of the near-best
     "tie_absolute": {"reward_tie": 0.01, "reward_tie_scale": "absolute"},  # near-best: within 0.01 of the best
-    "composed_first": {"first": "composed"},
-    "any_coordination": {"choose_coordinated": False},
-    "hard_coverage": {"coverage_softness": 0.0},  # coverage terms without a gradient (selection only)  # choose among all candidates, coordinated or not  # the first population from the composition (10 guided levels)
+    "composed_first": {"first": "composed"},  # the first population from the composition (10 guided levels)
+    "any_coordination": {"choose_coordinated": False},  # choose among all candidates, coordinated or not
+    "soft_coverage": {"coverage_softness": 0.01},  # coverage terms with a soft share's gradient
     "even_weights": {"prior_weight": 0.5, "policy_weight": 0.5},
     "bmm": {},
 }
@@ -185,7 +186,7 @@ METHOD_TITLES = {
     "tie_absolute": "BMM (tie: 0.01 of the best)",
     "composed_first": "BMM (first population composed)",
     "any_coordination": "BMM (choice not held to the category)",
-    "hard_coverage": "BMM (coverage without gradient)",
+    "soft_coverage": "BMM (soft coverage gradient)",
     "even_weights": "BMM (w_phi = w_theta = 0.5)",
     "bmm": "BMM (ours)",
 }

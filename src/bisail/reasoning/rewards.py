@@ -166,7 +166,7 @@ def coverage_share(
     dense = torch.cat([dense, path[:, -1:]], dim=1)  # (B, T, 3)
     low = (dense[..., 2] >= box[0, 2] - 0.01) & (dense[..., 2] <= box[0, 2] + term.height)  # (B, T)
     d = torch.cdist(grid[None].expand(len(path), -1, -1), dense[..., :2])  # (B, C, T)
-    hard = (torch.where(low[:, None, :], d, torch.full_like(d, float("inf"))).amin(dim=-1) <= term.radius)
+    hard = torch.where(low[:, None, :], d, torch.full_like(d, float("inf"))).amin(dim=-1) <= term.radius
     share = hard.to(path.dtype).mean(dim=-1)
     if softness <= 0 or not path.requires_grad:
         return share
