@@ -22,6 +22,7 @@ from bisail.modulation import METHODS, LevelSampler, ModulationConfig, adapt, co
 from bisail.modulation.energies import coordination_residual
 from bisail.modulation.search import INVALID, diffusion_mutation, search
 from bisail.reasoning.objective import Objective
+from bisail.reasoning.rewards import objective_reward
 
 # -- the sampler on two Gaussian "denoisers" ---------------------------------------------------------
 
@@ -151,7 +152,7 @@ def bowl():
     scene = task.scene(0, "carry_higher")
     normalizer = MotionNormalizer(torch.full((20,), -0.3), torch.full((20,), 0.3))
     prior = MotionPrior.create(BMPConfig(width=32, layers=1, heads=2), NoiseSchedule(), normalizer, "aloha")
-    objective = Objective.parse(task.variations["carry_higher"].objective)
+    objective = objective_reward(Objective.parse(task.variations["carry_higher"].objective), scene)
     return task, scene, prior, objective
 
 
@@ -190,7 +191,7 @@ def test_adapt_returns_the_best_of_the_last_population_with_its_report(bowl):
     chosen = int(torch.nonzero((absolute.candidates == absolute.motion).flatten(1).all(1))[0])
     assert absolute.candidate_rewards[chosen] >= absolute.candidate_rewards.max() - 0.01
     original = decode_from_start(result.original, scene.start)
-    by_hand = reward(objective, decode_from_start(result.motion, scene.start), scene, original)
+    by_hand = reward(objective.objective, decode_from_start(result.motion, scene.start), scene, original)
     assert result.reward == pytest.approx(float(by_hand[0]), abs=1e-4)  # the Objective's own reward
     assert {"reward_grad", "energy"} <= set(result.timings)
     again = adapt(prior, policy, objective, scene, observation=task.observation(scene), seed=1)
@@ -220,7 +221,7 @@ def test_adapt_refuses_bad_inputs_with_a_named_reason(bowl):
     unknown = Objective.parse({"coordination": "sym", "terms": [{"kind": "reach", "point": "bowl.center",
                                                                  "target": "shelf.middle.center"}]})  # fmt: skip
     with pytest.raises(ObjectiveError, match=r"unknown name 'shelf.middle.center'"):
-        adapt(prior, None, unknown, scene)
+        objective_reward(unknown, scene)  # checked against the scene before adapt is called
     foreign = _policy(prior, MotionNormalizer(torch.full((20,), -0.5), torch.full((20,), 0.5)))
     with pytest.raises(CheckpointError, match="different normalisers"):
         adapt(prior, foreign, objective, scene, observation=task.observation(scene))
@@ -244,7 +245,7 @@ def test_compositional_mcmc_keeps_the_grasp_that_prior_only_denoising_loses():
     for seed in range(2):
         scene = task.scene(seed, "lamp_above")
         for method in residual:
-            result = adapt(prior, policy, objective, scene, config=method_config(method),
+            result = adapt(prior, policy, objective_reward(objective, scene), scene, config=method_config(method),
                            observation=task.observation(scene), seed=seed)  # fmt: skip
             residual[method].append(result.residual)
     assert max(residual["bmm"]) < 0.2 * min(residual["no_mcmc"]), residual
@@ -390,5 +391,41 @@ def test_the_clearance_held_per_level_is_measured_once_a_level_instead_of_at_eve
             "height": 0.015}  # fmt: skip
     coverage = Objective.parse({"coordination": "uni_r", "terms": [term]})
     config = ModulationConfig(population=8).with_(clearance_every="level")
-    result = adapt(prior, None, coverage, wipe, config=config, seed=0)
+    result = adapt(prior, None, objective_reward(coverage, wipe), wipe, config=config, seed=0)
     assert torch.isfinite(result.motion).all()
+
+
+def test_adapt_with_the_reward_as_a_callable_is_bit_identical_to_adapt_on_the_objective():
+    """The outputs of three tiny-model runs (a policy-composed sym carry, coverage with the clearance held
+    per level, offset terms from a given original) equal those recorded when ``adapt`` took the Objective
+    itself (``tests/adapt_golden.py`` says how), to the bit on the torch that recorded them."""
+    from adapt_golden import load, run_cases
+
+    golden, meta = load()
+    now = run_cases(objective_reward)
+    assert set(now) == set(golden)
+    for key, value in now.items():
+        if meta["torch"] == torch.__version__:
+            assert torch.equal(value, golden[key]), key
+        else:  # another torch may reorder float sums: then only closeness is a fair claim
+            torch.testing.assert_close(value, golden[key], rtol=1e-4, atol=1e-5, msg=key)
+
+
+def test_a_plain_function_with_the_same_values_is_a_reward_adapt_takes_alike(bowl):
+    """``adapt`` depends on the reward only through the callable: a hand-written one returning the
+    Objective's reward gives the same motion as ``objective_reward``."""
+    from bisail.reasoning.rewards import reward
+
+    _, scene, prior, goal = bowl
+
+    class ByHand:  # not an ObjectiveReward: only the protocol's three members
+        coordination, needs_original = "sym", False
+
+        def __call__(self, poses, original=None, softness=0.0):
+            return reward(goal.objective, poses, scene, original, softness)
+
+    plain = ByHand()
+    config = ModulationConfig(population=8)
+    a = adapt(prior, None, goal, scene, config=config, seed=3)
+    b = adapt(prior, None, plain, scene, config=config, seed=3)
+    assert torch.equal(a.motion, b.motion) and a.reward == b.reward

@@ -131,7 +131,8 @@ def test_adapt_with_feedback_runs_the_loop(tmp_path):
 
 def test_rendered_perception_finds_the_scene_keypoints_within_1_cm():
     """Back-projected RGB-D + segmentation against the ground-truth keypoints of unoccluded tops."""
-    from bisail.reasoning.perception import RenderedPerception, back_project
+    from bisail.core.camera import back_project
+    from bisail.tasks.perception import RenderedPerception
 
     perception = RenderedPerception()
     cases = [

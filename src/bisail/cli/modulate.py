@@ -103,7 +103,7 @@ def adapt_cmd(
     from bisail.reasoning.esa_cot import reason
     from bisail.reasoning.objective import Objective
     from bisail.reasoning.reflection import reflect
-    from bisail.reasoning.rewards import reward
+    from bisail.reasoning.rewards import objective_reward, reward
     from bisail.session import SafetyConfig, SafetyGate, select
     from bisail.session.export import check_export_path, write_trajectory
     from bisail.session.safety import Limits
@@ -141,7 +141,7 @@ def adapt_cmd(
     orig_poses = decode_from_start(original, scene.start)
     rounds = []
     for k in range(1 + (retries if feedback is not None else 0)):
-        result = adapt(base, pol, goal, scene, config=config, observation=t.observation(scene), original=original,
+        result = adapt(base, pol, objective_reward(goal, scene), scene, config=config, observation=t.observation(scene), original=original,
                        seed=seed + k)  # fmt: skip
         safe = select(gate, t, scene, result.motion, result.candidates, result.candidate_rewards, original)
         console.print(escape(safe.line()))

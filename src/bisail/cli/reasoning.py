@@ -72,11 +72,13 @@ def reason_cmd(
     if json_path is not None:
         check_output(json_path, "--json")
     scene = get_task(task).scene(seed, variation)
-    from bisail.reasoning.perception import RenderedPerception
+    from bisail.tasks.perception import RenderedPerception
+    from bisail.tasks.render import scene_png
 
     perception = RenderedPerception() if perceive else None
     llm = make_backend(backend, model, base_url)
-    result, log = reason(feedback, scene, llm, variant, fallback=fallback, perception=perception)
+    image = scene_png(scene) if llm is not None else None
+    result, log = reason(feedback, scene, llm, variant, image_png=image, fallback=fallback, perception=perception)
     print_reasoning(result, log)
     console.print_json(result.objective.model_dump_json())
     if json_path:

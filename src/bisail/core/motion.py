@@ -12,12 +12,15 @@ Absolute poses travel as a ``BimanualPoses``: ``pos (B, N, 2, 3)``, ``rot (B, N,
 
 from __future__ import annotations
 
-from typing import NamedTuple
+from typing import TYPE_CHECKING, NamedTuple
 
 import torch
 
 from bisail.core.errors import ShapeError
 from bisail.core.rotations import matrix_to_rot6d, rot6d_to_matrix
+
+if TYPE_CHECKING:
+    from bisail.core.scene import StartState
 
 HORIZON = 16
 ARM_DIM = 10
@@ -92,3 +95,12 @@ def decode(motion: torch.Tensor, start_pos: torch.Tensor, start_rot: torch.Tenso
     pos = start_pos[:, None] + per_arm[..., POS]
     rot = start_rot[:, None] @ rot6d_to_matrix(per_arm[..., ROT6D])
     return BimanualPoses(pos, rot, per_arm[..., GRIPPER])
+
+
+def decode_from_start(motion: torch.Tensor, start: StartState) -> BimanualPoses:
+    """Relative motions ``(B, N, 20)`` -> absolute poses from one start state (``start.pos (2, 3)``,
+    ``start.rot (2, 3, 3)``, shared by the batch), in the dtype of ``motion``."""
+    b = len(motion)
+    pos = torch.as_tensor(start.pos, dtype=motion.dtype, device=motion.device).expand(b, 2, 3)
+    rot = torch.as_tensor(start.rot, dtype=motion.dtype, device=motion.device).expand(b, 2, 3, 3)
+    return decode(motion, pos, rot)

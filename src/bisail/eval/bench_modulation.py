@@ -25,12 +25,11 @@ import torch
 
 from bisail.core.errors import ShapeError
 from bisail.core.files import CACHE_BYTES, read_data, write_atomic
-from bisail.core.motion import BimanualPoses, valid_rotations
+from bisail.core.motion import BimanualPoses, decode_from_start, valid_rotations
 from bisail.modulation import METHODS, ModulationConfig, adapt, coordination_error, method_config
 from bisail.reasoning.objective import Objective
-from bisail.reasoning.rewards import reward
+from bisail.reasoning.rewards import objective_reward, reward
 from bisail.tasks.base import KitchenTask
-from bisail.tasks.execution import decode_from_start
 from bisail.tasks.predicates import intent_holds
 
 QUICK_TRIALS, FULL_TRIALS = 3, 20
@@ -93,7 +92,8 @@ def run_unit(setup: BenchSetup, variation: str, seed: int) -> dict[str, dict[str
     var, objective, scene, original = unit_inputs(setup, variation, seed)
     results, motions = {}, []
     for method in setup.methods:
-        a = adapt(setup.prior, setup.policy, objective, scene, config=method_config(method, setup.base),
+        a = adapt(setup.prior, setup.policy, objective_reward(objective, scene), scene,
+                  config=method_config(method, setup.base),
                   observation=task.observation(scene), original=original, seed=seed)  # fmt: skip
         results[method] = {"latency": a.timings["total"], **{p: a.timings.get(p, 0.0) for p in PARTS},
                            "calls": float(sum(a.calls.values()))}  # fmt: skip
@@ -204,7 +204,8 @@ def diagnose_unit(setup: BenchSetup, variation: str, seed: int) -> dict[str, Any
     ``DIAGNOSIS``) and the first reason the chosen motion fails the task (``reason``)."""
     task = setup.task
     var, objective, scene, original = unit_inputs(setup, variation, seed)
-    a = adapt(setup.prior, setup.policy, objective, scene, config=method_config(setup.methods[0], setup.base),
+    a = adapt(setup.prior, setup.policy, objective_reward(objective, scene), scene,
+              config=method_config(setup.methods[0], setup.base),
               observation=task.observation(scene), original=original, seed=seed)  # fmt: skip
     handmade = task.adapted_demo(scene, variation)
     assert a.initial is not None

@@ -20,11 +20,11 @@ import torch
 
 from bisail.core.errors import BisailError
 from bisail.core.files import read_data
+from bisail.core.motion import decode_from_start
 from bisail.reasoning.backends import EndpointError
 from bisail.reasoning.dataset import ReasoningItem, reasoning_items, score, split
 from bisail.reasoning.objective import Objective
 from bisail.reasoning.rewards import reward
-from bisail.tasks.execution import decode_from_start
 
 HELDOUT = Path(__file__).parents[1] / "reasoning" / "data" / "heldout.yaml"
 PEOPLE = Path(__file__).parents[1] / "reasoning" / "data" / "heldout_people.yaml"
@@ -169,6 +169,7 @@ def bench_reasoning(
     backend, one row per prompt ``variant`` on the test split (no offline fallback)."""
     from bisail.reasoning.esa_cot import reason
     from bisail.reasoning.offline import OfflineReasoner
+    from bisail.tasks.render import scene_png
 
     _, test = split(reasoning_items())
     offline = OfflineReasoner()
@@ -179,6 +180,9 @@ def bench_reasoning(
         "offline (held-out, people)": evaluate(people_items(), offline.reason, progress("held-out, people")),
     }
     for variant in variants:
-        answer = lambda text, scene, v=variant: reason(text, scene, backend, v, fallback=False)[0]  # noqa: E731
+
+        def answer(text, scene, v=variant):
+            return reason(text, scene, backend, v, image_png=scene_png(scene), fallback=False)[0]
+
         rows[f"{backend.name}: {variant}"] = evaluate(test, answer, progress(variant))
     return {"rows": rows, "test_items": len(test), "demonstrations": len(split(reasoning_items())[0])}

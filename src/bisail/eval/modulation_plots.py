@@ -8,8 +8,8 @@ import numpy as np
 import torch
 
 from bisail.core.files import write_atomic
+from bisail.core.motion import decode_from_start
 from bisail.modulation import Adaptation
-from bisail.tasks.execution import decode_from_start
 from bisail.tasks.scene import Scene
 
 

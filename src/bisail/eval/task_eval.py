@@ -14,8 +14,8 @@ from typing import Any
 import numpy as np
 import torch
 
+from bisail.core.motion import decode_from_start
 from bisail.tasks.base import KitchenTask
-from bisail.tasks.execution import decode_from_start
 from bisail.tasks.predicates import intent_holds
 from bisail.tasks.scene import Scene
 from bisail.tasks.variations import KINDS

@@ -19,9 +19,9 @@ import itertools
 import numpy as np
 import torch
 
+from bisail.core.distance import signed_distance
 from bisail.core.motion import BimanualPoses
-from bisail.reasoning.rewards import signed_distance
-from bisail.tasks.scene import SIDE_NAMES, Scene, SceneObject
+from bisail.core.scene import SIDE_NAMES, Scene, SceneObject
 
 HAND_SPHERES = ((0.0, 0.02), (-0.05, 0.03))  # (offset along the approach axis z, radius), metres
 SKIN = 0.003

@@ -17,11 +17,12 @@ from __future__ import annotations
 
 import torch
 
+from bisail.core.coordination import CATEGORIES, check_category
 from bisail.core.errors import ObjectiveError
 from bisail.core.motion import BimanualPoses
 from bisail.core.rotations import make_pose, pose_inverse, se3_log
 
-CATEGORIES = ("uni_l", "uni_r", "uncoord_bi", "asym_l", "asym_r", "sym")
+__all__ = ["CATEGORIES", "coordination_energy", "coordination_error", "coordination_residual", "has_energy"]
 
 
 def _poses(p: BimanualPoses, arm: int) -> torch.Tensor:
@@ -40,8 +41,7 @@ def coordination_residual(
     """Per-step twists ``(B, N, 6)`` ``[v | w]`` whose zero means the category's coordination holds,
     or ``None`` for a category without an energy. ``original`` (batch 1 or B) is the unadapted motion;
     ``sym`` uses only its first step (the start), the others its whole trajectory."""
-    if category not in CATEGORIES:
-        raise ObjectiveError(f"coordination: unknown category {category!r} (expected one of {', '.join(CATEGORIES)})")
+    check_category(category)
     if not has_energy(category, hold_other):
         return None
     if original is None:

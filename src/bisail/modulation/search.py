@@ -9,6 +9,9 @@ post-hoc ranking) or the sampler's score (``ModulationConfig``, ``METHODS``).
 
 Everything is batched over the population: one network call per level and move for all ``M``.
 Motions are normalised ``(M, 16, 20)`` inside; ``Adaptation.motion`` is in the relative Motion layout.
+
+The reward arrives as a callable (``Reward``; reasoning builds one from an Objective with
+``bisail.reasoning.rewards.objective_reward``), so modulation knows nothing of Objectives.
 """
 
 from __future__ import annotations
@@ -18,13 +21,15 @@ import time
 from collections import defaultdict
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 import torch
 
+from bisail.core.coordination import check_category
 from bisail.core.errors import ConfigError, ObjectiveError, ShapeError
 from bisail.core.motion import HORIZON, MOTION_DIM, BimanualPoses, decode, encode, valid_rotations
+from bisail.core.scene import Scene, StartState
 from bisail.diffusion.prior import MotionPrior
 from bisail.diffusion.schedule import NoiseSchedule
 from bisail.modulation.clearance import Clearance
@@ -32,9 +37,6 @@ from bisail.modulation.config import ModulationConfig
 from bisail.modulation.energies import coordination_energy, coordination_error, has_energy
 from bisail.modulation.guidance import coordinated_gradient, precondition, reward_weight, tilt
 from bisail.modulation.sampler import LevelSampler, ScoreFn
-from bisail.reasoning.objective import Objective, Offset
-from bisail.reasoning.rewards import reward
-from bisail.tasks.scene import Scene, StartState
 
 
 @dataclass
@@ -81,6 +83,24 @@ class _Clock:
         return out
 
 
+class Reward(Protocol):
+    """What modulation takes of an objective: ``reward(poses, original, softness) -> (B,)`` on absolute
+    poses (``pos (B, N, 2, 3)``, ``rot (B, N, 2, 3, 3)``, ``grip (B, N, 2)``), higher is better,
+    differentiable; ``original`` (batch 1 or B) is the unadapted motion offset terms measure from;
+    ``softness`` (m) may change the gradient only, never the value. ``coordination`` is one of the six
+    categories (``bisail.core.coordination``); ``needs_original`` says an offset term needs the original."""
+
+    @property
+    def coordination(self) -> str: ...
+
+    @property
+    def needs_original(self) -> bool: ...
+
+    def __call__(
+        self, poses: BimanualPoses, original: BimanualPoses | None = None, softness: float = 0.0
+    ) -> torch.Tensor: ...
+
+
 INVALID = -1e6  # the reward of a motion that cannot be executed (NaN, degenerate rotation channels)
 
 
@@ -99,7 +119,7 @@ class Modulator:
         self,
         prior: MotionPrior,
         policy: Any | None,
-        objective: Objective,
+        reward: Reward,
         scene: Scene,
         start: StartState,
         config: ModulationConfig,
@@ -107,7 +127,7 @@ class Modulator:
         original: torch.Tensor | None,
         generator: torch.Generator,
     ) -> None:
-        self.prior, self.policy, self.objective, self.scene, self.config = prior, policy, objective, scene, config
+        self.prior, self.policy, self.reward, self.scene, self.config = prior, policy, reward, scene, config
         self.schedule: NoiseSchedule = prior.schedule
         self.gen, self.clock = generator, _Clock()
         m = config.population
@@ -125,7 +145,7 @@ class Modulator:
         self._clearance_held: tuple[int, int, torch.Tensor] | None = None  # (timestep, calls, gradient)
         self.original_x = prior.normalizer.transform(original)
         self.original_poses = self.decode(self.original_x)
-        self.category = objective.coordination
+        self.category = check_category(reward.coordination)
         # Residual translations in the normaliser's units (its half-span of positions), so that
         # translation and rotation are equally stiff in the space the sampler moves in.
         span = prior.normalizer.high - prior.normalizer.low
@@ -179,8 +199,7 @@ class Modulator:
             poses = self.decode(x0)
             if rewarded:
                 held = self.config.clearance_every == "level" and self.clearance is not None
-                r = torch.nan_to_num(reward(self.objective, poses, self.scene, self.original_poses,
-                                            self.config.coverage_softness) if held
+                r = torch.nan_to_num(self.reward(poses, self.original_poses, self.config.coverage_softness) if held
                                      else self.score(poses))  # fmt: skip
                 if self.config.anchor > 0:  # what the objective does not ask for stays as the task policy had it
                     r = r - self.config.anchor / 2 * ((x0 - self.original_x) ** 2).sum(dim=(1, 2))
@@ -245,14 +264,14 @@ class Modulator:
     # -- rewards ----------------------------------------------------------------------------------
 
     def objective_reward(self, x: torch.Tensor) -> torch.Tensor:
-        """The Objective's reward ``(B,)`` of normalised clean motions."""
+        """The reward ``(B,)`` of normalised clean motions (without the clearance penalty, plain gradient)."""
         with torch.no_grad():
-            return reward(self.objective, self.decode(x), self.scene, self.original_poses).float()
+            return self.reward(self.decode(x), self.original_poses).float()
 
     def score(self, poses: BimanualPoses) -> torch.Tensor:
         """The search's score ``(B,)`` of absolute poses: the Objective's reward minus ``clearance`` times
         the scene penetration. The elites, the returned motion and the reward guidance all use it."""
-        r = reward(self.objective, poses, self.scene, self.original_poses, self.config.coverage_softness)
+        r = self.reward(poses, self.original_poses, self.config.coverage_softness)
         return r if self.clearance is None else r - self.config.clearance * self.clearance(poses)
 
     def rewards(self, x: torch.Tensor) -> torch.Tensor:
@@ -394,7 +413,7 @@ def search(
 def adapt(
     prior: MotionPrior,
     policy: Any | None,
-    objective: Objective,
+    reward: Reward,
     scene: Scene,
     start: StartState | None = None,
     config: ModulationConfig | None = None,
@@ -403,7 +422,8 @@ def adapt(
     original: torch.Tensor | None = None,
     seed: int = 0,
 ) -> Adaptation:
-    """Modulate a motion for ``objective`` in ``scene`` from ``start`` (default ``scene.start``).
+    """Modulate a motion for ``reward`` (a ``Reward``: ``objective_reward(objective, scene)``) in ``scene``
+    from ``start`` (default ``scene.start``).
 
     ``policy`` (a ``TaskPolicy`` or None) is conditioned on ``observation (O,)``; ``original (1, 16,
     20)`` is the unadapted motion (default: one policy sample, or standing still without a policy)
@@ -423,15 +443,15 @@ def adapt(
     if config.sample_steps > prior.schedule.config.train_steps:
         raise ConfigError(f"modulation: sample_steps {config.sample_steps} exceeds the schedule's "
                           f"{prior.schedule.config.train_steps} training steps")  # fmt: skip
-    objective.check(scene)
+    check_category(reward.coordination)
     if original is not None:
         original = original.float()
         if original.shape != (1, HORIZON, MOTION_DIM) or not torch.isfinite(original).all():
             raise ShapeError(f"original motion: expected a finite (1, 16, 20), got {tuple(original.shape)}")
-    if any(isinstance(t, Offset) for t in objective.terms) and original is None and policy is None:
+    if reward.needs_original and original is None and policy is None:
         raise ObjectiveError("objective: offset terms need the original motion (pass original= or a policy)")
     t_start = time.perf_counter()
-    mod = Modulator(prior, policy, objective, scene, start, config, observation, original,
+    mod = Modulator(prior, policy, reward, scene, start, config, observation, original,
                     torch.Generator().manual_seed(seed))  # fmt: skip
     if config.search == "posthoc":  # as many prior samples as the search scores in all its rounds
         x, r, history = search(_prior_samples(mod, config.population * (config.iterations + 1)), mod.rewards, None, 0)

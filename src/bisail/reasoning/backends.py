@@ -31,6 +31,7 @@ from dataclasses import dataclass, field
 from typing import Any, Protocol
 
 from bisail.core.errors import BisailError, ConfigError
+from bisail.core.scene import Scene
 from bisail.reasoning.reply import parse_reply
 
 Message = dict[str, Any]
@@ -212,7 +213,7 @@ def retry_after_seconds(headers: Any) -> float | None:
 def ask_objective(
     backend: LLMBackend,
     messages: list[Message],
-    scene: Any | None = None,
+    scene: Scene | None = None,
     schema: dict[str, Any] | None = None,
     attempts: int = 2,
     on_failure: Callable[[str], Any] | None = None,

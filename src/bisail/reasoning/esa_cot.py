@@ -15,11 +15,15 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import torch
 
+from bisail.core.motion import decode_from_start
+from bisail.core.scene import Scene
 from bisail.reasoning.backends import LLMBackend, ask_objective, image_data_url
 from bisail.reasoning.dataset import ReasoningItem, reasoning_items, split
 from bisail.reasoning.objective import objective_json_schema
 from bisail.reasoning.offline import OfflineReasoner, Reasoning
+from bisail.reasoning.perception import Perception
 
 PROMPT_VERSION = "esa_cot_v1"
 PROMPTS = Path(__file__).parent / "prompts"
@@ -54,7 +58,7 @@ def _fmt(v: np.ndarray) -> str:
     return "(" + ", ".join(f"{x:.2f}" for x in np.asarray(v).ravel()) + ")"
 
 
-def scene_summary(scene: Any) -> dict[str, str]:
+def scene_summary(scene: Scene) -> dict[str, str]:
     objects = ", ".join(f"{o.name} ({o.shape} at {_fmt(o.pos)}{', held' if o.holder is not None else ''})"
                         for o in scene.objects.values())  # fmt: skip
     return {
@@ -69,26 +73,8 @@ def scene_summary(scene: Any) -> dict[str, str]:
     }  # fmt: skip
 
 
-def scene_image(scene: Any, width: int = 640, height: int = 480) -> bytes:
-    """A PNG of the scene at its start state (what the LLM is shown)."""
-    import io
-
-    from PIL import Image
-
-    from bisail.tasks import get_task
-    from bisail.tasks.render import render_states
-
-    robot = get_task(scene.task, scene.embodiment).robot_for(scene)
-    frame = render_states(robot, scene, scene.start.q[None], scene.start.grip[None], width, height)[0]
-    buffer = io.BytesIO()
-    Image.fromarray(frame).save(buffer, format="PNG")
-    return buffer.getvalue()
-
-
-def motion_summary(motion: Any, scene: Any) -> str:
+def motion_summary(motion: torch.Tensor, scene: Scene) -> str:
     """One line on a relative motion ``(1, 16, 20)``: where each hand goes from the start."""
-    from bisail.tasks.execution import decode_from_start
-
     p = decode_from_start(motion.float(), scene.start).pos[0].numpy()  # (16, 2, 3)
     parts = [f"{side} hand from {_fmt(p[0, a])} to {_fmt(p[-1, a])} (highest z {p[:, a, 2].max():.2f})"
              for a, side in enumerate(("left", "right"))]  # fmt: skip
@@ -105,7 +91,7 @@ def _answer(item: ReasoningItem, steps: tuple[str, ...]) -> str:
 
 def messages(
     feedback: str,
-    scene: Any,
+    scene: Scene,
     task_context: str,
     variant: str = "esa_cot",
     demonstrations: list[ReasoningItem] | None = None,
@@ -143,26 +129,25 @@ def messages(
 
 def reason(
     feedback: str,
-    scene: Any,
+    scene: Scene,
     backend: LLMBackend | None = None,
     variant: str = "esa_cot",
     image_png: bytes | None = None,
     fallback: bool = True,
-    perception: Any | None = None,
-    motion: Any | None = None,
+    perception: Perception | None = None,
+    motion: torch.Tensor | None = None,
 ) -> tuple[Reasoning, list[str]]:
     """Feedback -> (Reasoning, log). ``backend`` None: the offline reasoner. With a backend whose
     replies stay unusable, the offline reasoner answers if ``fallback`` (the log says so).
     ``perception`` (a ``Perception``) adds perceived keypoints to the embodied augmentation; an LLM is
-    also shown the rendered scene (unless ``image_png`` is given) and ``motion`` (the current motion
-    ``(1, 16, 20)``) summarised."""
+    also shown ``image_png`` (a PNG of the scene, e.g. ``bisail.tasks.render.scene_png``: reasoning
+    renders nothing itself) and ``motion`` (the current motion ``(1, 16, 20)``) summarised."""
     offline = OfflineReasoner()
     perceived = perception.keypoints(scene) if perception is not None else {}
     if backend is None:
         log = ["offline: grounded in the scene"] + ([f"perception: {len(perceived)} keypoints"] if perceived else [])
         return offline.reason(feedback, scene, perceived=perceived), log
     context = offline.data["tasks"].get(scene.task, {}).get("context", scene.task)
-    image_png = image_png if image_png is not None else scene_image(scene)
     summary = motion_summary(motion, scene) if motion is not None else "the task's nominal skill"
     msgs = messages(feedback, scene, context, variant, image_png=image_png, motion=summary, perceived=perceived)
     on_failure = (lambda reason: offline.reason(feedback, scene, perceived=perceived)) if fallback else None

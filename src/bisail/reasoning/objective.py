@@ -13,11 +13,12 @@ from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
+from bisail.core.coordination import CATEGORIES, Coordination
 from bisail.core.errors import ObjectiveError
 from bisail.core.files import loads_json
+from bisail.core.scene import Scene
 
-Coordination = Literal["uni_l", "uni_r", "uncoord_bi", "asym_l", "asym_r", "sym"]
-COORDINATIONS: tuple[str, ...] = ("uni_l", "uni_r", "uncoord_bi", "asym_l", "asym_r", "sym")
+COORDINATIONS = CATEGORIES  # the old name of the six categories
 Arm = Literal["left", "right"]
 When = Literal["end", "any", "all"]  # at the last step; at some step (best); at every step (mean)
 NAMED_DIRECTIONS = {
@@ -171,7 +172,7 @@ class Objective(BaseModel):
         except ValidationError as exc:
             raise ObjectiveError(f"{source}: {_first_error(exc)}") from None
 
-    def check(self, scene: Any) -> Objective:
+    def check(self, scene: Scene) -> Objective:
         """Raise ``ObjectiveError`` unless every name the terms use exists in ``scene`` (a
         ``bisail.tasks.Scene``); returns self."""
         points, targets = scene.point_names(), scene.target_names()

@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from bisail.core.motion import BimanualPoses
+from bisail.core.scene import Scene
 from bisail.reasoning.objective import KeepAway, Objective, Reach
 from bisail.reasoning.rewards import term_reward
 
@@ -35,7 +36,7 @@ class Reflection:
 
 
 def reflect(
-    objective: Objective, execution: Any, task_ok: bool, reasons: list[str], scene: Any, original: BimanualPoses
+    objective: Objective, execution: Any, task_ok: bool, reasons: list[str], scene: Scene, original: BimanualPoses
 ) -> Reflection:
     """Refine ``objective`` after one execution (motion 0 of ``execution``); see the module docstring."""
     poses = execution.poses(0)

@@ -16,6 +16,7 @@ from typing import Any
 
 from bisail.core.errors import ObjectiveError
 from bisail.core.files import json_depth
+from bisail.core.scene import Scene
 from bisail.reasoning.objective import Objective
 
 MAX_REPLY_CHARS = 1_000_000
@@ -79,7 +80,7 @@ def extract_json(text: Any) -> dict[str, Any]:
     return data
 
 
-def parse_reply(text: Any, scene: Any | None = None) -> ReasonedObjective:
+def parse_reply(text: Any, scene: Scene | None = None) -> ReasonedObjective:
     """Validate a model reply into an Objective (checked against ``scene``'s names when given)."""
     data = extract_json(text)
     steps: dict[str, str] = {}

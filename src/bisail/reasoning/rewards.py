@@ -1,21 +1,25 @@
 """Reward primitives: an ``Objective`` evaluated on a batch of absolute bimanual motions.
 
 ``reward(objective, poses, scene, original=None) -> (B,)`` torch, higher is better, vectorised over
-the batch (no Python loop over motions). Each primitive is a cost in metres (or a fraction for
-orientation, gripper and coverage) turned into ``-weight * cost`` (coverage adds ``weight * share``).
-Every primitive is differentiable almost everywhere (distances to objects are signed, so a point
-inside an obstacle still has a gradient out): modulation may add the reward's gradient to its score.
+the batch (no Python loop over motions). ``ObjectiveReward(objective, scene)`` is the same reward as
+the callable modulation takes (``bisail.modulation.Reward``), so modulation never sees an Objective.
+Each primitive is a cost in metres (or a fraction for orientation, gripper and coverage) turned into
+``-weight * cost`` (coverage adds ``weight * share``). Every primitive is differentiable almost
+everywhere (distances to objects are signed, so a point inside an obstacle still has a gradient
+out): modulation may add the reward's gradient to its score.
 """
 
 from __future__ import annotations
 
-import math
+from dataclasses import dataclass
 
 import numpy as np
 import torch
 
+from bisail.core.distance import box_distance, object_distance, signed_distance  # noqa: F401  (re-exported)
 from bisail.core.errors import ObjectiveError
 from bisail.core.motion import BimanualPoses
+from bisail.core.scene import SIDE_NAMES, Scene
 from bisail.reasoning.objective import (
     NAMED_DIRECTIONS,
     Coverage,
@@ -29,7 +33,6 @@ from bisail.reasoning.objective import (
     RewardTerm,
     StayInRegion,
 )
-from bisail.tasks.scene import SIDE_NAMES, Scene, SceneObject
 
 AXES = {"x": 0, "y": 1, "z": 2}
 
@@ -45,39 +48,13 @@ def point_path(name: str, poses: BimanualPoses, scene: Scene) -> torch.Tensor:
     return poses.pos[:, :, held.arm] + poses.rot[:, :, held.arm] @ offset
 
 
-def _box_distance(p: torch.Tensor, box: torch.Tensor) -> torch.Tensor:
-    """Distance from points ``(..., 3)`` to an axis-aligned box ``(2, 3)`` (0 inside)."""
-    return (torch.clamp(box[0] - p, min=0) + torch.clamp(p - box[1], min=0)).norm(dim=-1)
-
-
-def object_distance(p: torch.Tensor, obj: SceneObject) -> torch.Tensor:
-    """Signed distance from points ``(..., 3)`` to a box or cylinder at its start pose: the distance
-    outside, minus the depth inside (so a point inside still has a gradient that leads out)."""
-    c = torch.as_tensor(obj.pos, dtype=p.dtype, device=p.device)
-    cos, sin = math.cos(obj.yaw), math.sin(obj.yaw)
-    d = p - c
-    local = torch.stack([cos * d[..., 0] + sin * d[..., 1], -sin * d[..., 0] + cos * d[..., 1], d[..., 2]], dim=-1)
-    if obj.shape == "box":
-        q = local.abs() - torch.as_tensor(obj.size, dtype=p.dtype, device=p.device)
-    else:
-        q = torch.stack([local[..., :2].norm(dim=-1) - obj.size[0], local[..., 2].abs() - obj.size[1]], dim=-1)
-    return signed_distance(q)
-
-
-def signed_distance(q: torch.Tensor) -> torch.Tensor:
-    """A box's (or a cylinder's) signed distance ``(...)`` from ``q (..., k)``, the point's per-axis
-    excess over the half-extents in the solid's frame: the norm of the positive part outside, the
-    largest (negative) excess inside."""
-    return torch.clamp(q, min=0).norm(dim=-1) + torch.clamp(q.amax(dim=-1), max=0)
-
-
 def target_distance(name: str, p: torch.Tensor, scene: Scene) -> torch.Tensor:
     """Distance ``(...)`` from points ``(..., 3)`` to a keypoint, region or object of the scene (signed
     for objects: negative inside)."""
     if name in scene.keypoints:
         return (p - torch.as_tensor(scene.keypoints[name], dtype=p.dtype, device=p.device)).norm(dim=-1)
     if name in scene.regions:
-        return _box_distance(p, torch.as_tensor(scene.regions[name], dtype=p.dtype, device=p.device))
+        return box_distance(p, torch.as_tensor(scene.regions[name], dtype=p.dtype, device=p.device))
     if name in scene.objects:
         return object_distance(p, scene.objects[name])
     raise ObjectiveError(f"objective: unknown target {name!r} (expected one of {', '.join(scene.target_names())})")
@@ -123,7 +100,7 @@ def term_reward(
     if isinstance(term, StayInRegion):
         p = point_path(term.point, poses, scene)
         box = torch.as_tensor(scene.regions[term.region], dtype=p.dtype, device=p.device)
-        return -term.weight * _over_time(_box_distance(p, box), term.when)
+        return -term.weight * _over_time(box_distance(p, box), term.when)
     if isinstance(term, Offset):
         if original is None:
             raise ObjectiveError("objective: an offset term needs the original motion")
@@ -195,3 +172,36 @@ def reward(
     for term in objective.terms:
         total = total + term_reward(term, poses, scene, original, coverage_softness)
     return total
+
+
+@dataclass(frozen=True)
+class ObjectiveReward:
+    """An Objective's reward in one scene, as ``bisail.modulation.adapt`` takes it:
+    ``reward(poses, original=None, softness=0.0) -> (B,)`` (see ``reward``; ``softness`` is the
+    coverage's gradient-only softness), with what modulation needs of the Objective besides: its
+    ``coordination`` category and whether an offset term ``needs_original``. Building one checks the
+    Objective's names against the scene (``ObjectiveError`` naming the first unknown one)."""
+
+    objective: Objective
+    scene: Scene
+
+    def __post_init__(self) -> None:
+        self.objective.check(self.scene)
+
+    @property
+    def coordination(self) -> str:
+        return self.objective.coordination
+
+    @property
+    def needs_original(self) -> bool:
+        return any(isinstance(t, Offset) for t in self.objective.terms)
+
+    def __call__(
+        self, poses: BimanualPoses, original: BimanualPoses | None = None, softness: float = 0.0
+    ) -> torch.Tensor:
+        return reward(self.objective, poses, self.scene, original, softness)
+
+
+def objective_reward(objective: Objective, scene: Scene) -> ObjectiveReward:
+    """The reward callable of ``objective`` in ``scene`` (``ObjectiveReward``)."""
+    return ObjectiveReward(objective, scene)

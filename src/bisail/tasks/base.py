@@ -20,15 +20,14 @@ import torch
 
 from bisail.core.errors import TaskError
 from bisail.core.motion import BimanualPoses, encode
+from bisail.core.scene import PERSON, HeldPoint, Scene, SceneObject, StartState
 from bisail.embodiment import DualArm
 from bisail.embodiment.build import prefix
 from bisail.embodiment.spec import load_spec
 from bisail.tasks.execution import Execution, track
-from bisail.tasks.scene import HeldPoint, Scene, SceneObject, StartState
 from bisail.tasks.variations import Variation, load_variations
 
 HORIZON = 16
-PERSON = "person"  # the keypoint of the person's position in every scene
 
 
 @dataclass

@@ -16,11 +16,11 @@ import numpy as np
 import torch
 
 from bisail.core.errors import ShapeError
-from bisail.core.motion import HORIZON, MOTION_DIM, BimanualPoses, decode, valid_rotations
+from bisail.core.motion import HORIZON, MOTION_DIM, BimanualPoses, decode_from_start, valid_rotations
 from bisail.core.rotations import so3_exp, so3_log
 from bisail.embodiment import DualArm
 from bisail.embodiment.ik import IKSettings
-from bisail.tasks.scene import Scene, StartState
+from bisail.tasks.scene import Scene
 
 TRACK_IK = IKSettings(pos_tol=5e-4, rot_tol=5e-3, max_iters=40, restarts=2)
 
@@ -57,14 +57,6 @@ class Execution:
         if name in ("left", "right"):
             return self.pos[:, :, ("left", "right").index(name)]
         return self.held[name]
-
-
-def decode_from_start(motion: torch.Tensor, start: StartState) -> BimanualPoses:
-    """Relative motions ``(B, 16, 20)`` -> absolute torch poses from ``start`` (same dtype as ``motion``)."""
-    b = len(motion)
-    pos = torch.as_tensor(start.pos, dtype=motion.dtype).expand(b, 2, 3)
-    rot = torch.as_tensor(start.rot, dtype=motion.dtype).expand(b, 2, 3, 3)
-    return decode(motion, pos, rot)
 
 
 def absolute_poses(motion: torch.Tensor, scene: Scene) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -69,3 +69,18 @@ def save_video(frames: np.ndarray, path: str | Path, fps: int = 20) -> Path:
             iio.imwrite(tmp, frames, extension=path.suffix or ".mp4", fps=fps, codec="libx264", macro_block_size=1)
 
     return write_atomic(path, write, "--out")
+
+
+def scene_png(scene: Scene, width: int = 640, height: int = 480) -> bytes:
+    """A PNG of the scene at its start state (what an LLM backend is shown)."""
+    import io
+
+    from PIL import Image
+
+    from bisail.tasks import get_task
+
+    robot = get_task(scene.task, scene.embodiment).robot_for(scene)
+    frame = render_states(robot, scene, scene.start.q[None], scene.start.grip[None], width, height)[0]
+    buffer = io.BytesIO()
+    Image.fromarray(frame).save(buffer, format="PNG")
+    return buffer.getvalue()

@@ -9,6 +9,7 @@ import json
 import re
 from typing import Any
 
+from bisail.core.scene import Scene
 from bisail.reasoning.backends import BackendError, Message
 from bisail.reasoning.offline.reasoner import OfflineReasoner
 from bisail.reasoning.offline.text import ReasoningError
@@ -19,7 +20,7 @@ class OfflineBackend:
 
     name = "offline"
 
-    def __init__(self, scene: Any, reasoner: OfflineReasoner | None = None) -> None:
+    def __init__(self, scene: Scene, reasoner: OfflineReasoner | None = None) -> None:
         self.scene = scene
         self.reasoner = reasoner or OfflineReasoner()
 

@@ -16,6 +16,7 @@ import re
 from dataclasses import dataclass
 from typing import Any, Literal
 
+from bisail.core.scene import Scene
 from bisail.reasoning.offline.lexicon import has
 
 MOVES = (
@@ -42,7 +43,7 @@ class Roles:
     holder_point: str
 
 
-def roles(scene: Any, task: dict[str, Any], synonyms: dict[str, list[str]]) -> Roles | None:
+def roles(scene: Scene, task: dict[str, Any], synonyms: dict[str, list[str]]) -> Roles | None:
     """The roles of an asymmetric task (None for a task both hands carry together)."""
     if task["coordination"] == "sym":
         return None

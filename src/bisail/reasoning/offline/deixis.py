@@ -8,11 +8,10 @@ the reasoner and the annotations speak of forward / backward / left / right as b
 from __future__ import annotations
 
 import re
-from typing import Any
 
 import numpy as np
 
-from bisail.tasks.base import PERSON
+from bisail.core.scene import PERSON, Scene
 
 ROBOT = np.zeros(3)  # the world origin: midway between the arm bases, on the table top
 TOWARD = (
@@ -32,7 +31,7 @@ def direction_to(target: np.ndarray, origin: np.ndarray) -> str:
     return "left" if d[1] > 0 else "right"
 
 
-def resolve(text: str, scene: Any, origin: np.ndarray) -> tuple[str, list[str]]:
+def resolve(text: str, scene: Scene, origin: np.ndarray) -> tuple[str, list[str]]:
     """Rewrite the deictic phrases of a normalised clause as ``deictic_<side>`` words (a side the
     lexicon knows, and through it a direction), measured from ``origin`` (3,); returns the text and
     what was resolved."""

@@ -24,6 +24,7 @@ from typing import Any
 
 import numpy as np
 
+from bisail.core.scene import Scene
 from bisail.reasoning.objective import Objective
 from bisail.reasoning.offline import coordination, deixis, embedding, negation, quantities
 from bisail.reasoning.offline.lexicon import fill, find, has, lexicon
@@ -77,7 +78,7 @@ class OfflineReasoner:
         self.data = data or lexicon()
         self.embeddings = embeddings
 
-    def _task(self, scene: Any) -> dict[str, Any]:
+    def _task(self, scene: Scene) -> dict[str, Any]:
         tasks = self.data["tasks"]
         if scene.task not in tasks:
             raise ReasoningError(
@@ -92,7 +93,7 @@ class OfflineReasoner:
 
     # -- the steps before grounding ----------------------------------------------------------------
 
-    def clauses(self, feedback: str, scene: Any, task: dict[str, Any]) -> list[Clause]:
+    def clauses(self, feedback: str, scene: Scene, task: dict[str, Any]) -> list[Clause]:
         """Steps 1-4 and the mover of each clause."""
         utterance = tokenise(feedback)
         origin = self._work_point(scene, task)
@@ -107,7 +108,7 @@ class OfflineReasoner:
             out.append(clause)
         return out
 
-    def _work_point(self, scene: Any, task: dict[str, Any]) -> np.ndarray:
+    def _work_point(self, scene: Scene, task: dict[str, Any]) -> np.ndarray:
         if "surface" in task:
             return np.asarray(scene.regions[task["surface"]]).mean(axis=0)
         point = task["point"]
@@ -118,7 +119,7 @@ class OfflineReasoner:
     # -- grounding -----------------------------------------------------------------------------------
 
     def reason(
-        self, feedback: str, scene: Any, nominal: list[str] | None = None, perceived: dict[str, Any] | None = None
+        self, feedback: str, scene: Scene, nominal: list[str] | None = None, perceived: dict[str, Any] | None = None
     ) -> Reasoning:
         """Ground ``feedback`` in ``scene``. ``nominal`` names the objects of the unvaried scene (those
         are fixtures, not news); by default every ``obstacle``-role object counts as news."""
@@ -179,7 +180,7 @@ class OfflineReasoner:
         ungrounded = [w for w in text.split() if w not in STOP and not any(w in u.split() for u in understood)]
         return Reasoning(steps, objective, understood, ungrounded)
 
-    def _held_move(self, c: Clause, scene: Any, task: dict[str, Any], r: Any, nominal: list[str] | None) -> tuple:
+    def _held_move(self, c: Clause, scene: Scene, task: dict[str, Any], r: Any, nominal: list[str] | None) -> tuple:
         """Terms of a clause that moves the held object: keep it from an obstacle the clause names, or
         move it the way the clause says."""
         terms, understood, said = [], [], []
@@ -215,7 +216,7 @@ class OfflineReasoner:
         _, _, direction, word = min(hits)
         return direction, word
 
-    def _ground(self, clauses: list[Clause], scene: Any, task: dict[str, Any], nominal: list[str] | None,
+    def _ground(self, clauses: list[Clause], scene: Scene, task: dict[str, Any], nominal: list[str] | None,
                 allow_empty: bool) -> tuple:  # fmt: skip
         """The tool's terms from the clauses that do not move the held object: concepts, obstacles,
         sides, a plain direction (lexicon first, then the embedding layer)."""
@@ -363,7 +364,7 @@ class OfflineReasoner:
         }
         return embedding.nearest([text.strip()], candidates, embedding.CONCEPT_THRESHOLD, embedding.MARGIN)
 
-    def _news(self, text: str, scene: Any, nominal: list[str] | None) -> list[tuple[Any, str]]:
+    def _news(self, text: str, scene: Scene, nominal: list[str] | None) -> list[tuple[Any, str]]:
         """The objects the skill did not know (obstacles) that the words name, with the word; an
         obstacle at the goal also counts when the words say the place is taken. A word the lexicon
         does not have for the object may still name it by meaning (the embedding layer)."""
@@ -382,7 +383,7 @@ class OfflineReasoner:
             found += self._news_by_meaning(text, scene, missing)
         return found
 
-    def _news_by_meaning(self, text: str, scene: Any, missing: list[Any]) -> list[tuple[Any, str]]:
+    def _news_by_meaning(self, text: str, scene: Scene, missing: list[Any]) -> list[tuple[Any, str]]:
         """A content word (or two) of the text nearest in meaning to an unnamed obstacle, and nearer to
         it than to every other object of the scene."""
         words = [w for w in text.split() if w not in STOP and len(w) > 2 and not w.startswith("deictic")]
@@ -401,7 +402,7 @@ class OfflineReasoner:
                 out.append((obj, word))
         return out
 
-    def _where(self, obj: Any, scene: Any, task: dict[str, Any]) -> str:
+    def _where(self, obj: Any, scene: Scene, task: dict[str, Any]) -> str:
         """``above`` the hands, ``on_surface`` (on the work surface or at the goal) or ``in_path``."""
         half = obj.size[2] if obj.shape == "box" else obj.size[1]
         if obj.pos[2] - half > scene.start.pos[:, 2].max():
@@ -414,7 +415,7 @@ class OfflineReasoner:
             return "on_surface"
         return "in_path"
 
-    def _away(self, obj: Any, scene: Any, task: dict[str, Any]) -> str:
+    def _away(self, obj: Any, scene: Scene, task: dict[str, Any]) -> str:
         """The side of the work surface (or goal) away from the obstacle."""
         if "surface" in task:
             centre = np.asarray(scene.regions[task["surface"]]).mean(axis=0)
@@ -448,7 +449,7 @@ class OfflineReasoner:
         return None
 
     def _steps(
-        self, feedback: str, scene: Any, task: dict[str, Any], said: list[str], objective: Objective, perceived: dict
+        self, feedback: str, scene: Scene, task: dict[str, Any], said: list[str], objective: Objective, perceived: dict
     ) -> dict:
         names = {n for t in objective.terms for n in (getattr(t, "target", None), getattr(t, "obstacle", None),
                                                       getattr(t, "region", None)) if n}  # fmt: skip

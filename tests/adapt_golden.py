@@ -1,0 +1,85 @@
+"""The ``adapt`` runs whose outputs ``tests/data/adapt_golden.safetensors`` holds, recorded on commit
+d2ff504 (before ``adapt`` took the reward as a callable, when it took the Objective itself) with
+
+    PYTHONPATH=<checkout of d2ff504>/src:tests python -c \\
+        "import adapt_golden as g; g.record(lambda objective, scene: objective)"
+
+Tiny seeded networks (no shipped model needed); one run per case: a sym carry with a task policy, a
+coverage reward with the clearance held per level, and offset terms measured from a given original.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+GOLDEN = Path(__file__).parent / "data" / "adapt_golden.safetensors"
+FIELDS = ("motion", "candidates", "candidate_rewards", "initial", "original")
+
+
+def _models():
+    from bisail.core.normalizer import MotionNormalizer
+    from bisail.diffusion import BMPConfig, MotionPrior, NoiseSchedule
+    from bisail.diffusion.configuration_policy import PolicyConfig
+    from bisail.diffusion.modeling_policy import PolicyTransformer
+    from bisail.diffusion.policy import TaskPolicy
+
+    torch.manual_seed(0)
+    normalizer = MotionNormalizer(torch.full((20,), -0.3), torch.full((20,), 0.3))
+    prior = MotionPrior.create(BMPConfig(width=32, layers=1, heads=2), NoiseSchedule(), normalizer, "aloha")
+    config = PolicyConfig(obs_dim=14, width=32, layers=1, heads=2)
+    policy = TaskPolicy(PolicyTransformer(config), config, prior.schedule, normalizer, torch.zeros(14), torch.ones(14),
+                        "bowl_shelve", "aloha")  # fmt: skip
+    return prior, policy
+
+
+def run_cases(wrap: Callable[[Any, Any], Any]) -> dict[str, torch.Tensor]:
+    """Every case's outputs, flat ``{"<case>.<field>": tensor}``; ``wrap(objective, scene)`` is what
+    ``adapt`` takes as its reward (the Objective itself before, ``objective_reward`` now)."""
+    from bisail.modulation import ModulationConfig, adapt, method_config
+    from bisail.reasoning.objective import Objective
+    from bisail.tasks import get_task
+
+    prior, policy = _models()
+    out: dict[str, torch.Tensor] = {}
+    bowl = get_task("bowl_shelve")
+    plate = get_task("plate_wiping")
+    steak = get_task("steak_flip")
+    cases = []
+    scene = bowl.scene(0, "carry_higher")
+    cases.append(("carry", bowl, scene, "carry_higher", policy, {}, "bmm", 1, None))
+    scene = plate.scene(0, "left_half")
+    cases.append(("coverage", plate, scene, "left_half", None, {"population": 8, "clearance_every": "level"}, "bmm",
+                  0, None))  # fmt: skip
+    scene = steak.scene(1, "near_side")
+    original = steak.demo(scene, np.random.default_rng(1))
+    cases.append(("offset", steak, scene, "near_side", None, {"population": 8}, "bmm", 2, original))
+    for name, task, scene, variation, pol, over, method, seed, orig in cases:
+        objective = Objective.parse(task.variations[variation].objective)
+        config = method_config(method, ModulationConfig().with_(**over))
+        obs = task.observation(scene) if pol is not None else None
+        a = adapt(prior, pol, wrap(objective, scene), scene, config=config, observation=obs, original=orig, seed=seed)
+        for field in FIELDS:
+            out[f"{name}.{field}"] = getattr(a, field).detach().clone()
+        out[f"{name}.reward"] = torch.tensor([a.reward], dtype=torch.float64)
+        out[f"{name}.residual"] = torch.tensor([a.residual], dtype=torch.float64)
+    return out
+
+
+def record(wrap: Callable[[Any, Any], Any]) -> None:
+    from safetensors.torch import save_file
+
+    save_file(run_cases(wrap), str(GOLDEN), metadata={"torch": torch.__version__, "commit": "d2ff504"})
+
+
+def load() -> tuple[dict[str, torch.Tensor], dict[str, str]]:
+    from safetensors import safe_open
+    from safetensors.torch import load_file
+
+    with safe_open(str(GOLDEN), "pt") as f:
+        meta = f.metadata()
+    return load_file(str(GOLDEN)), meta
