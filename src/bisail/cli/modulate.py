@@ -91,141 +91,120 @@ def adapt_cmd(
     """Adapt the task's skill: to what a person says (--feedback: reason, modulate, execute, reflect,
     up to --retries more rounds), to a variation's annotated objective, or to an Objective file. Every
     round's motion passes the safety gate before it is executed (else the best passing candidate of
-    the final population, else the original; nothing when none passes)."""
-    import torch
-
+    the final population, else the original; nothing when none passes). Runs on ``bisail.session``."""
     from bisail.cli.reasoning import make_backend, print_reasoning
     from bisail.core.errors import ConfigError, ObjectiveError, TaskError
     from bisail.core.files import read_text
-    from bisail.eval.bench_modulation import BenchSetup, original_motion
-    from bisail.eval.modulation_plots import plot_population
-    from bisail.modulation import adapt, coordination_error
-    from bisail.reasoning.esa_cot import reason
     from bisail.reasoning.objective import Objective
-    from bisail.reasoning.reflection import reflect
-    from bisail.reasoning.rewards import objective_reward, reward
-    from bisail.session import SafetyConfig, SafetyGate, select
-    from bisail.session.export import check_export_path, write_trajectory
-    from bisail.session.safety import Limits
+    from bisail.session import SafetyConfig, SafetyGate, Session
+    from bisail.session.export import check_export_path
     from bisail.tasks import get_task
-    from bisail.tasks.execution import decode_from_start
-    from bisail.tasks.predicates import intent_holds
 
     check_output(out, "--out", "folder")
     if export is not None:
         check_output(check_export_path(export), "--export")
     gate = SafetyGate(SafetyConfig(duration=duration))
     # an objective file is read and validated before any model is loaded
-    from_file = None
+    goal = None
     if objective is not None and feedback is None:
-        from_file = Objective.parse(read_text(objective, "objective file", error=ObjectiveError), source=str(objective))
+        goal = Objective.parse(read_text(objective, "objective file", error=ObjectiveError), source=str(objective))
     t = get_task(task)
     var = t.variation(variation)
+    if feedback is None and goal is None:
+        if var is None:
+            raise TaskError("adapt needs --feedback TEXT, --variation (its annotated objective) or --objective FILE")
+        goal = Objective.parse(var.objective, source=f"{task}/{variation} objective")
     scene = t.scene(seed, variation)
-    steps: dict[str, str] = {}
     config = _config(method, overrides or [])
     base, pol = _models(task, prior, policy)
-    setup = BenchSetup(t, base, pol, (method,), (), 0, config)
-    original = original_motion(setup, scene, seed)
+    llm = make_backend(backend, model, base_url) if feedback is not None else None
+    session = Session(t, scene, llm, base, pol, config=config, gate=gate, seed=seed, fallback=fallback)
+    title = f"{task} / {variation or 'nominal scene'} (seed {seed}, {method})"
     if feedback is not None:
-        llm = make_backend(backend, model, base_url)
-        reasoning, log = reason(feedback, scene, llm, fallback=fallback, motion=original)
-        print_reasoning(reasoning, log)
-        goal, steps = reasoning.objective, reasoning.steps
-    elif from_file is not None:
-        goal = from_file
-    elif var is not None:
-        goal = Objective.parse(var.objective, source=f"{task}/{variation} objective")
+        rounds = [session.say(feedback)]
+        print_reasoning(rounds[0].reasoning, rounds[0].log)
+        _print_round(rounds[-1], title)
+        while not rounds[-1].done and len(rounds) <= retries:
+            rounds.append(session.retry())
+            _print_round(rounds[-1], title)
+        last = rounds[-1]
+        verdict = last.reflection
+        if verdict is not None and not verdict.success:
+            console.print("stopping: " + ("no rule applies" if not verdict.fired else f"{retries} retries used"))
     else:
-        raise TaskError("adapt needs --feedback TEXT, --variation (its annotated objective) or --objective FILE")
-    orig_poses = decode_from_start(original, scene.start)
-    rounds = []
-    for k in range(1 + (retries if feedback is not None else 0)):
-        result = adapt(base, pol, objective_reward(goal, scene), scene, config=config, observation=t.observation(scene), original=original,
-                       seed=seed + k)  # fmt: skip
-        safe = select(gate, t, scene, result.motion, result.candidates, result.candidate_rewards, original)
-        console.print(escape(safe.line()))
-        if safe.motion is None:  # nothing may be executed: the round ends here
-            rounds.append({"objective": goal.model_dump(), **result.summary(), "safety": safe.to_dict(),
-                           "executed": None, "executed_motion": None, "motion": result.motion[0].tolist()})  # fmt: skip
-            console.print("stopping: no motion passes the safety gate")
-            break
-        executed = safe.motion
-        ex = t.execute(torch.cat([executed, original]), scene)
-        task_ok = t.success(ex, scene)
-        intent = intent_holds(var.intent, ex, scene) if var is not None else None
-        pos_err, rot_err = coordination_error(goal.coordination, ex.poses(0), ex.poses(1), config.hold_other)
-        orig_reward = float(reward(goal, orig_poses, scene, orig_poses)[0])
-        run_reward = result.reward if safe.source == "adapted" else float(
-            reward(goal, decode_from_start(executed, scene.start), scene, orig_poses)[0])  # fmt: skip
-        title = f"{task} / {variation or 'nominal scene'} (seed {seed}, {method}) — round {k + 1}"
-        table = Table(title=title if safe.source == "adapted" else f"{title}, executing the {safe.source}")
-        for col in ("", "original", "adapted" if safe.source == "adapted" else safe.source):
-            table.add_column(col, justify="right" if col else "left")
-        table.add_row("reward", f"{orig_reward:.4f}", f"{run_reward:.4f}")
-        if intent is not None:
-            table.add_row("intent (IA, ground truth)", str(bool(intent[1])), str(bool(intent[0])))
-        table.add_row("task (TA)", str(bool(task_ok.ok[1])), str(bool(task_ok.ok[0])))
-        table.add_row(
-            f"coordination {goal.coordination} (CS)", "-", f"{pos_err[0] * 100:.2f} cm / {rot_err[0]:.3f} rad"
-        )
-        console.print(table)
-        if not task_ok.ok[0]:
-            console.print("task predicate: " + escape("; ".join(task_ok.reasons[0])))
-        times = " ".join(f"{name} {1000 * v:.0f} ms" for name, v in result.timings.items())
-        console.print(f"timings: {times}; network calls {result.calls}")
-        entry = {"objective": goal.model_dump(), **result.summary(), "original_reward": orig_reward,
-                 "safety": safe.to_dict(), "executed": safe.source, "executed_reward": run_reward,
-                 "executed_motion": executed[0].tolist(),
-                 "intent": None if intent is None else bool(intent[0]), "task_success": bool(task_ok.ok[0]),
-                 "task_reasons": task_ok.reasons[0], "coordination_error": [float(pos_err[0]), float(rot_err[0])],
-                 "motion": result.motion[0].tolist()}  # fmt: skip
-        rounds.append(entry)
-        if feedback is None:
-            break
-        verdict = reflect(goal, ex, bool(task_ok.ok[0]), task_ok.reasons[0], scene, ex.poses(1))
-        entry["reflection"] = {"success": verdict.success, "fired": verdict.fired, "unmet": verdict.unmet}
-        console.print(
-            f"reflection: delta = {int(verdict.success)}"
-            + (f"; unmet: {escape(', '.join(verdict.unmet))}" if verdict.unmet else "")
-        )
-        for rule in verdict.fired:
-            console.print(f"  rule: {escape(rule)}")
-        if verdict.success or not verdict.fired or k == retries:
-            if not verdict.success:
-                console.print("stopping: " + ("no rule applies" if not verdict.fired else f"{retries} retries used"))
-            break
-        goal = verdict.objective
+        assert goal is not None
+        last = session.pursue(goal)
+        _print_round(last, title, reflect=False)
 
     out.mkdir(parents=True, exist_ok=True)
-    if rounds[-1]["executed"] is None:  # nothing executed: the report says why, no plot or video
-        report = {"task": task, "variation": variation, "seed": seed, "method": method, "feedback": feedback,
-                  "rounds": rounds, "original": original[0].tolist()}  # fmt: skip
+    history = session.history()
+    # the last round's entry at the top (as before the session), then what the whole run was
+    report = {**history["rounds"][-1], "task": task, "variation": variation, "seed": seed, "method": method,
+              "feedback": feedback, "reasoning": session.rounds[0].steps, "config": config.to_dict(),
+              "rounds": history["rounds"], "original": history["original"]}  # fmt: skip
+    if last.executed is None:  # nothing executed: the report says why, no plot or video
         write_json(out / "report.json", report)
         console.print(f"wrote {out / 'report.json'}")
         if export is not None:
             raise ConfigError(f"--export {export}: no motion of the last round passed the safety gate; nothing written")
         return
     if export is not None:
-        robot = t.robot_for(scene)
-        meta = {"robot": robot.name, "task": task, "variation": variation, "seed": seed, "feedback": feedback,
-                "source": f"bisail adapt, round {len(rounds)}: the {safe.source} motion"}  # fmt: skip
-        console.print(f"wrote {write_trajectory(export, safe.trajectory, Limits.of(robot), safe.verdict, meta)}")
-    plot = plot_population(
-        result, scene, out / "population.png", f"{task} / {variation or feedback or objective} — {method}"
-    )
-    report = {"task": task, "variation": variation, "seed": seed, "method": method, "feedback": feedback,
-              "reasoning": steps, "config": config.to_dict(), "rounds": rounds, **rounds[-1],
-              "original": original[0].tolist()}  # fmt: skip
+        console.print(f"wrote {_export(session, last, export, variation, feedback)}")
+    from bisail.eval.modulation_plots import plot_population
+
+    plot = plot_population(last.adaptation, scene, out / "population.png",
+                           f"{task} / {variation or feedback or objective} — {method}")  # fmt: skip
     write_json(out / "report.json", report)
     console.print(f"wrote {plot} and {out / 'report.json'}")
     if video:
         from bisail.tasks.render import render_states, save_video
 
-        robot = t.robot_for(scene)
+        robot, ex = t.robot_for(scene), last.execution
         frames = [render_states(robot, scene, ex.q[i], ex.grip[i], width=480, height=360) for i in (1, 0)]
         path = save_video(np.concatenate(frames, axis=2), out / "original_vs_adapted.mp4")
         console.print(f"wrote {path} (left: original, right: adapted)")
+
+
+def _print_round(r, title: str, reflect: bool = True) -> None:
+    """A round's safety line, its table (reward, IA, TA, CS against the motion it adapts), timings and
+    reflection."""
+    safe, out = r.selection, r.outcome
+    console.print(escape(safe.line()))
+    if out is None:
+        console.print("stopping: no motion passes the safety gate")
+        return
+    head = f"{title} — round {r.index + 1}"
+    table = Table(title=head if safe.source == "adapted" else f"{head}, executing the {safe.source}")
+    for col in ("", "original", "adapted" if safe.source == "adapted" else safe.source):
+        table.add_column(col, justify="right" if col else "left")
+    table.add_row("reward", f"{out.base_reward:.4f}", f"{out.reward:.4f}")
+    if out.intent is not None:
+        table.add_row("intent (IA, ground truth)", str(out.base_intent), str(out.intent))
+    table.add_row("task (TA)", str(out.base_task_success), str(out.task_success))
+    pos_err, rot_err = out.coordination_error
+    table.add_row(f"coordination {r.objective.coordination} (CS)", "-", f"{pos_err * 100:.2f} cm / {rot_err:.3f} rad")
+    console.print(table)
+    if not out.task_success:
+        console.print("task predicate: " + escape("; ".join(out.task_reasons)))
+    times = " ".join(f"{name} {1000 * v:.0f} ms" for name, v in r.adaptation.timings.items())
+    console.print(f"timings: {times}; network calls {r.adaptation.calls}")
+    if reflect and r.reflection is not None:
+        verdict = r.reflection
+        console.print(f"reflection: delta = {int(verdict.success)}"
+                      + (f"; unmet: {escape(', '.join(verdict.unmet))}" if verdict.unmet else ""))  # fmt: skip
+        for rule in verdict.fired:
+            console.print(f"  rule: {escape(rule)}")
+
+
+def _export(session, r, path: Path, variation: str | None, feedback: str | None) -> Path:
+    from bisail.session.export import write_trajectory
+    from bisail.session.safety import Limits
+
+    robot = session.task.robot_for(session.scene)
+    meta = {"robot": robot.name, "task": session.task.name, "variation": variation,
+            "seed": session.seed, "feedback": feedback,
+            "source": f"bisail adapt, round {len(session.rounds)}: the {r.selection.source} motion"}  # fmt: skip
+    return write_trajectory(path, r.selection.trajectory, Limits.of(robot), r.selection.verdict, meta)
 
 
 @bench_app.command("modulation")

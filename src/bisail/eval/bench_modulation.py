@@ -29,6 +29,7 @@ from bisail.core.motion import BimanualPoses, decode_from_start, valid_rotations
 from bisail.modulation import METHODS, ModulationConfig, adapt, coordination_error, method_config
 from bisail.reasoning.objective import Objective
 from bisail.reasoning.rewards import objective_reward, reward
+from bisail.session.loop import unadapted_motion
 from bisail.tasks.base import KitchenTask
 from bisail.tasks.predicates import intent_holds
 
@@ -71,10 +72,7 @@ def weights_digest(network: torch.nn.Module) -> str:
 
 def original_motion(setup: BenchSetup, scene: Any, seed: int) -> torch.Tensor:
     """The unadapted skill in this scene: one policy sample (the scripted demo without a policy)."""
-    if setup.policy is None:
-        return setup.task.demo(scene, np.random.default_rng(seed))
-    gen = torch.Generator().manual_seed(seed)
-    return setup.policy.sample(setup.task.observation(scene), generator=gen).motion.float()
+    return unadapted_motion(setup.task, scene, setup.policy, seed)
 
 
 def unit_inputs(setup: BenchSetup, variation: str, seed: int) -> tuple[Any, Objective, Any, torch.Tensor]:

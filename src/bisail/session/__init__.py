@@ -1,7 +1,9 @@
-"""The online loop's stage: the safety gate every motion passes before it is executed, and the
-export of an accepted motion as a timed joint trajectory (the ``Session`` itself comes here too)."""
+"""The online loop's stage: the ``Session`` (say -> reason -> modulate -> safety gate -> execute ->
+reflect; accept, undo, history), the safety gate every motion passes before it is executed, and the
+export of an accepted motion as a timed joint trajectory."""
 
 from bisail.session.export import write_trajectory
+from bisail.session.loop import Round, RoundOutcome, Session, unadapted_motion
 from bisail.session.safety import (
     CHECKS,
     JointTrajectory,
@@ -18,11 +20,15 @@ __all__ = [
     "CHECKS",
     "JointTrajectory",
     "Limits",
+    "Round",
+    "RoundOutcome",
     "SafetyConfig",
     "SafetyGate",
     "Selection",
+    "Session",
     "Verdict",
     "Violation",
     "select",
+    "unadapted_motion",
     "write_trajectory",
 ]

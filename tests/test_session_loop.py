@@ -1,0 +1,137 @@
+"""The online loop (``bisail.session.Session``): each part of a round against the stage that owns it
+(the offline reasoner, ``adapt``, the safety gate, the task's execution and predicates, the reward),
+rounds that build on the accepted motion, accept / undo, and the history written atomically."""
+
+import json
+
+import numpy as np
+import pytest
+import torch
+
+from bisail.core.errors import ConfigError, ObjectiveError
+from bisail.core.motion import decode_from_start
+from bisail.core.normalizer import MotionNormalizer
+from bisail.diffusion import BMPConfig, MotionPrior, NoiseSchedule
+from bisail.modulation import ModulationConfig, adapt
+from bisail.reasoning.objective import Objective
+from bisail.reasoning.offline import OfflineReasoner
+from bisail.reasoning.rewards import objective_reward, reward
+from bisail.session import SafetyGate, Session
+
+FEEDBACK = "watch out for the lamp, keep the bowl low"  # said in lamp_above, where the scripted skill hits the lamp
+TALL = "it's a taller bowl, set it down higher"
+CONFIG = ModulationConfig(population=6, iterations=1)
+
+
+@pytest.fixture(scope="module")
+def setup():
+    from bisail.tasks import get_task
+
+    task = get_task("bowl_shelve")
+    scene = task.scene(0, "tall_bowl")
+    torch.manual_seed(0)
+    normalizer = MotionNormalizer(torch.full((20,), -0.3), torch.full((20,), 0.3))
+    prior = MotionPrior.create(BMPConfig(width=32, layers=1, heads=2), NoiseSchedule(), normalizer, "aloha")
+    return task, scene, prior
+
+
+@pytest.fixture(scope="module")
+def first(setup):
+    task, scene, prior = setup
+    session = Session(task, scene, None, prior, None, config=CONFIG, seed=3)
+    return session, session.say(TALL)
+
+
+def test_a_round_is_the_stages_composed_and_nothing_else(setup, first):
+    task, scene, prior = setup
+    session, r = first
+    # reasoning: the offline reasoner's own answer
+    assert r.objective == OfflineReasoner().reason(TALL, scene).objective and r.steps and r.log
+    # modulation: adapt on that objective's reward, from the unadapted motion (the scripted skill), seeded
+    assert torch.equal(session.original, task.demo(scene, np.random.default_rng(3)))
+    direct = adapt(prior, None, objective_reward(r.objective, scene), scene, config=CONFIG, original=session.original,
+                   seed=3)  # fmt: skip
+    assert torch.equal(r.adaptation.motion, direct.motion) and torch.equal(r.base, session.original)
+    # the gate: what was executed passes it, checked again here beside the base
+    assert r.executed is not None
+    verdicts, _ = SafetyGate().check_motions(task, torch.cat([r.executed, r.base]), scene)
+    assert verdicts[0].ok and r.selection.verdict.ok
+    # execution and outcome: the task's predicates and the Objective's reward, recomputed independently
+    ex = task.execute(torch.cat([r.executed, r.base]), scene)
+    ok = task.success(ex, scene)
+    assert r.outcome.task_success == bool(ok.ok[0]) and r.outcome.base_task_success == bool(ok.ok[1])
+    base = decode_from_start(r.base, scene.start)
+    by_hand = reward(r.objective, decode_from_start(r.executed, scene.start), scene, base)
+    assert r.outcome.reward == pytest.approx(float(by_hand[0]), abs=1e-4)
+    assert r.outcome.base_reward == pytest.approx(float(reward(r.objective, base, scene, base)[0]), abs=1e-6)
+    assert r.outcome.intent is not None  # a variation's scene: its intent predicate is evaluated
+    assert r.reflection is not None and isinstance(r.reflection.success, bool)
+
+
+def test_rounds_build_on_the_accepted_motion_and_undo_steps_back(setup):
+    task, scene, prior = setup
+    session = Session(task, scene, None, prior, None, config=CONFIG, seed=3)
+    with pytest.raises(ConfigError, match="accept: no round"):
+        session.accept()
+    with pytest.raises(ConfigError, match="undo: nothing accepted"):
+        session.undo()
+    one = session.say(TALL)
+    assert one.executed is not None
+    session.accept()
+    assert one.accepted and torch.equal(session.current, one.executed)
+    two = session.pursue(Objective.parse(task.variations["tall_bowl"].objective))
+    assert torch.equal(two.base, one.executed)  # built on the accepted motion
+    assert torch.equal(two.adaptation.original, one.executed)  # offsets and energies refer to it
+    assert torch.equal(session.undo(), session.original) and not one.accepted
+    three = session.pursue(Objective.parse(task.variations["tall_bowl"].objective))
+    assert torch.equal(three.base, session.original)
+    again = session.retry()
+    assert again.retry_of == three.index and torch.equal(again.base, three.base)
+    assert again.objective == three.reflection.objective
+    assert [r.index for r in session.rounds] == [0, 1, 2, 3]
+    with pytest.raises(ConfigError, match="no round 9"):
+        session.accept(9)
+    with pytest.raises(ConfigError, match="empty"):
+        session.say("   ")
+    unknown = Objective.parse({"coordination": "sym", "terms": [{"kind": "reach", "point": "bowl.center",
+                                                                 "target": "shelf.middle.center"}]})  # fmt: skip
+    with pytest.raises(ObjectiveError, match=r"shelf\.middle\.center"):
+        session.pursue(unknown)
+    assert len(session.rounds) == 4  # a refused objective adds no round
+
+
+def test_the_history_is_written_atomically_and_says_what_happened(first, tmp_path):
+    session, r = first
+    path = session.save(tmp_path / "h" / "history.json")
+    data = json.loads(path.read_text())
+    assert [p.name for p in path.parent.iterdir()] == ["history.json"]  # no temporary file left
+    assert data["task"] == "bowl_shelve" and data["variation"] == "tall_bowl" and data["seed"] == 3
+    assert len(data["rounds"]) == len(session.rounds) and data["accepted"] == []
+    entry = data["rounds"][0]
+    assert entry["feedback"] == TALL and entry["steps"] == r.steps
+    assert entry["objective"] == json.loads(r.objective.model_dump_json())
+    assert torch.equal(torch.tensor(entry["executed_motion"]), r.executed[0])
+    assert entry["safety"]["source"] == r.selection.source and entry["task_success"] == r.outcome.task_success
+    assert data["original"] == session.original[0].tolist()
+
+
+def test_a_round_whose_motions_all_fail_the_gate_executes_nothing(setup):
+    """lamp_above: the scripted skill hits the lamp, so the gate stops it; the round executes something
+    exactly when the gate (asked here on its own) passes the adapted motion, a candidate or the original."""
+    from bisail.tasks import get_task
+
+    task, _, prior = setup
+    scene = get_task("bowl_shelve").scene(0, "lamp_above")
+    session = Session(task, scene, None, prior, None, config=CONFIG, seed=0)
+    r = session.say(FEEDBACK)
+    a = r.adaptation
+    verdicts, _ = SafetyGate().check_motions(task, torch.cat([a.motion, a.candidates, r.base]), scene)
+    assert not verdicts[-1].ok  # the original itself fails
+    assert (r.executed is None) == (not any(v.ok for v in verdicts))
+    if r.executed is None:  # so it is with these seeds: the tiny prior's candidates hit the lamp or the shelf
+        assert r.outcome is None and r.reflection is None and r.execution is None and r.done
+        with pytest.raises(ConfigError, match="executed nothing"):
+            session.accept()
+        with pytest.raises(ConfigError, match="no reflection"):
+            session.retry()
+        assert session.history()["rounds"][0]["executed"] is None
