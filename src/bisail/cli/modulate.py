@@ -110,13 +110,13 @@ def adapt_cmd(
         goal = Objective.parse(read_text(objective, "objective file", error=ObjectiveError), source=str(objective))
     t = get_task(task)
     var = t.variation(variation)
-    if feedback is None and goal is None:
-        if var is None:
-            raise TaskError("adapt needs --feedback TEXT, --variation (its annotated objective) or --objective FILE")
-        goal = Objective.parse(var.objective, source=f"{task}/{variation} objective")
     scene = t.scene(seed, variation)
     config = _config(method, overrides or [])
     base, pol = _models(task, prior, policy)
+    if feedback is None and goal is None:  # after the flags and models are checked, as before the session
+        if var is None:
+            raise TaskError("adapt needs --feedback TEXT, --variation (its annotated objective) or --objective FILE")
+        goal = Objective.parse(var.objective, source=f"{task}/{variation} objective")
     llm = make_backend(backend, model, base_url) if feedback is not None else None
     session = Session(t, scene, llm, base, pol, config=config, gate=gate, seed=seed, fallback=fallback)
     title = f"{task} / {variation or 'nominal scene'} (seed {seed}, {method})"
