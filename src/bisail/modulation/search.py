@@ -28,7 +28,7 @@ import torch
 
 from bisail.core.coordination import check_category
 from bisail.core.errors import ConfigError, ObjectiveError, ShapeError
-from bisail.core.motion import HORIZON, MOTION_DIM, BimanualPoses, decode, encode, valid_rotations
+from bisail.core.motion import HORIZON, MOTION_DIM, BimanualPoses, decode_from_start, encode, valid_rotations
 from bisail.core.scene import Scene, StartState
 from bisail.diffusion.prior import MotionPrior
 from bisail.diffusion.schedule import NoiseSchedule
@@ -131,8 +131,7 @@ class Modulator:
         self.schedule: NoiseSchedule = prior.schedule
         self.gen, self.clock = generator, _Clock()
         m = config.population
-        self.start_pos = torch.as_tensor(start.pos, dtype=torch.float32)[None]
-        self.start_rot = torch.as_tensor(start.rot, dtype=torch.float32)[None]
+        self.start = start
         self.cond, self.observation = None, observation
         if policy is not None:
             if observation is None:
@@ -158,10 +157,7 @@ class Modulator:
 
     def decode(self, x: torch.Tensor) -> BimanualPoses:
         """Normalised motions ``(B, 16, 20)`` -> absolute poses from the start."""
-        b = len(x)
-        return decode(
-            self.prior.normalizer.inverse(x), self.start_pos.expand(b, 2, 3), self.start_rot.expand(b, 2, 3, 3)
-        )
+        return decode_from_start(self.prior.normalizer.inverse(x), self.start)
 
     def _policy_motion(self) -> torch.Tensor:
         return self.policy.sample(self.observation, n=1, generator=self.gen).motion.float()
