@@ -5,11 +5,15 @@ d2ff504 (before ``adapt`` took the reward as a callable, when it took the Object
         "import adapt_golden as g; g.record(lambda objective, scene: objective)"
 
 Tiny seeded networks (no shipped model needed); one run per case: a sym carry with a task policy, a
-coverage reward with the clearance held per level, and offset terms measured from a given original.
+coverage reward with the soft coverage gradient (the sampler's reward-gradient calls pass
+``coverage_softness``, its selection none) and the clearance held per level or measured at every move, and offset terms measured from a
+given original. Each case's whole ``ModulationConfig`` is stored with the outputs (the file's metadata)
+and read back by the test, so a later change of a default leaves the comparison alone.
 """
 
 from __future__ import annotations
 
+import json
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -37,15 +41,19 @@ def _models():
     return prior, policy
 
 
-def run_cases(wrap: Callable[[Any, Any], Any]) -> dict[str, torch.Tensor]:
-    """Every case's outputs, flat ``{"<case>.<field>": tensor}``; ``wrap(objective, scene)`` is what
-    ``adapt`` takes as its reward (the Objective itself before, ``objective_reward`` now)."""
+def run_cases(
+    wrap: Callable[[Any, Any], Any], configs: dict[str, dict[str, Any]] | None = None
+) -> tuple[dict[str, torch.Tensor], dict[str, dict[str, Any]]]:
+    """Every case's outputs, flat ``{"<case>.<field>": tensor}``, and its config; ``wrap(objective, scene)``
+    is what ``adapt`` takes as its reward (the Objective itself before, ``objective_reward`` now);
+    ``configs`` (case -> ``ModulationConfig`` fields) replaces the configs built here."""
     from bisail.modulation import ModulationConfig, adapt, method_config
     from bisail.reasoning.objective import Objective
     from bisail.tasks import get_task
 
     prior, policy = _models()
     out: dict[str, torch.Tensor] = {}
+    used: dict[str, dict[str, Any]] = {}
     bowl = get_task("bowl_shelve")
     plate = get_task("plate_wiping")
     steak = get_task("steak_flip")
@@ -53,33 +61,42 @@ def run_cases(wrap: Callable[[Any, Any], Any]) -> dict[str, torch.Tensor]:
     scene = bowl.scene(0, "carry_higher")
     cases.append(("carry", bowl, scene, "carry_higher", policy, {}, "bmm", 1, None))
     scene = plate.scene(0, "left_half")
-    cases.append(("coverage", plate, scene, "left_half", None, {"population": 8, "clearance_every": "level"}, "bmm",
+    cases.append(("coverage", plate, scene, "left_half", None, {"population": 8, "clearance_every": "level",
+                                                                           "coverage_softness": 0.01}, "bmm",
                   0, None))  # fmt: skip
+    cases.append(("coverage_move", plate, scene, "left_half", None, {"population": 8, "clearance_every": "move",
+                                                                     "coverage_softness": 0.01}, "bmm", 1, None))  # fmt: skip
     scene = steak.scene(1, "near_side")
     original = steak.demo(scene, np.random.default_rng(1))
     cases.append(("offset", steak, scene, "near_side", None, {"population": 8}, "bmm", 2, original))
     for name, task, scene, variation, pol, over, method, seed, orig in cases:
         objective = Objective.parse(task.variations[variation].objective)
         config = method_config(method, ModulationConfig().with_(**over))
+        if configs is not None:
+            config = ModulationConfig(**configs[name])
+        used[name] = config.to_dict()
         obs = task.observation(scene) if pol is not None else None
         a = adapt(prior, pol, wrap(objective, scene), scene, config=config, observation=obs, original=orig, seed=seed)
         for field in FIELDS:
             out[f"{name}.{field}"] = getattr(a, field).detach().clone()
         out[f"{name}.reward"] = torch.tensor([a.reward], dtype=torch.float64)
         out[f"{name}.residual"] = torch.tensor([a.residual], dtype=torch.float64)
-    return out
+    return out, used
 
 
 def record(wrap: Callable[[Any, Any], Any]) -> None:
     from safetensors.torch import save_file
 
-    save_file(run_cases(wrap), str(GOLDEN), metadata={"torch": torch.__version__, "commit": "d2ff504"})
+    out, used = run_cases(wrap)
+    meta = {"torch": torch.__version__, "commit": "d2ff504", "configs": json.dumps(used)}
+    save_file(out, str(GOLDEN), metadata=meta)
 
 
-def load() -> tuple[dict[str, torch.Tensor], dict[str, str]]:
+def load() -> tuple[dict[str, torch.Tensor], str, dict[str, dict[str, Any]]]:
+    """The recorded outputs, the torch version that recorded them and the cases' configs."""
     from safetensors import safe_open
     from safetensors.torch import load_file
 
     with safe_open(str(GOLDEN), "pt") as f:
         meta = f.metadata()
-    return load_file(str(GOLDEN)), meta
+    return load_file(str(GOLDEN)), meta["torch"], json.loads(meta["configs"])

@@ -401,11 +401,11 @@ def test_adapt_with_the_reward_as_a_callable_is_bit_identical_to_adapt_on_the_ob
     itself (``tests/adapt_golden.py`` says how), to the bit on the torch that recorded them."""
     from adapt_golden import load, run_cases
 
-    golden, meta = load()
-    now = run_cases(objective_reward)
+    golden, recorded_with, configs = load()
+    now, _ = run_cases(objective_reward, configs)
     assert set(now) == set(golden)
     for key, value in now.items():
-        if meta["torch"] == torch.__version__:
+        if recorded_with == torch.__version__:
             assert torch.equal(value, golden[key]), key
         else:  # another torch may reorder float sums: then only closeness is a fair claim
             torch.testing.assert_close(value, golden[key], rtol=1e-4, atol=1e-5, msg=key)
