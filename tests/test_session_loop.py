@@ -2,6 +2,7 @@
 (the offline reasoner, ``adapt``, the safety gate, the task's execution and predicates, the reward),
 rounds that build on the accepted motion, accept / undo, and the history written atomically."""
 
+import base64
 import json
 
 import numpy as np
@@ -135,3 +136,34 @@ def test_a_round_whose_motions_all_fail_the_gate_executes_nothing(setup):
         with pytest.raises(ConfigError, match="no reflection"):
             session.retry()
         assert session.history()["rounds"][0]["executed"] is None
+
+
+def test_an_llm_backend_is_shown_the_scene_and_its_objective_is_the_rounds(setup):
+    """A backend that answers the variation's annotated Objective: the round adapts to exactly that, and
+    the request carried the rendered scene as a PNG data URL (rendered once per session)."""
+    task, scene, prior = setup
+    annotated = task.variations["tall_bowl"].objective
+
+    class Recorder:
+        name = "recorder"
+
+        def __init__(self):
+            self.requests = []
+
+        def complete(self, messages, schema=None):
+            self.requests.append(messages)
+            steps = {"intent": "set it higher", "context": "a taller bowl", "augmentation": "shelf.lower"}
+            return json.dumps({**steps, "objective": annotated})
+
+    backend = Recorder()
+    session = Session(task, scene, backend, prior, None, config=CONFIG, seed=3)
+    r = session.say(TALL)
+    assert r.objective == Objective.parse(annotated) and r.reasoning.backend == "recorder"
+    assert r.steps["intent"] == "set it higher" and any("recorder" in line for line in r.log)
+    user = backend.requests[0][-1]["content"]
+    urls = [part["image_url"]["url"] for part in user if part.get("type") == "image_url"]
+    assert len(urls) == 1 and urls[0].startswith("data:image/png;base64,")
+    assert base64.b64decode(urls[0].split(",", 1)[1])[:8] == b"\x89PNG\r\n\x1a\n"
+    png = session.image_png
+    session.say(TALL)
+    assert session.image_png is png and len(backend.requests) == 2  # the scene is rendered once
