@@ -3,6 +3,7 @@
 rounds that build on the accepted motion, accept / undo, and the history written atomically."""
 
 import base64
+import itertools
 import json
 
 import numpy as np
@@ -167,3 +168,18 @@ def test_an_llm_backend_is_shown_the_scene_and_its_objective_is_the_rounds(setup
     png = session.image_png
     session.say(TALL)
     assert session.image_png is png and len(backend.requests) == 2  # the scene is rendered once
+
+
+def test_talk_retries_while_the_reflection_fires_and_at_most_retries_times(setup):
+    task, scene, prior = setup
+    session = Session(task, scene, None, prior, None, config=CONFIG, seed=5)
+    seen = []
+    # the top shelf is out of the tiny prior's reach: every round leaves the reach unmet and the rule fires
+    rounds = session.talk("put it on the top shelf", retries=2, on_round=seen.append)
+    assert seen == rounds == session.rounds and len(rounds) == 3
+    assert all(r.reflection is not None and r.reflection.fired for r in rounds)
+    assert all(not r.done for r in rounds[:-1])  # it went on only while the reflection fired without success
+    assert rounds[-1].done or len(rounds) == 3
+    assert all(r.retry_of == 0 and torch.equal(r.base, rounds[0].base) for r in rounds[1:])
+    for before, after in itertools.pairwise(rounds):
+        assert after.objective == before.reflection.objective

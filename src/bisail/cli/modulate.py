@@ -121,13 +121,13 @@ def adapt_cmd(
     session = Session(t, scene, llm, base, pol, config=config, gate=gate, seed=seed, fallback=fallback)
     title = f"{task} / {variation or 'nominal scene'} (seed {seed}, {method})"
     if feedback is not None:
-        rounds = [session.say(feedback)]
-        print_reasoning(rounds[0].reasoning, rounds[0].log)
-        _print_round(rounds[-1], title)
-        while not rounds[-1].done and len(rounds) <= retries:
-            rounds.append(session.retry())
-            _print_round(rounds[-1], title)
-        last = rounds[-1]
+
+        def show(r) -> None:
+            if r.reasoning is not None:
+                print_reasoning(r.reasoning, r.log)
+            _print_round(r, title)
+
+        last = session.talk(feedback, retries, on_round=show)[-1]
         verdict = last.reflection
         if verdict is not None and not verdict.success:
             console.print("stopping: " + ("no rule applies" if not verdict.fired else f"{retries} retries used"))

@@ -16,6 +16,7 @@ objective or assembles the loop itself.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -210,13 +211,16 @@ class Session:
         origin = last.retry_of if last.retry_of is not None else last.index
         return self._round(last.reflection.objective, None, None, [], last.base, origin)
 
-    def talk(self, text: str, retries: int = 0) -> list[Round]:
+    def talk(self, text: str, retries: int = 0, on_round: Callable[[Round], Any] | None = None) -> list[Round]:
         """``say(text)``, then up to ``retries`` rounds on the reflection's refined objective while the
-        last round is not ``done``; returns this request's rounds."""
+        last round is not ``done``; returns this request's rounds (``on_round`` sees each as it ends)."""
         rounds = [self.say(text)]
-        while not rounds[-1].done and len(rounds) <= retries:
+        while True:
+            if on_round is not None:
+                on_round(rounds[-1])
+            if rounds[-1].done or len(rounds) > retries:
+                return rounds
             rounds.append(self.retry())
-        return rounds
 
     def accept(self, index: int | None = None) -> Round:
         """Make round ``index`` (default: the last) the motion later rounds build on."""
