@@ -28,6 +28,7 @@ from bisail.core.errors import ConfigError, ShapeError
 from bisail.core.files import write_json
 from bisail.core.motion import HORIZON, MOTION_DIM, decode_from_start
 from bisail.core.scene import Scene
+from bisail.diffusion.policy import TaskPolicy
 from bisail.diffusion.prior import MotionPrior
 from bisail.modulation import Adaptation, ModulationConfig, adapt, coordination_error
 from bisail.reasoning.backends import LLMBackend
@@ -35,7 +36,7 @@ from bisail.reasoning.esa_cot import reason
 from bisail.reasoning.objective import Objective
 from bisail.reasoning.offline import Reasoning
 from bisail.reasoning.reflection import Reflection, reflect
-from bisail.reasoning.rewards import objective_reward
+from bisail.reasoning.rewards import ObjectiveReward, objective_reward
 from bisail.session.safety import SafetyGate, Selection, select
 from bisail.tasks.base import KitchenTask
 from bisail.tasks.execution import Execution
@@ -119,7 +120,7 @@ class Round:
         return entry
 
 
-def unadapted_motion(task: KitchenTask, scene: Scene, policy: Any | None, seed: int) -> torch.Tensor:
+def unadapted_motion(task: KitchenTask, scene: Scene, policy: TaskPolicy | None, seed: int) -> torch.Tensor:
     """The skill before any adaptation, ``(1, 16, 20)``: one task-policy sample (seeded), or the scripted
     demonstration without a policy."""
     if policy is None:
@@ -143,7 +144,7 @@ class Session:
         scene: Scene,
         backend: LLMBackend | None,
         prior: MotionPrior,
-        policy: Any | None = None,
+        policy: TaskPolicy | None = None,
         *,
         config: ModulationConfig | None = None,
         gate: SafetyGate | None = None,
@@ -262,7 +263,7 @@ class Session:
         current.reflection = reflect(objective, ex, ok, current.outcome.task_reasons, scene, ex.poses(1))
         return current
 
-    def _outcome(self, goal: Any, result: Adaptation, safe: Selection, ex: Execution) -> RoundOutcome:
+    def _outcome(self, goal: ObjectiveReward, result: Adaptation, safe: Selection, ex: Execution) -> RoundOutcome:
         scene = self.scene
         assert safe.motion is not None
         base_poses = decode_from_start(result.original, scene.start)
