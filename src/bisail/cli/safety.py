@@ -7,6 +7,7 @@ from pathlib import Path
 from typing import Annotated
 
 import typer
+from rich.markup import escape
 from rich.table import Table
 
 from bisail.cli.common import MAX_SEED, JsonOpt, app, bench_app, console, finite, progress_bar, write_json
@@ -25,10 +26,24 @@ def bench_safety_cmd(
     tasks: Annotated[str, typer.Option(help="Comma-separated tasks, or 'all'.")] = "all",
     seeds: Annotated[int, typer.Option(min=1, max=100, help="Scene seeds per task.")] = 3,
     duration: DurationOpt = 12.0,
+    adapted: Annotated[
+        bool,
+        typer.Option(help="Instead: the gate on BMM's adapted motions of every annotated objective (seeds 0..N-1)."),
+    ] = False,
+    prior: Annotated[Path, typer.Option(help="With --adapted: the motion prior checkpoint.")] = Path(
+        "models/aloha-prior"
+    ),
+    policies: Annotated[Path, typer.Option(help="With --adapted: a folder of task policies (one per task).")] = Path(
+        "models/policies"
+    ),
+    work: Annotated[
+        Path | None, typer.Option(help="With --adapted: cache the adaptations here (they do not depend on the gate).")
+    ] = None,
     json_path: JsonOpt = None,
 ) -> None:
     """The safety gate under fault injection: motions built to violate each check (injected, stopped,
-    caught by that check) and the safe motions (scripted and adapted skills) it must pass."""
+    caught by that check) and the safe motions (scripted and adapted skills) it must pass. With
+    --adapted: how often BMM's adapted motion passes, and what ``bisail adapt`` executes instead."""
     from bisail.core.errors import ConfigError
     from bisail.eval.bench_safety import FAULTS, run_bench
     from bisail.session import SafetyConfig
@@ -40,6 +55,9 @@ def bench_safety_cmd(
     for name in names:
         if name not in TASKS:
             raise ConfigError(f"--tasks: unknown task {name!r} (expected some of {', '.join(TASKS)}, or all)")
+    if adapted:
+        _bench_adapted(names, seeds, duration, prior, policies, work, json_path)
+        return
     with progress_bar() as bar:
         job = bar.add_task(f"fault injection: {len(names)} tasks x {seeds} seeds")
         result = run_bench(names, seeds, SafetyConfig(duration=duration),
@@ -64,6 +82,45 @@ def bench_safety_cmd(
     for item in result["rejected_safe"]:
         console.print(f"[yellow]safe motion rejected: {item['motion']} on {item['task']} seed {item['seed']}: "
                       f"{item['verdict']}[/yellow]")  # fmt: skip
+    if json_path is not None:
+        write_json(json_path, result)
+        console.print(f"wrote {json_path}")
+
+
+def _bench_adapted(names: tuple[str, ...], seeds: int, duration: float, prior: Path, policies: Path,
+                   work: Path | None, json_path: Path | None) -> None:  # fmt: skip
+    from bisail.core.errors import CheckpointError
+    from bisail.eval.bench_safety import run_adapted
+    from bisail.session import SafetyConfig
+
+    if not (prior / "config.json").is_file():
+        raise CheckpointError(f"--prior {prior}: no config.json there (expected a motion prior checkpoint folder)")
+    if work is not None:
+        check_output(work, "--work", "folder")
+    with progress_bar() as bar:
+        job = bar.add_task(f"adapted motions: {len(names)} tasks x {seeds} seeds")
+        result = run_adapted(names, seeds, prior, policies, work, SafetyConfig(duration=duration),
+                             on_progress=lambda k, n: bar.update(job, completed=k, total=n))  # fmt: skip
+    table = Table(title=f"Safety gate on BMM's adapted motions, annotated objectives, seeds 0..{seeds - 1} "
+                        f"({duration:g} s motions)")  # fmt: skip
+    # objectives; the adapted motion passes; else executed: a candidate, the original, nothing; the adapted
+    # motion's failed checks; the median of its fastest joint's share of the velocity limit
+    cols = {"objectives": "obj.", "adapted_passed": "pass", "executed_candidate": "cand.",
+            "executed_original": "orig.", "executed_none": "none", "failed_velocity": "vel.",
+            "failed_acceleration": "acc.", "failed_tracking": "track", "median_peak_velocity_pct": "vel. %"}  # fmt: skip
+    table.add_column("task")
+    for label in cols.values():
+        table.add_column(label, justify="right")
+    contacts = ("failed_self_collision", "failed_inter_arm_collision", "failed_environment_collision")
+    table.add_column("contact", justify="right")
+    for name, row in result["rows"].items():
+        table.add_row(name, *(f"{row[k]:.0f}" for k in cols), f"{sum(row[k] for k in contacts):.0f}",
+                      style="bold" if name == "all" else None)  # fmt: skip
+    console.print(table)
+    for unit in result["units"]:
+        if not unit["adapted_ok"]:
+            console.print(f"{unit['task']}/{unit['variation']} seed {unit['seed']} -> {unit['source']}: "
+                          f"{escape(unit['verdict'])}", highlight=False)  # fmt: skip
     if json_path is not None:
         write_json(json_path, result)
         console.print(f"wrote {json_path}")

@@ -17,13 +17,16 @@ collision fault's target is a solid the hand must penetrate.
 
 from __future__ import annotations
 
+import json
 from collections.abc import Callable
 from dataclasses import asdict, dataclass
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 import torch
 
+from bisail.core.files import CACHE_BYTES, read_data, write_atomic
 from bisail.core.motion import BimanualPoses, encode
 from bisail.session.safety import JointTrajectory, Limits, SafetyConfig, SafetyGate, Verdict
 from bisail.tasks import TASKS, get_task
@@ -269,3 +272,94 @@ def run_bench(tasks: tuple[str, ...] = tuple(TASKS), seeds: int = DEFAULT_SEEDS,
     rejected = [{"task": t, "seed": s, "motion": label, "verdict": v.line()} for t, s, label, v in safe if not v.ok]
     return {"rows": rows, "checks": dict(FAULTS), "config": asdict(config), "tasks": list(tasks), "seeds": seeds,
             "missed": missed, "rejected_safe": rejected}  # fmt: skip
+
+
+# -- the adapted motions -------------------------------------------------------------------------------
+
+ADAPTED_METRICS = ("objectives", "adapted_passed", "adapted_passed_pct", "executed_adapted", "executed_candidate",
+                   "executed_original", "executed_none", "candidates_passed_pct", "median_peak_velocity_pct",
+                   "max_peak_velocity_pct")  # fmt: skip
+
+
+def adaptations(task: KitchenTask, prior: Any, policy: Any | None, seed: int, cache: Path | None = None,
+                config: Any = None) -> dict[str, dict[str, torch.Tensor]]:  # fmt: skip
+    """BMM's adaptation of ``task``'s skill to every variation's annotated Objective in its scene at
+    ``seed``, as ``bisail adapt --variation V --seed S`` runs it: ``{variation: {motion (1, 16, 20),
+    candidates (M, 16, 20), rewards (M,), original (1, 16, 20)}}``. Modulation does not track, so the
+    motions are cached under ``cache`` (keyed by the models' weights and the config) and reused."""
+    from bisail.eval.bench_modulation import BenchSetup, unit_inputs
+    from bisail.modulation import ModulationConfig, adapt
+
+    setup = BenchSetup(task, prior, policy, ("bmm",), tuple(task.variations), 1, config or ModulationConfig())
+    out: dict[str, dict[str, torch.Tensor]] = {}
+    for var in task.variations:
+        path = cache / setup.key() / f"{var}-{seed}.json" if cache is not None else None
+        if path is not None and path.is_file():
+            found = read_data(path, "cached adaptation", "json", CACHE_BYTES)
+            out[var] = {k: torch.tensor(v, dtype=torch.float32) for k, v in found.items()}
+            continue
+        _, objective, scene, original = unit_inputs(setup, var, seed)
+        a = adapt(prior, policy, objective, scene, config=setup.base, observation=task.observation(scene),
+                  original=original, seed=seed)  # fmt: skip
+        out[var] = {"motion": a.motion.float(), "candidates": a.candidates.float(),
+                    "rewards": a.candidate_rewards.float(), "original": original.float()}  # fmt: skip
+        if path is not None:
+            write_atomic(path, json.dumps({k: v.tolist() for k, v in out[var].items()}), "--work")
+    return out
+
+
+def adapted_unit(gate: SafetyGate, task: KitchenTask, scene: Scene, motions: dict[str, torch.Tensor]) -> dict[str, Any]:
+    """The gate on one adaptation, as ``bisail adapt`` runs it (``session.select``): what is executed
+    and the adapted motion's verdict (its fastest joint as a share of that joint's velocity limit)."""
+    from bisail.session import select
+
+    sel = select(gate, task, scene, motions["motion"], motions["candidates"], motions["rewards"], motions["original"])
+    return {"source": sel.source.split()[0], "adapted_ok": sel.adapted.ok, "failed": list(sel.adapted.failed),
+            "verdict": sel.adapted.line(), "candidates_passed": sel.passed, "candidates": sel.candidates,
+            "peak_velocity": sel.adapted.peaks.get("velocity", float("nan"))}  # fmt: skip
+
+
+def run_adapted(tasks: tuple[str, ...], seeds: int, prior_path: Path, policies: Path, cache: Path | None = None,
+                config: SafetyConfig | None = None,
+                on_progress: Callable[[int, int], None] | None = None) -> dict[str, Any]:  # fmt: skip
+    """The gate on BMM's adapted motions of every annotated objective of ``tasks`` at seeds
+    ``0..seeds-1`` (the shipped prior, each task's policy under ``policies`` when present):
+    ``{"rows": {task or "all": {metric: value}}, "units": [...]}``; a failing check's count is
+    ``failed_<check>`` (of the adapted motions)."""
+    from bisail.diffusion import MotionPrior
+    from bisail.diffusion.policy import TaskPolicy
+
+    gate = SafetyGate(config or SafetyConfig())
+    prior = MotionPrior.load(prior_path)
+    units: list[dict[str, Any]] = []
+    for done, name in enumerate(tasks, 1):
+        task = get_task(name)
+        where = policies / name
+        policy = TaskPolicy.load(where) if (where / "config.json").is_file() else None
+        for seed in range(seeds):
+            for var, motions in adaptations(task, prior, policy, seed, cache).items():
+                units.append({"task": name, "variation": var, "seed": seed,
+                              **adapted_unit(gate, task, task.scene(seed, var), motions)})  # fmt: skip
+        if on_progress is not None:
+            on_progress(done, len(tasks))
+    rows = {name: _adapted_row([u for u in units if u["task"] == name]) for name in tasks}
+    rows["all"] = _adapted_row(units)
+    return {"rows": rows, "units": units, "tasks": list(tasks), "seeds": seeds,
+            "config": asdict(gate.config)}  # fmt: skip
+
+
+def _adapted_row(units: list[dict[str, Any]]) -> dict[str, float]:
+    n = len(units)
+    row = {"objectives": float(n), "adapted_passed": float(sum(u["adapted_ok"] for u in units))}
+    row["adapted_passed_pct"] = 100.0 * row["adapted_passed"] / max(n, 1)
+    for source in ("adapted", "candidate", "original", "none"):
+        row[f"executed_{source}"] = float(sum(u["source"] == source for u in units))
+    row["candidates_passed_pct"] = 100.0 * sum(u["candidates_passed"] for u in units) / max(
+        sum(u["candidates"] for u in units), 1)  # fmt: skip
+    peaks = sorted(u["peak_velocity"] for u in units if np.isfinite(u["peak_velocity"]))
+    row["median_peak_velocity_pct"] = 100.0 * float(np.median(peaks)) if peaks else 0.0
+    row["max_peak_velocity_pct"] = 100.0 * peaks[-1] if peaks else 0.0
+    for check in ("velocity", "acceleration", "self_collision", "inter_arm_collision", "environment_collision",
+                  "workspace", "tracking", "joint_limits"):  # fmt: skip
+        row[f"failed_{check}"] = float(sum(check in u["failed"] for u in units))
+    return row
