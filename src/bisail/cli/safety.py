@@ -107,7 +107,8 @@ def _bench_adapted(names: tuple[str, ...], seeds: int, duration: float, prior: P
     # motion's failed checks; the median of its fastest joint's share of the velocity limit
     cols = {"objectives": "obj.", "adapted_passed": "pass", "executed_candidate": "cand.",
             "executed_original": "orig.", "executed_none": "none", "failed_velocity": "vel.",
-            "failed_acceleration": "acc.", "failed_tracking": "track", "median_peak_velocity_pct": "vel. %"}  # fmt: skip
+            "failed_acceleration": "acc.", "failed_tracking": "track",
+            "median_peak_velocity_pct": "vel. %"}  # fmt: skip
     table.add_column("task")
     for label in cols.values():
         table.add_column(label, justify="right")
