@@ -7,6 +7,13 @@ batch at once. One iteration takes ``dq = J^T (J J^T + lambda^2 I)^-1 e`` (Leven
 whose error falls by less than 10% over a window restarts, alternately from a random configuration
 within limits and from a kick around its best point so far, up to ``restarts`` times; the generator
 is seeded, so the same inputs give the same answer.
+
+With ``continuous`` (tracking a path state by state, ``tasks.execution.track``) a solution must be
+reachable from ``q0`` without jumping to another IK branch: every joint stays within
+``max_joint_step`` of ``q0`` (a trust region intersected with the limits), restarts kick around
+``q0`` and the best point instead of drawing uniformly, and where no solution in that region
+reaches the target the closest one is returned unsolved, so its residual says so. A uniform restart
+otherwise lands on whichever branch it finds: the forearm roll 2*pi away, or the wrist flipped by pi.
 """
 
 from __future__ import annotations
@@ -33,6 +40,8 @@ class IKSettings:
     damping_scale: float = 0.05  # lambda^2 grows with the squared error
     max_step: float = 0.4  # rad (or m) per iteration, per joint
     rot_weight: float = 0.5  # metres per radian when mixing errors in one vector
+    continuous: bool = False  # stay on q0's branch: joints within max_joint_step of q0, restarts around q0
+    max_joint_step: float = 0.5  # rad, with continuous: how far any joint may move from q0
 
 
 @dataclass(frozen=True)
@@ -67,7 +76,7 @@ def _limited_step(
     jac: np.ndarray, err: np.ndarray, q: np.ndarray, lower: np.ndarray, upper: np.ndarray, lam2: np.ndarray
 ) -> np.ndarray:
     """Damped least-squares steps ``(b, n)`` for ``jac (b, 6, n)``, ``err (b, 6)``, leaving out joints
-    that push against a limit they sit on."""
+    that push against a limit (``lower``, ``upper`` ``(b, n)``) they sit on."""
     free = np.ones(q.shape, dtype=bool)
     eye = np.eye(jac.shape[1])
     dq = np.zeros(q.shape)
@@ -77,7 +86,8 @@ def _limited_step(
         y = np.linalg.solve(j @ j.swapaxes(1, 2) + lam2[rows, None, None] * eye, err[rows, :, None])
         dq[rows] = (j.swapaxes(1, 2) @ y)[..., 0]
         qr, dr = q[rows], dq[rows]
-        blocked = free[rows] & (((qr <= lower + 1e-9) & (dr < 0)) | ((qr >= upper - 1e-9) & (dr > 0)))
+        lo, hi = lower[rows], upper[rows]
+        blocked = free[rows] & (((qr <= lo + 1e-9) & (dr < 0)) | ((qr >= hi - 1e-9) & (dr > 0)))
         again = blocked.any(axis=1)
         if not again.any():
             break
@@ -99,6 +109,11 @@ def solve_arm(
     """Solve ``B`` targets of one arm: ``target_pos (B, 3)``, ``target_rot (B, 3, 3)``, ``q0 (B, n)``."""
     batch, n = q0.shape
     q = np.clip(np.asarray(q0, dtype=np.float64), lower, upper)
+    start = q.copy()
+    lower, upper = np.broadcast_to(lower, (batch, n)), np.broadcast_to(upper, (batch, n))  # per problem
+    if s.continuous:  # the trust region around q0 bounds every iterate and restart
+        lower = np.maximum(lower, start - s.max_joint_step)
+        upper = np.minimum(upper, start + s.max_joint_step)
     best_q, best_score = q.copy(), np.full(batch, np.inf)
     best_pos, best_rot = np.full(batch, np.inf), np.full(batch, np.inf)
     success = np.zeros(batch, dtype=bool)
@@ -132,9 +147,13 @@ def solve_arm(
             if attempts[i] > s.restarts:
                 active[i] = False
                 continue
-            q[i] = rng.uniform(lower, upper)
-            if attempts[i] % 2 == 0:
-                q[i] = np.clip(best_q[i] + rng.normal(0.0, s.kick, n), lower, upper)
+            if s.continuous:  # odd attempts kick around q0, even ones around the best point so far
+                around = start[i] if attempts[i] % 2 else best_q[i]
+                q[i] = np.clip(around + rng.normal(0.0, s.kick, n), lower[i], upper[i])
+            else:
+                q[i] = rng.uniform(lower[i], upper[i])
+                if attempts[i] % 2 == 0:
+                    q[i] = np.clip(best_q[i] + rng.normal(0.0, s.kick, n), lower[i], upper[i])
             in_attempt[i], window_start[i] = 0, np.inf
         step = ~done & ~restart
         if step.any():
@@ -143,8 +162,8 @@ def solve_arm(
             j[:, 3:] *= s.rot_weight
             err = np.concatenate([e_pos[step], s.rot_weight * e_rot[step]], axis=1)
             lam2 = s.damping + s.damping_scale * (err * err).sum(axis=1)
-            dq = _limited_step(j, err, q[rows], lower, upper, lam2)
+            dq = _limited_step(j, err, q[rows], lower[rows], upper[rows], lam2)
             dq *= np.minimum(1.0, s.max_step / np.maximum(np.abs(dq).max(axis=1), 1e-12))[:, None]
-            q[rows] = np.clip(q[rows] + dq, lower, upper)
+            q[rows] = np.clip(q[rows] + dq, lower[rows], upper[rows])
     q_out = np.where(success[:, None], q, best_q)
     return ArmIKResult(q_out, success, best_pos, best_rot, iterations)

@@ -22,7 +22,9 @@ from bisail.embodiment import DualArm
 from bisail.embodiment.ik import IKSettings
 from bisail.tasks.scene import Scene, StartState
 
-TRACK_IK = IKSettings(pos_tol=5e-4, rot_tol=5e-3, max_iters=40, restarts=2)
+# each state continues from the previous one's branch (``IKSettings.continuous``): a joint moves at most
+# 0.5 rad between two states (2.5 rad/s at the gate's 0.2 s per state), never to another IK branch
+TRACK_IK = IKSettings(pos_tol=5e-4, rot_tol=5e-3, max_iters=40, restarts=2, continuous=True, max_joint_step=0.5)
 
 
 @dataclass
