@@ -416,6 +416,7 @@ def _probes(c: dict) -> list[Probe]:
         (("task", "eval", "bowl_shelve"), "--json", "file"),
         (("export",), "--out", "file"),
         (("bench", "safety"), "--json", "file"),
+        (("bench", "safety", "--adapted", "--prior", prior), "--work", "folder"),
         (("adapt", "--variation", "top_shelf", "--prior", prior), "--export", "file"),
     ]
     for args, option, kind in writers:
@@ -439,6 +440,8 @@ def _probes(c: dict) -> list[Probe]:
         Probe(("export", "--out", str(work / "e.json"), "--report", str(Path(prior) / "config.json")), "--report"),
         Probe(("export", "--out", str(work / "e.txt")), "--out"),
         Probe(("bench", "safety", "--tasks", "juggling"), "juggling"),
+        Probe(("bench", "safety", "--adapted", "--tasks", "juggling"), "juggling"),
+        Probe(("bench", "safety", "--adapted", "--prior", str(c["checkpoints"]["truncated"])), "truncated"),
     ]
     # commands with a progress bar, failing on their input inside it or just before it
     missing = str(work / "missing.zarr")

@@ -89,17 +89,16 @@ def bench_safety_cmd(
 
 def _bench_adapted(names: tuple[str, ...], seeds: int, duration: float, prior: Path, policies: Path,
                    work: Path | None, json_path: Path | None) -> None:  # fmt: skip
-    from bisail.core.errors import CheckpointError
+    from bisail.diffusion import MotionPrior
     from bisail.eval.bench_safety import run_adapted
     from bisail.session import SafetyConfig
 
-    if not (prior / "config.json").is_file():
-        raise CheckpointError(f"--prior {prior}: no config.json there (expected a motion prior checkpoint folder)")
     if work is not None:
         check_output(work, "--work", "folder")
+    base = MotionPrior.load(prior)  # a bad checkpoint fails before any work
     with progress_bar() as bar:
         job = bar.add_task(f"adapted motions: {len(names)} tasks x {seeds} seeds")
-        result = run_adapted(names, seeds, prior, policies, work, SafetyConfig(duration=duration),
+        result = run_adapted(names, seeds, base, policies, work, SafetyConfig(duration=duration),
                              on_progress=lambda k, n: bar.update(job, completed=k, total=n))  # fmt: skip
     table = Table(title=f"Safety gate on BMM's adapted motions, annotated objectives, seeds 0..{seeds - 1} "
                         f"({duration:g} s motions)")  # fmt: skip

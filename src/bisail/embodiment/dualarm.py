@@ -275,7 +275,8 @@ class DualArm:
         """Joint configurations reaching end-effector targets ``pos (B, 2, 3)``, ``rot (B, 2, 3, 3)``.
 
         Damped least squares with joint limits and seeded restarts, all targets at once (see
-        ``bisail.embodiment.ik``). ``q0 (B, nq)`` defaults to ``home``.
+        ``bisail.embodiment.ik``). ``q0 (B, nq)`` defaults to ``home``. ``settings.continuous`` keeps
+        each answer on ``q0``'s branch (for tracking a path state by state).
         """
         target_pos = np.asarray(target_pos, dtype=np.float64)
         target_rot = np.asarray(target_rot, dtype=np.float64)

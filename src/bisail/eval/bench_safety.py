@@ -319,18 +319,16 @@ def adapted_unit(gate: SafetyGate, task: KitchenTask, scene: Scene, motions: dic
             "peak_velocity": sel.adapted.peaks.get("velocity", float("nan"))}  # fmt: skip
 
 
-def run_adapted(tasks: tuple[str, ...], seeds: int, prior_path: Path, policies: Path, cache: Path | None = None,
+def run_adapted(tasks: tuple[str, ...], seeds: int, prior: Any, policies: Path, cache: Path | None = None,
                 config: SafetyConfig | None = None,
                 on_progress: Callable[[int, int], None] | None = None) -> dict[str, Any]:  # fmt: skip
     """The gate on BMM's adapted motions of every annotated objective of ``tasks`` at seeds
-    ``0..seeds-1`` (the shipped prior, each task's policy under ``policies`` when present):
+    ``0..seeds-1`` (a ``MotionPrior``, each task's policy under ``policies`` when present):
     ``{"rows": {task or "all": {metric: value}}, "units": [...]}``; a failing check's count is
     ``failed_<check>`` (of the adapted motions)."""
-    from bisail.diffusion import MotionPrior
     from bisail.diffusion.policy import TaskPolicy
 
     gate = SafetyGate(config or SafetyConfig())
-    prior = MotionPrior.load(prior_path)
     units: list[dict[str, Any]] = []
     for done, name in enumerate(tasks, 1):
         task = get_task(name)

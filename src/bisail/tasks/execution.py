@@ -2,10 +2,12 @@
 
 The 16 steps are densified (``substeps`` per interval: linear in position, geodesic in rotation,
 linear in the gripper) and tracked with the batched IK of ``bisail.embodiment``, each waypoint warm
-started from the previous solution, so the arms move continuously. Achieved end-effector poses come
-from forward kinematics of the tracked joints; held objects move with their grippers (they are
-bodies of the gripper in the scene model); every tracked state is collision-checked and its
-penetrating contacts are recorded with their class.
+started from the previous solution and kept on its branch (``TRACK_IK``: no joint moves more than
+0.5 rad between two states, restarts stay near the previous state), so the arms move continuously; a
+waypoint no continuous solution reaches is left off target, and the tracking error says so.
+Achieved end-effector poses come from forward kinematics of the tracked joints; held objects move
+with their grippers (they are bodies of the gripper in the scene model); every tracked state is
+collision-checked and its penetrating contacts are recorded with their class.
 """
 
 from __future__ import annotations
