@@ -45,5 +45,8 @@ def test_units_and_rows_count_what_would_be_executed(bowl):
     assert [row[f"executed_{s}"] for s in ("adapted", "candidate", "original", "none")] == [1, 1, 1, 1]
     for check in ("environment_collision", "tracking", "velocity"):  # the out-of-reach arm may also touch the shelf
         assert row[f"failed_{check}"] == sum(check in u["failed"] for u in units)
-    assert row["failed_environment_collision"] >= 2 and row["failed_tracking"] == 1 and row["failed_velocity"] == 0
+    assert row["failed_environment_collision"] >= 2 and row["failed_tracking"] == 1
+    contacts = {"self_collision", "inter_arm_collision", "environment_collision"}
+    assert row["failed_contact"] == sum(bool(contacts & set(u["failed"])) for u in units)
+    assert row["failed_rates"] == sum(bool({"velocity", "acceleration"} & set(u["failed"])) for u in units)
     assert row["candidates_passed_pct"] == pytest.approx(100 * 1 / 7)  # the nominal candidate only

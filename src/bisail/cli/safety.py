@@ -103,19 +103,16 @@ def _bench_adapted(names: tuple[str, ...], seeds: int, duration: float, prior: P
     table = Table(title=f"Safety gate on BMM's adapted motions, annotated objectives, seeds 0..{seeds - 1} "
                         f"({duration:g} s motions)")  # fmt: skip
     # objectives; the adapted motion passes; else executed: a candidate, the original, nothing; the adapted
-    # motion's failed checks; the median of its fastest joint's share of the velocity limit
+    # motions failing a rate check, a contact check, the tracking check; the median of their fastest joint's
+    # share of its velocity limit
     cols = {"objectives": "obj.", "adapted_passed": "pass", "executed_candidate": "cand.",
-            "executed_original": "orig.", "executed_none": "none", "failed_velocity": "vel.",
-            "failed_acceleration": "acc.", "failed_tracking": "track",
-            "median_peak_velocity_pct": "vel. %"}  # fmt: skip
+            "executed_original": "orig.", "executed_none": "none", "failed_rates": "rates",
+            "failed_contact": "contact", "failed_tracking": "track", "median_peak_velocity_pct": "vel. %"}  # fmt: skip
     table.add_column("task")
     for label in cols.values():
         table.add_column(label, justify="right")
-    contacts = ("failed_self_collision", "failed_inter_arm_collision", "failed_environment_collision")
-    table.add_column("contact", justify="right")
     for name, row in result["rows"].items():
-        table.add_row(name, *(f"{row[k]:.0f}" for k in cols), f"{sum(row[k] for k in contacts):.0f}",
-                      style="bold" if name == "all" else None)  # fmt: skip
+        table.add_row(name, *(f"{row[k]:.0f}" for k in cols), style="bold" if name == "all" else None)
     console.print(table)
     for unit in result["units"]:
         if not unit["adapted_ok"]:

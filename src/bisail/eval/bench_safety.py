@@ -276,9 +276,7 @@ def run_bench(tasks: tuple[str, ...] = tuple(TASKS), seeds: int = DEFAULT_SEEDS,
 
 # -- the adapted motions -------------------------------------------------------------------------------
 
-ADAPTED_METRICS = ("objectives", "adapted_passed", "adapted_passed_pct", "executed_adapted", "executed_candidate",
-                   "executed_original", "executed_none", "candidates_passed_pct", "median_peak_velocity_pct",
-                   "max_peak_velocity_pct")  # fmt: skip
+_ADAPTATION = ("motion", "candidates", "rewards", "original")
 
 
 def adaptations(task: KitchenTask, prior: Any, policy: Any | None, seed: int, cache: Path | None = None,
@@ -294,9 +292,9 @@ def adaptations(task: KitchenTask, prior: Any, policy: Any | None, seed: int, ca
     out: dict[str, dict[str, torch.Tensor]] = {}
     for var in task.variations:
         path = cache / setup.key() / f"{var}-{seed}.json" if cache is not None else None
-        if path is not None and path.is_file():
-            found = read_data(path, "cached adaptation", "json", CACHE_BYTES)
-            out[var] = {k: torch.tensor(v, dtype=torch.float32) for k, v in found.items()}
+        found = read_data(path, "cached adaptation", "json", CACHE_BYTES) if path and path.is_file() else None
+        if isinstance(found, dict) and set(found) == set(_ADAPTATION):  # else (an older or foreign file): redo it
+            out[var] = {k: torch.tensor(found[k], dtype=torch.float32) for k in _ADAPTATION}
             continue
         _, objective, scene, original = unit_inputs(setup, var, seed)
         a = adapt(prior, policy, objective, scene, config=setup.base, observation=task.observation(scene),
@@ -360,4 +358,7 @@ def _adapted_row(units: list[dict[str, Any]]) -> dict[str, float]:
     for check in ("velocity", "acceleration", "self_collision", "inter_arm_collision", "environment_collision",
                   "workspace", "tracking", "joint_limits"):  # fmt: skip
         row[f"failed_{check}"] = float(sum(check in u["failed"] for u in units))
+    for group, checks in (("rates", {"velocity", "acceleration"}),
+                          ("contact", {"self_collision", "inter_arm_collision", "environment_collision"})):  # fmt: skip
+        row[f"failed_{group}"] = float(sum(bool(checks & set(u["failed"])) for u in units))
     return row
