@@ -2,10 +2,12 @@
 
 The 16 steps are densified (``substeps`` per interval: linear in position, geodesic in rotation,
 linear in the gripper) and tracked with the batched IK of ``bisail.embodiment``, each waypoint warm
-started from the previous solution, so the arms move continuously. Achieved end-effector poses come
-from forward kinematics of the tracked joints; held objects move with their grippers (they are
-bodies of the gripper in the scene model); every tracked state is collision-checked and its
-penetrating contacts are recorded with their class.
+started from the previous solution and kept on its branch (``TRACK_IK``: no joint moves more than
+0.5 rad between two states, restarts stay near the previous state), so the arms move continuously; a
+waypoint no continuous solution reaches is left off target, and the tracking error says so.
+Achieved end-effector poses come from forward kinematics of the tracked joints; held objects move
+with their grippers (they are bodies of the gripper in the scene model); every tracked state is
+collision-checked and its penetrating contacts are recorded with their class.
 """
 
 from __future__ import annotations
@@ -22,7 +24,9 @@ from bisail.embodiment import DualArm
 from bisail.embodiment.ik import IKSettings
 from bisail.tasks.scene import Scene
 
-TRACK_IK = IKSettings(pos_tol=5e-4, rot_tol=5e-3, max_iters=40, restarts=2)
+# each state continues from the previous one's branch (``IKSettings.continuous``): a joint moves at most
+# 0.5 rad between two states (2.5 rad/s at the gate's 0.2 s per state), never to another IK branch
+TRACK_IK = IKSettings(pos_tol=5e-4, rot_tol=5e-3, max_iters=40, restarts=2, continuous=True, max_joint_step=0.5)
 
 
 @dataclass
