@@ -6,9 +6,10 @@ d2ff504 (before ``adapt`` took the reward as a callable, when it took the Object
 
 Tiny seeded networks (no shipped model needed); one run per case: a sym carry with a task policy, a
 coverage reward with the soft coverage gradient (the sampler's reward-gradient calls pass
-``coverage_softness``, its selection none) and the clearance held per level or measured at every move, and offset terms measured from a
-given original. Each case's whole ``ModulationConfig`` is stored with the outputs (the file's metadata)
-and read back by the test, so a later change of a default leaves the comparison alone.
+``coverage_softness``, its selection none) and the clearance held per level or measured at every move,
+and offset terms measured from a given original. Each case's whole ``ModulationConfig`` is stored with
+the outputs (the file's metadata) and read back by the test, so a later change of a default leaves the
+comparison alone.
 """
 
 from __future__ import annotations
@@ -65,7 +66,8 @@ def run_cases(
                                                                            "coverage_softness": 0.01}, "bmm",
                   0, None))  # fmt: skip
     cases.append(("coverage_move", plate, scene, "left_half", None, {"population": 8, "clearance_every": "move",
-                                                                     "coverage_softness": 0.01}, "bmm", 1, None))  # fmt: skip
+                                                                     "coverage_softness": 0.01}, "bmm",
+                  1, None))  # fmt: skip
     scene = steak.scene(1, "near_side")
     original = steak.demo(scene, np.random.default_rng(1))
     cases.append(("offset", steak, scene, "near_side", None, {"population": 8}, "bmm", 2, original))

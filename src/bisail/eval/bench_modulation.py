@@ -16,7 +16,7 @@ from __future__ import annotations
 import hashlib
 import json
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
@@ -31,6 +31,7 @@ from bisail.reasoning.objective import Objective
 from bisail.reasoning.rewards import objective_reward, reward
 from bisail.session.loop import unadapted_motion
 from bisail.tasks.base import KitchenTask
+from bisail.tasks.execution import TRACK_IK
 from bisail.tasks.predicates import intent_holds
 
 QUICK_TRIALS, FULL_TRIALS = 3, 20
@@ -54,7 +55,8 @@ class BenchSetup:
         their weights: two checkpoints trained with the same settings must not share results)."""
         policy = None if self.policy is None else [self.policy.meta, weights_digest(self.policy.network)]
         blob = json.dumps(
-            {"version": 3, "base": self.base.to_dict(), "tol": [self.pos_tol, self.rot_tol], "task": self.task.name,
+            {"version": 4, "base": self.base.to_dict(), "tol": [self.pos_tol, self.rot_tol], "task": self.task.name,
+             "track": asdict(TRACK_IK),  # how motions are executed: a new tracker must not reuse old results
              "prior": [self.prior.meta, weights_digest(self.prior.network)], "policy": policy},
             sort_keys=True, default=str,
         )  # fmt: skip
