@@ -266,6 +266,20 @@ def test_bench_unit_scores_every_method_and_resumes_from_its_cache(bowl, tmp_pat
     assert cached.stat().st_mtime_ns == stamp and again["rows"] == first["rows"]  # nothing recomputed
 
 
+def test_the_bench_cache_key_changes_with_the_tracker_and_the_config(bowl, monkeypatch):
+    from dataclasses import replace
+
+    import bisail.eval.bench_modulation as bench
+
+    task, _, prior, _ = bowl
+    setup = bench.BenchSetup(task, prior, None, ("bmm",), ("lamp_above",), 1, ModulationConfig())
+    key = setup.key()
+    assert bench.BenchSetup(task, prior, None, ("paper",), (), 3, ModulationConfig()).key() == key  # rows, trials
+    assert bench.BenchSetup(task, prior, None, ("bmm",), (), 1, ModulationConfig(mu=3)).key() != key
+    monkeypatch.setattr(bench, "TRACK_IK", replace(bench.TRACK_IK, continuous=not bench.TRACK_IK.continuous))
+    assert setup.key() != key  # units executed by another tracker are not reused
+
+
 def test_the_adapt_command_reports_and_writes_its_files(tmp_path):
     from clitools import assert_one_line_error, run_cli
 
