@@ -50,3 +50,22 @@ def test_units_and_rows_count_what_would_be_executed(bowl):
     assert row["failed_contact"] == sum(bool(contacts & set(u["failed"])) for u in units)
     assert row["failed_rates"] == sum(bool({"velocity", "acceleration"} & set(u["failed"])) for u in units)
     assert row["candidates_passed_pct"] == pytest.approx(100 * 1 / 7)  # the nominal candidate only
+
+
+def test_the_adaptations_it_checks_are_bmm_s_and_come_back_from_its_cache(tmp_path):
+    from bisail.core.normalizer import MotionNormalizer
+    from bisail.diffusion import BMPConfig, MotionPrior, NoiseSchedule
+    from bisail.eval.bench_safety import adaptations
+    from bisail.modulation import ModulationConfig
+
+    task = get_task("steak_flip")
+    normalizer = MotionNormalizer(torch.full((20,), -0.3), torch.full((20,), 0.3))
+    prior = MotionPrior.create(BMPConfig(width=32, layers=1, heads=2), NoiseSchedule(), normalizer, "aloha")
+    config = ModulationConfig(population=4, iterations=1)
+    made = adaptations(task, prior, None, 0, tmp_path, config)
+    assert set(made) == set(task.variations)
+    for unit in made.values():
+        assert unit["motion"].shape == (1, 16, 20) and unit["candidates"].shape == (4, 16, 20)
+        assert torch.isfinite(unit["motion"]).all() and unit["rewards"].shape == (4,)
+    again = adaptations(task, prior, None, 0, tmp_path, config)  # read back, not recomputed
+    assert all(torch.equal(made[v]["motion"], again[v]["motion"]) for v in made)

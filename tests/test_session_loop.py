@@ -85,6 +85,10 @@ def test_rounds_build_on_the_accepted_motion_and_undo_steps_back(setup):
     assert torch.equal(two.base, one.executed)  # built on the accepted motion
     assert torch.equal(two.adaptation.original, one.executed)  # offsets and energies refer to it
     assert torch.equal(session.undo(), session.original) and not one.accepted
+    session.accept(0), session.accept(0)  # accepting it twice is one acceptance: one undo withdraws it
+    assert torch.equal(session.undo(), session.original) and not one.accepted
+    with pytest.raises(ConfigError, match="undo: nothing accepted"):
+        session.undo()
     three = session.pursue(Objective.parse(task.variations["tall_bowl"].objective))
     assert torch.equal(three.base, session.original)
     again = session.retry()
@@ -179,7 +183,6 @@ def test_talk_retries_while_the_reflection_fires_and_at_most_retries_times(setup
     assert seen == rounds == session.rounds and len(rounds) == 3
     assert all(r.reflection is not None and r.reflection.fired for r in rounds)
     assert all(not r.done for r in rounds[:-1])  # it went on only while the reflection fired without success
-    assert rounds[-1].done or len(rounds) == 3
     assert all(r.retry_of == 0 and torch.equal(r.base, rounds[0].base) for r in rounds[1:])
     for before, after in itertools.pairwise(rounds):
         assert after.objective == before.reflection.objective

@@ -287,6 +287,7 @@ def adaptations(task: KitchenTask, prior: Any, policy: Any | None, seed: int, ca
     motions are cached under ``cache`` (keyed by the models' weights and the config) and reused."""
     from bisail.eval.bench_modulation import BenchSetup, unit_inputs
     from bisail.modulation import ModulationConfig, adapt
+    from bisail.reasoning.rewards import objective_reward
 
     setup = BenchSetup(task, prior, policy, ("bmm",), tuple(task.variations), 1, config or ModulationConfig())
     out: dict[str, dict[str, torch.Tensor]] = {}
@@ -297,7 +298,8 @@ def adaptations(task: KitchenTask, prior: Any, policy: Any | None, seed: int, ca
             out[var] = {k: torch.tensor(found[k], dtype=torch.float32) for k in _ADAPTATION}
             continue
         _, objective, scene, original = unit_inputs(setup, var, seed)
-        a = adapt(prior, policy, objective, scene, config=setup.base, observation=task.observation(scene),
+        a = adapt(prior, policy, objective_reward(objective, scene), scene, config=setup.base,
+                  observation=task.observation(scene),
                   original=original, seed=seed)  # fmt: skip
         out[var] = {"motion": a.motion.float(), "candidates": a.candidates.float(),
                     "rewards": a.candidate_rewards.float(), "original": original.float()}  # fmt: skip

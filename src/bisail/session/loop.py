@@ -233,6 +233,8 @@ class Session:
         chosen = self.rounds[index]
         if chosen.executed is None:
             raise ConfigError(f"accept: round {index} executed nothing (no motion passed the safety gate)")
+        if index in self._accepted:  # already the motion later rounds build on, or under a later one
+            self._accepted.remove(index)
         chosen.accepted = True
         self._accepted.append(index)
         return chosen
