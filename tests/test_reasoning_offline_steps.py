@@ -149,7 +149,8 @@ def test_other_languages_are_refused_naming_the_language(reasoner, scenes):
         with pytest.raises(ReasoningError, match=name) as info:
             reasoner.reason(words, scenes("bowl_shelve"))
         assert "\n" not in str(info.value) and "LLM" in str(info.value)
-    assert tokenise("put the steak on the left").text  # English with a borrowed word is English
+    # English with a borrowed word is English: kept whole, not refused
+    assert tokenise("put the steak on the left").text.split() == "put the steak on the left".split()
 
 
 def test_the_embedding_layer_knows_words_the_lexicon_lacks_and_refuses_below_its_threshold(reasoner, scenes):

@@ -11,7 +11,7 @@ from rich.markup import escape
 from rich.table import Table
 
 from bisail.cli.common import MAX_SEED, JsonOpt, app, bench_app, console, finite, progress_bar, write_json
-from bisail.core.files import check_output
+from bisail.core.files import CACHE_BYTES, check_output
 
 DurationOpt = Annotated[
     float,
@@ -152,7 +152,7 @@ def export_cmd(
     check_output(out, "--out")
     source = "scripted skill"
     if report is not None:
-        doc = read_data(report, "adapt report", fmt="json", max_bytes=64 << 20)
+        doc = read_data(report, "adapt report", fmt="json", max_bytes=CACHE_BYTES)
         try:
             task, variation, seed = str(doc["task"]), doc["variation"], int(doc["seed"])
             executed = doc["rounds"][-1].get("executed_motion")

@@ -24,12 +24,12 @@ from bisail.core.motion import decode_from_start
 from bisail.reasoning.backends import EndpointError
 from bisail.reasoning.dataset import ReasoningItem, reasoning_items, score, split
 from bisail.reasoning.objective import Objective
+from bisail.reasoning.offline.text import LANGUAGE_NAMES
 from bisail.reasoning.rewards import reward
 
 HELDOUT = Path(__file__).parents[1] / "reasoning" / "data" / "heldout.yaml"
 PEOPLE = Path(__file__).parents[1] / "reasoning" / "data" / "heldout_people.yaml"
 PATTERNS = ("held_object", "deixis", "negation", "amount", "vocabulary", "language", "multi_clause")
-LANGUAGES = {"fr": "French", "de": "German", "es": "Spanish", "it": "Italian", "pt": "Portuguese", "nl": "Dutch"}
 AMOUNT_TOLERANCE = 0.3  # a stated amount is met when every offset along the annotated direction is within 30%
 
 
@@ -126,7 +126,7 @@ def evaluate(
         except BisailError as exc:  # a reply that is not an Objective scores 0, unless a refusal was the answer
             if item.refuse is not None:
                 message = str(exc)
-                ra.append(float("\n" not in message and LANGUAGES.get(item.refuse, item.refuse) in message))
+                ra.append(float("\n" not in message and LANGUAGE_NAMES.get(item.refuse, item.refuse) in message))
             else:
                 ra.append(0.0), er.append(0.0), rouge.append(0.0), precision.append(0.0)
         else:

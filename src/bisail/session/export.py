@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 
 from bisail.core.errors import ConfigError
-from bisail.core.files import finite_or_null, write_atomic
+from bisail.core.files import CACHE_BYTES, finite_or_null, read_data, write_atomic
 from bisail.session.safety import JointTrajectory, Limits, Verdict
 
 FORMAT = "bisail.joint_trajectory"
@@ -105,9 +105,7 @@ def write_trajectory(
 def read_trajectory(path: str | Path) -> tuple[JointTrajectory, list[str]]:
     """Read an exported JSON trajectory back: the trajectory (without targets or contacts) and its
     joint names."""
-    from bisail.core.files import read_data
-
-    doc = read_data(path, "trajectory file", fmt="json", max_bytes=64 << 20)
+    doc = read_data(path, "trajectory file", fmt="json", max_bytes=CACHE_BYTES)
     if not isinstance(doc, dict) or doc.get("format") != FORMAT:
         raise ConfigError(f"{path}: not a {FORMAT} file (expected 'format': '{FORMAT}')")
     if doc.get("version") != VERSION:

@@ -347,8 +347,6 @@ class SafetyGate:
                 unit, n_bad = "m from the target" if in_pos else "rad from the target", int(bad.any(axis=1).sum())
                 found.append(place.at("tracking", int(state), float(value[state, arm]), limit, unit,
                                       joint=f"{SIDES[arm]} end effector", count=n_bad))  # fmt: skip
-        order = {c: i for i, c in enumerate(CHECKS)}
-        found.sort(key=lambda v: order[v.check])
         return Verdict(tuple(found), peaks, traj.duration, float(min_duration))
 
 

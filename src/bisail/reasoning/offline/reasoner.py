@@ -143,7 +143,7 @@ class OfflineReasoner:
             said += s
         tool_terms: list[dict[str, Any]] = []
         if rest:
-            tool_terms, u, s, keep_goal = self._ground(rest, scene, task, nominal, allow_empty=bool(terms))
+            tool_terms, u, s, keep_goal = self._ground(rest, scene, task, nominal)
             understood += u
             said += s
         terms += tool_terms
@@ -216,8 +216,7 @@ class OfflineReasoner:
         _, _, direction, word = min(hits)
         return direction, word
 
-    def _ground(self, clauses: list[Clause], scene: Scene, task: dict[str, Any], nominal: list[str] | None,
-                allow_empty: bool) -> tuple:  # fmt: skip
+    def _ground(self, clauses: list[Clause], scene: Scene, task: dict[str, Any], nominal: list[str] | None) -> tuple:
         """The tool's terms from the clauses that do not move the held object: concepts, obstacles,
         sides, a plain direction (lexicon first, then the embedding layer)."""
         text = normalise(" ".join(c.text for c in clauses))
@@ -338,8 +337,6 @@ class OfflineReasoner:
         if stated is not None and terms:  # "3 cm to the left": a stated amount sets every offset's distance
             terms = [{**t, "distance": stated} if t.get("kind") == "offset" else t for t in terms]
             understood.append(f"{stated * 100:g} cm")
-        if not terms and not allow_empty:
-            return [], understood, said, keep_goal
         return terms, understood, said, keep_goal
 
     def _concept_hit(self, text: str, concept: dict[str, Any], scopes: list[tuple[int, int]]) -> str | None:
