@@ -149,7 +149,8 @@ def coverage_share(
         return share
     z = dense[..., 2]
     out = torch.clamp(box[0, 2] - 0.01 - z, min=0) + torch.clamp(z - box[0, 2] - term.height, min=0)  # (B, T)
-    reach = (d * d + out[:, None, :] ** 2 + 1e-12).sqrt().amin(dim=-1)  # (B, C); cdist's gradient is 0 at 0
+    flat = ((grid[None, :, None] - dense[:, None, :, :2]) ** 2).sum(-1)  # (B, C, T) squared, without cdist
+    reach = (flat + out[:, None, :] ** 2 + 1e-12).sqrt().amin(dim=-1)  # (B, C)
     soft = torch.sigmoid((term.radius - reach) / softness).mean(dim=-1)
     return share + (soft - soft.detach())
 
