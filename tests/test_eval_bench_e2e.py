@@ -80,7 +80,7 @@ def bowl():
 
 
 def test_targets_come_from_the_objectives_terms(bowl):
-    task, scene, motion = bowl
+    _, scene, motion = bowl
     poses = decode_from_start(motion, scene.start)
     offset = Objective.parse({"coordination": "sym", "terms": [
         {"kind": "offset", "point": "bowl.center", "direction": "left", "distance": 0.07}]})  # fmt: skip
