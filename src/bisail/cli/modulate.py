@@ -19,23 +19,28 @@ from bisail.core.files import check_output
 TaskOpt = Annotated[str, typer.Option("--task", help="A task name (bisail task list); 'all' for bench modulation.")]
 PriorOpt = Annotated[Path, typer.Option(help="The motion prior checkpoint.")]
 PolicyOpt = Annotated[
-    str, typer.Option(help="The task policy: 'auto' (models/policies/TASK if it exists), 'none', or a checkpoint.")
+    str,
+    typer.Option(
+        help="The task policy: 'auto' (models/policies/TASK if it exists, with its broad expert where it has one), "
+        "'nominal' (that policy without its broad expert), 'none', or a checkpoint."
+    ),
 ]
 
 
 def _models(task: str, prior: Path, policy: str):
     from bisail.core.errors import CheckpointError
     from bisail.diffusion import MotionPrior
-    from bisail.diffusion.policy import TaskPolicy
+    from bisail.diffusion.policy import load_task_policy
 
     base = MotionPrior.load(prior)
-    path = Path("models/policies") / task if policy == "auto" else None if policy == "none" else Path(policy)
-    if path is None or (policy == "auto" and not (path / "config.json").is_file()):
-        if policy == "auto":
+    default = policy in ("auto", "nominal")
+    path = Path("models/policies") / task if default else None if policy == "none" else Path(policy)
+    if path is None or (default and not (path / "config.json").is_file()):
+        if default:
             console.print(f"[yellow]no task policy for {task} in {path}: composing the prior and the coordination "
                           "energy only; the original motion is the scripted skill[/yellow]")  # fmt: skip
         return base, None
-    pol = TaskPolicy.load(path)
+    pol = load_task_policy(path, "nominal" if policy == "nominal" else "all")
     if pol.task != task:
         raise CheckpointError(f"{path}: a policy for {pol.task!r}, not {task!r}")
     return base, pol

@@ -208,6 +208,15 @@ def train_policy_cmd(
         ),
     ] = 0.0,
     out: Annotated[Path | None, typer.Option(help="Checkpoint folder (default models/policies/TASK).")] = None,
+    mixture_share: Annotated[
+        float | None,
+        typer.Option(
+            min=0.01,
+            max=0.99,
+            help="Train the broad expert of a two-expert task policy: OUT is the nominal policy's folder/broad, "
+            "and its mixture.json gets this share of the search's chains.",
+        ),
+    ] = None,
     steps: Annotated[int, typer.Option(min=1, help="Optimizer steps.")] = 12000,
     batch: Annotated[int, typer.Option(min=2, help="Batch size.")] = 256,
     lr: Annotated[float, typer.Option(min=1e-9, callback=finite, help="Peak learning rate.")] = 1e-3,
@@ -229,6 +238,9 @@ def train_policy_cmd(
 
     t = get_task(task)
     out = check_output(out or Path("models/policies") / task, "--out", "folder")
+    if mixture_share is not None and (out.name != "broad" or not (out.parent / "config.json").is_file()):
+        raise CheckpointError(f"--out {out}: a broad expert goes in the nominal policy's folder/broad "
+                              "(e.g. models/policies/TASK/broad, beside a trained models/policies/TASK)")  # fmt: skip
     demos = demos or Path("data/demos") / f"{task}.zarr"
     if not demos.exists():  # made here
         check_output(demos, "--demos", "folder")
@@ -266,3 +278,11 @@ def train_policy_cmd(
     trainer.save()
     val = trainer.history[-1]["val"] if trainer.history else float("nan")
     console.print(f"step {result['step']}: {task} policy in {out} (validation diffusion loss {val:.4f})")
+    if mixture_share is not None:
+        from bisail.core.files import write_json
+        from bisail.diffusion.policy import MIXTURE_FILE, MIXTURE_KIND, load_task_policy
+
+        write_json(out.parent / MIXTURE_FILE, {"schema_version": 1, "kind": MIXTURE_KIND, "broad": out.name,
+                                               "broad_share": mixture_share}, "--out")  # fmt: skip
+        load_task_policy(out.parent)  # the pair composes (one normaliser, one schedule) or this fails here
+        console.print(f"{out.parent}: a two-expert policy, {mixture_share:.0%} of the search's chains broad")

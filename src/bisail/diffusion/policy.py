@@ -121,3 +121,93 @@ class TaskPolicy:
         return cls(
             network.to(device), config, schedule, normalizer, obs_mean, obs_std, task, embodiment, cfg.get("meta", {})
         )
+
+
+MIXTURE_FILE, MIXTURE_KIND = "mixture.json", "bisail.policy_mixture"
+
+
+class PolicyMixture:
+    """A task policy of two experts over one Motion space: the *nominal* DP, trained on the scripted
+    skill (peaked at its path), and a *broad* DP, trained with demonstrations on random plans within
+    what the task means (``bisail train policy --broad``: any goal surface, carry height, ...).
+
+    A product of densities with a peaked policy is that peak; a policy trained on broad demos alone
+    lets the search trade the task's set-down for the intent (a high carry reads as a trip to the top
+    board). The mixture ``(1 - s) p_nominal + s p_broad`` keeps both: modulation composes a share ``s``
+    (``broad_share``) of its chains with the broad expert and the rest with the nominal one, and the
+    candidates compete on the reward (each expert's chains draw their elites from their own rows, so a
+    nominal chain is never handed a broad one's motion); the tie-break likelihood is the nominal
+    expert's, the skill as demonstrated judging how task-like a candidate is (the likelier expert's
+    let the broad one's floating set-downs win on BowlShelve's carry_higher).
+
+    ``condition``, ``eps`` and ``sample`` are the nominal expert's: the unadapted skill is the one
+    demonstrated, the broad expert only widens the search. On disk: the nominal checkpoint in a folder,
+    the broad one in its ``broad/`` sub-folder and ``mixture.json`` with the share.
+    """
+
+    def __init__(self, nominal: TaskPolicy, broad: TaskPolicy, broad_share: float = 0.5) -> None:
+        if not 0.0 < broad_share < 1.0 or not np.isfinite(broad_share):
+            raise ConfigError(f"policy mixture: broad_share {broad_share}: expected strictly between 0 and 1")
+        if (broad.task, broad.embodiment) != (nominal.task, nominal.embodiment):
+            raise CheckpointError(f"policy mixture: the broad expert is for {broad.task}/{broad.embodiment}, "
+                                  f"the nominal one for {nominal.task}/{nominal.embodiment}")  # fmt: skip
+        nominal.check_composable(broad)  # one normaliser, one schedule
+        self.nominal, self.broad, self.broad_share = nominal, broad, float(broad_share)
+        self.task, self.embodiment = nominal.task, nominal.embodiment
+        self.config, self.schedule, self.normalizer = nominal.config, nominal.schedule, nominal.normalizer
+        self.network = torch.nn.ModuleDict({"nominal": nominal.network, "broad": broad.network})
+        self.meta = {"nominal": nominal.meta, "broad": broad.meta, "broad_share": self.broad_share}
+
+    @property
+    def experts(self) -> tuple[TaskPolicy, TaskPolicy]:
+        return self.nominal, self.broad
+
+    @property
+    def device(self) -> torch.device:
+        return self.nominal.device
+
+    def condition(self, obs: np.ndarray | torch.Tensor) -> torch.Tensor:
+        return self.nominal.condition(obs)
+
+    def eps(self, x_t: torch.Tensor, t: torch.Tensor, cond: torch.Tensor | None = None) -> torch.Tensor:
+        return self.nominal.eps(x_t, t, cond)
+
+    def sample(self, obs: np.ndarray | torch.Tensor, n: int = 1, steps: int | None = None,
+               generator: torch.Generator | None = None) -> PriorSample:  # fmt: skip
+        return self.nominal.sample(obs, n, steps, generator)
+
+    def check_composable(self, prior: Any) -> None:
+        for expert in self.experts:
+            expert.check_composable(prior)
+
+    def save(self, directory: str | Path) -> Path:
+        from bisail.core.files import write_json
+
+        directory = Path(directory)
+        self.nominal.save(directory)
+        self.broad.save(directory / "broad")
+        write_json(directory / MIXTURE_FILE, {"schema_version": 1, "kind": MIXTURE_KIND, "broad": "broad",
+                                              "broad_share": self.broad_share}, "--out")  # fmt: skip
+        return directory
+
+
+def load_task_policy(directory: str | Path, experts: str = "all") -> TaskPolicy | PolicyMixture:
+    """The task policy in ``directory``: a ``PolicyMixture`` where a ``mixture.json`` names a broad
+    expert beside the nominal checkpoint (unless ``experts="nominal"``), else the ``TaskPolicy``."""
+    from bisail.core.files import read_data
+
+    directory = Path(directory)
+    nominal = TaskPolicy.load(directory)
+    spec = directory / MIXTURE_FILE
+    if experts == "nominal" or not spec.is_file():
+        return nominal
+    data = read_data(spec, "policy mixture", "json", error=CheckpointError)
+    if not isinstance(data, dict) or data.get("kind") != MIXTURE_KIND or not isinstance(data.get("broad"), str):
+        raise CheckpointError(f"{spec}: expected a {MIXTURE_KIND} with a 'broad' folder")
+    broad = Path(data["broad"])
+    if broad.is_absolute() or ".." in broad.parts:
+        raise CheckpointError(f"{spec}: 'broad' must be a folder inside {directory}, got {data['broad']!r}")
+    share = data.get("broad_share", 0.5)
+    if not isinstance(share, (int, float)) or isinstance(share, bool):
+        raise CheckpointError(f"{spec}: broad_share must be a number, got {share!r}")
+    return PolicyMixture(nominal, TaskPolicy.load(directory / broad), float(share))

@@ -326,14 +326,14 @@ def run_adapted(tasks: tuple[str, ...], seeds: int, prior: Any, policies: Path, 
     ``0..seeds-1`` (a ``MotionPrior``, each task's policy under ``policies`` when present):
     ``{"rows": {task or "all": {metric: value}}, "units": [...]}``; a failing check's count is
     ``failed_<check>`` (of the adapted motions)."""
-    from bisail.diffusion.policy import TaskPolicy
+    from bisail.diffusion.policy import load_task_policy
 
     gate = SafetyGate(config or SafetyConfig())
     units: list[dict[str, Any]] = []
     for done, name in enumerate(tasks, 1):
         task = get_task(name)
         where = policies / name
-        policy = TaskPolicy.load(where) if (where / "config.json").is_file() else None
+        policy = load_task_policy(where) if (where / "config.json").is_file() else None
         for seed in range(seeds):
             for var, motions in adaptations(task, prior, policy, seed, cache).items():
                 units.append({"task": name, "variation": var, "seed": seed,

@@ -137,6 +137,13 @@ class Modulator:
             if observation is None:
                 raise ConfigError("adapt: a task policy needs the scene's observation")
             self.cond = policy.condition(observation).expand(m, -1)
+        # A two-expert task policy (diffusion.PolicyMixture): the last broad_share of the chains compose with
+        # its broad expert, the others with the nominal one; rows keep their expert over the rounds.
+        self.experts: tuple[Any, ...] = tuple(getattr(policy, "experts", ()))
+        if self.experts:
+            n_broad = min(m - 1, max(1, round(policy.broad_share * m)))
+            self.expert_rows = ((0, m - n_broad), (m - n_broad, m))
+            self.expert_conds = tuple(e.condition(observation).expand(m, -1) for e in self.experts)
         if original is None:
             original = self._policy_motion() if policy is not None else stand_still(start)
         self.original = original
@@ -174,12 +181,23 @@ class Modulator:
                 total = total + self.config.prior_weight * self.clock.run("prior", self.prior.eps, x, tt)
                 weight += self.config.prior_weight
             if with_policy and self.policy is not None and self.config.policy_weight > 0:
-                cond = self.cond[: len(x)]
-                total = total + self.config.policy_weight * self.clock.run("policy", self.policy.eps, x, tt, cond)
+                total = total + self.config.policy_weight * self.clock.run("policy", self._policy_eps, x, tt)
                 weight += self.config.policy_weight
         if weight == 0:
             raise ConfigError("modulation: no denoiser takes part (prior_weight is 0 and there is no policy)")
         return total / weight
+
+    def _policy_eps(self, x: torch.Tensor, tt: torch.Tensor) -> torch.Tensor:
+        """The task policy's noise prediction for a population (its first ``len(x)`` rows), each row from
+        its own expert when the policy is a mixture."""
+        if not self.experts:
+            return self.policy.eps(x, tt, self.cond[: len(x)])
+        parts = []
+        for expert, cond, (a, b) in zip(self.experts, self.expert_conds, self.expert_rows, strict=True):
+            b = min(b, len(x))
+            if a < b:
+                parts.append(expert.eps(x[a:b], tt[a:b], cond[a:b]))
+        return torch.cat(parts)
 
     def guidance_grads(
         self, x: torch.Tensor, eps_mix: torch.Tensor, t: int, energy: bool, rewarded: bool
@@ -365,13 +383,30 @@ def level_sampler(mod: Modulator) -> LevelSampler:
     return LevelSampler(mod.schedule, score, cfg.sample_steps, moves, cfg.step_scale, mod.gen)
 
 
+def elite_rows(
+    r: torch.Tensor, zeta: float, gen: torch.Generator, groups: tuple[tuple[int, int], ...] | None = None
+) -> torch.Tensor:
+    """``(M,)`` row indices of the resampled elites, drawn from ``softmax(zeta R)``; with ``groups`` (row
+    ranges ``[a, b)`` covering the population, a mixture's experts) each group's rows from its own."""
+    picks = []
+    for a, b in groups or ((0, len(r)),):
+        q = torch.softmax(zeta * _standardised(r[a:b]), dim=0)
+        picks.append(a + torch.multinomial(q, b - a, replacement=True, generator=gen))
+    return torch.cat(picks)
+
+
 def diffusion_mutation(
-    x: torch.Tensor, r: torch.Tensor, sampler: LevelSampler, config: ModulationConfig, k: int, gen: torch.Generator
+    x: torch.Tensor,
+    r: torch.Tensor,
+    sampler: LevelSampler,
+    config: ModulationConfig,
+    k: int,
+    gen: torch.Generator,
+    groups: tuple[tuple[int, int], ...] | None = None,
 ) -> torch.Tensor:
     """Alg. 1 lines 4-16: resample ``M`` elites from ``softmax(zeta R)``, forward-diffuse them to level
     ``steps - mu``, denoise with ``sampler``. ``x (M, ...)``, ``r (M,)`` -> the next population."""
-    q = torch.softmax(config.zeta * _standardised(r), dim=0)
-    elites = x[torch.multinomial(q, len(x), replacement=True, generator=gen)]
+    elites = x[elite_rows(r, config.zeta, gen, groups)]
     start = config.sample_steps - config.mu_at(k)
     with torch.no_grad():
         noised = sampler.schedule.noise_to_level(elites, start, gen, config.sample_steps)
@@ -457,7 +492,7 @@ def adapt(
 
         def mutate(x: torch.Tensor, r: torch.Tensor, k: int) -> torch.Tensor:
             if config.search == "diffusion":
-                return diffusion_mutation(x, r, sampler, config, k, mod.gen)
+                return diffusion_mutation(x, r, sampler, config, k, mod.gen, mod.expert_rows if mod.experts else None)
             return gaussian_mutation(x, r, config, mod.gen)
 
         if config.first == "composed" and config.sampler != "prior":  # the first population from the composition

@@ -1,0 +1,91 @@
+"""The two-expert task policy (``PolicyMixture``): which expert denoises which chain, elites drawn
+within an expert's chains, the nominal expert as the tie-break's judge, and its checkpoint folder."""
+
+import json
+
+import pytest
+import torch
+
+from bisail.core import CheckpointError
+from bisail.core.errors import ConfigError
+from bisail.core.normalizer import MotionNormalizer
+from bisail.diffusion import BMPConfig, MotionPrior, NoiseSchedule
+from bisail.diffusion.configuration_policy import PolicyConfig
+from bisail.diffusion.modeling_policy import PolicyTransformer
+from bisail.diffusion.policy import PolicyMixture, TaskPolicy, load_task_policy
+from bisail.modulation import ModulationConfig
+from bisail.modulation.search import Modulator, elite_rows
+from bisail.reasoning.objective import Objective
+from bisail.reasoning.rewards import objective_reward
+from bisail.tasks import get_task
+
+
+@pytest.fixture(scope="module")
+def parts():
+    task = get_task("bowl_shelve")
+    scene = task.scene(0, "carry_higher")
+    normalizer = MotionNormalizer(torch.full((20,), -0.3), torch.full((20,), 0.3))
+    prior = MotionPrior.create(BMPConfig(width=32, layers=1, heads=2), NoiseSchedule(), normalizer, "aloha")
+
+    def policy(seed: int, mean: float) -> TaskPolicy:
+        torch.manual_seed(seed)
+        config = PolicyConfig(obs_dim=14, width=32, layers=1, heads=2)
+        return TaskPolicy(PolicyTransformer(config), config, prior.schedule, normalizer,
+                          torch.full((14,), mean), torch.ones(14), "bowl_shelve", "aloha")  # fmt: skip
+
+    mixture = PolicyMixture(policy(1, 0.0), policy(2, 0.5), broad_share=0.25)
+    reward = objective_reward(Objective.parse(task.variations["carry_higher"].objective), scene)
+    return task, scene, prior, mixture, reward
+
+
+def test_each_chain_is_denoised_by_its_own_expert_with_its_own_observation_standardisation(parts):
+    task, scene, prior, mixture, reward = parts
+    obs = task.observation(scene)
+    mod = Modulator(prior, mixture, reward, scene, scene.start, ModulationConfig(population=8), obs,
+                    torch.zeros(1, 16, 20), torch.Generator().manual_seed(0))  # fmt: skip
+    assert mod.expert_rows == ((0, 6), (6, 8))  # a quarter of 8 chains with the broad expert
+    x, tt = torch.randn(8, 16, 20), torch.full((8,), 40)
+    got = mod._policy_eps(x, tt)
+    nominal = mixture.nominal.eps(x[:6], tt[:6], mixture.nominal.condition(obs).expand(6, -1))
+    broad = mixture.broad.eps(x[6:], tt[6:], mixture.broad.condition(obs).expand(2, -1))
+    assert torch.equal(got[:6], nominal) and torch.equal(got[6:], broad)
+    assert not torch.allclose(got[6:], mixture.nominal.eps(x[6:], tt[6:], mixture.nominal.condition(obs).expand(2, -1)))
+    assert not torch.allclose(mixture.nominal.condition(obs), mixture.broad.condition(obs))  # each standardises
+    assert torch.equal(mod._policy_eps(x[:5], tt[:5]), nominal[:5])  # a smaller batch: the first rows' experts
+    # the likelihood (the tie-break) and the unadapted skill are the nominal expert's
+    cond = mixture.condition(obs).expand(8, -1)
+    assert torch.equal(mixture.eps(x, tt, cond), mixture.nominal.eps(x, tt, cond))
+
+
+def test_elites_are_drawn_within_each_experts_chains():
+    gen = torch.Generator().manual_seed(0)
+    r = torch.tensor([10.0, 9.0, 8.0, 7.0, -5.0, -6.0, -7.0, -8.0])  # the first group far better
+    pooled = elite_rows(r, 10.0, gen)
+    assert pooled.max() < 4  # one pool: the better group takes every row
+    grouped = elite_rows(r, 10.0, gen, ((0, 4), (4, 8)))
+    assert (grouped[:4] < 4).all() and (grouped[4:] >= 4).all()
+    assert grouped[4:].tolist().count(4) >= 3  # within its group, the best (-5) dominates at zeta 10
+
+
+def test_the_mixture_folder_round_trips_and_bad_specs_are_refused(parts, tmp_path):
+    mixture = parts[3]
+    mixture.save(tmp_path / "p")
+    again = load_task_policy(tmp_path / "p")
+    assert isinstance(again, PolicyMixture) and again.broad_share == 0.25
+    for mine, theirs in ((mixture.nominal, again.nominal), (mixture.broad, again.broad)):
+        for (k, a), (_, b) in zip(mine.network.state_dict().items(), theirs.network.state_dict().items(), strict=True):
+            assert torch.equal(a, b), k
+    assert isinstance(load_task_policy(tmp_path / "p", "nominal"), TaskPolicy)
+    spec = tmp_path / "p" / "mixture.json"
+    for bad in ({"kind": "bisail.policy_mixture", "broad": "../elsewhere"}, {"kind": "other", "broad": "broad"},
+                {"kind": "bisail.policy_mixture", "broad": "broad", "broad_share": "half"}):  # fmt: skip
+        spec.write_text(json.dumps(bad))
+        with pytest.raises(CheckpointError):
+            load_task_policy(tmp_path / "p")
+    spec.write_text(json.dumps({"kind": "bisail.policy_mixture", "broad": "broad", "broad_share": 1.0}))
+    with pytest.raises(ConfigError):
+        load_task_policy(tmp_path / "p")
+    other = MotionPrior.create(BMPConfig(width=32, layers=1, heads=2), NoiseSchedule(),
+                               MotionNormalizer(torch.full((20,), -0.5), torch.full((20,), 0.5)), "aloha")  # fmt: skip
+    with pytest.raises(CheckpointError):
+        mixture.check_composable(other)
