@@ -14,6 +14,8 @@ $(STAMP): pyproject.toml Makefile
 	# CPU wheel first: a plain `torch` would pull a multi-GB CUDA build.
 	$(BIN)/python -m pip install -q torch==2.13.0
 	$(BIN)/python -m pip install -q -e ".[franka,ray,dev]"
+	# The browser test of bisail app runs Debian's chromium through Playwright (no browser download).
+	test -x /usr/bin/chromium || (apt-get update && apt-get install -y chromium)
 	touch $(STAMP)
 
 demo: $(STAMP)
