@@ -10,7 +10,7 @@ from pathlib import Path
 
 SRC = Path(__file__).resolve().parents[1] / "src"
 RANK = {"core": 0, "embodiment": 1, "datagen": 2, "tasks": 2, "diffusion": 3, "reasoning": 3, "modulation": 4,
-        "session": 5, "eval": 6, "app": 7, "cli": 7}  # fmt: skip
+        "session": 5, "eval": 6, "app": 7, "cli": 8}  # fmt: skip
 SIMULATORS = ("mujoco", "pybullet", "pinocchio")
 # the one on-demand edge left: the reasoning dataset (few-shot demonstrations, Table I) is read from the task
 # suite's annotated variations when it is asked for, never at import

@@ -1,0 +1,109 @@
+"""The app's server: one viser server, the models every tab shares (the motion prior, a task policy
+per task, the reasoning backend), one lock around the simulator, and a ``Tab`` per connected browser
+client. ``serve`` starts it; the CLI prints ``App.url`` and waits."""
+
+from __future__ import annotations
+
+import threading
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import viser
+
+from bisail.app.draw import SceneModel
+from bisail.app.geometry import geom_meshes
+from bisail.core.errors import CheckpointError
+from bisail.core.scene import Scene
+from bisail.diffusion.policy import TaskPolicy
+from bisail.diffusion.prior import MotionPrior
+from bisail.embodiment import DualArm
+from bisail.modulation import ModulationConfig
+from bisail.reasoning.backends import LLMBackend
+from bisail.session import Session
+from bisail.tasks import get_task
+from bisail.tasks.base import KitchenTask
+
+
+@dataclass(frozen=True)
+class AppSettings:
+    """Where the app listens, the scene a new tab opens on, the models and the search's settings."""
+
+    task: str = "bowl_shelve"
+    variation: str | None = None
+    seed: int = 0
+    host: str = "127.0.0.1"
+    port: int = 8080
+    prior: Path = Path("models/aloha-prior")
+    policies: Path = Path("models/policies")  # a task's policy is <policies>/<task>, when it exists
+    config: ModulationConfig = field(default_factory=ModulationConfig)
+
+
+class App:
+    """The running app (see the module docstring). ``backend`` is an ``LLMBackend`` or None (the
+    offline reasoner). The task and variation of ``settings`` are checked before the server starts."""
+
+    def __init__(self, settings: AppSettings, backend: LLMBackend | None = None, verbose: bool = False) -> None:
+        get_task(settings.task).variation(settings.variation)  # a bad name fails here, before any port opens
+        self.settings, self.backend = settings, backend
+        self.config = settings.config.validate()
+        self.prior = MotionPrior.load(settings.prior)
+        self._policies: dict[str, TaskPolicy | None] = {}
+        self._models: dict[int, SceneModel] = {}
+        # the task scene models are cached and shared (tasks.base.robot_for): one tab simulates at a time
+        self.sim = threading.Lock()
+        self.tabs: dict[int, object] = {}
+        self.server = viser.ViserServer(host=settings.host, port=settings.port, verbose=verbose)
+        self.server.gui.configure_theme(control_width="large", dark_mode=False, show_logo=False)
+        self.server.on_client_connect(self._connect)
+        self.server.on_client_disconnect(self._disconnect)
+
+    @property
+    def url(self) -> str:
+        return f"http://{self.settings.host}:{self.server.get_port()}"
+
+    def _connect(self, client: viser.ClientHandle) -> None:
+        from bisail.app.tab import Tab
+
+        self.tabs[client.client_id] = Tab(self, client)
+
+    def _disconnect(self, client: viser.ClientHandle) -> None:
+        tab = self.tabs.pop(client.client_id, None)
+        if tab is not None:
+            tab.close()  # type: ignore[attr-defined]
+
+    def stop(self) -> None:
+        for tab in list(self.tabs.values()):
+            tab.close()  # type: ignore[attr-defined]
+        self.server.stop()
+
+    # -- what the tabs share (call with ``sim`` held) ---------------------------------------------------
+
+    def policy(self, task: str) -> TaskPolicy | None:
+        """The task policy in ``<policies>/<task>``, or None without one (the scripted skill, the prior)."""
+        if task not in self._policies:
+            path = self.settings.policies / task
+            policy = TaskPolicy.load(path) if (path / "config.json").is_file() else None
+            if policy is not None and policy.task != task:
+                raise CheckpointError(f"{path}: a policy for {policy.task!r}, not {task!r}")
+            self._policies[task] = policy
+        return self._policies[task]
+
+    def session(self, task: KitchenTask, scene: Scene, seed: int) -> Session:
+        """A new session on ``scene`` (its own rounds; the models are shared)."""
+        return Session(task, scene, self.backend, self.prior, self.policy(task.name), config=self.config, seed=seed)
+
+    def scene_model(self, robot: DualArm) -> SceneModel:
+        """What is drawn of ``robot``'s scene model (cached per model)."""
+        key = id(robot.model)
+        if key not in self._models:
+            m = robot.model
+            root_mocap = m.body_mocapid[m.body_rootid[m.geom_bodyid]]
+            moving = (m.geom_bodyid != 0) & (root_mocap < 0)
+            self._models[key] = SceneModel(geom_meshes(robot), np.asarray(moving, dtype=bool))
+        return self._models[key]
+
+
+def serve(settings: AppSettings, backend: LLMBackend | None = None, verbose: bool = False) -> App:
+    """Start the app; it serves until ``App.stop`` (or the process ends)."""
+    return App(settings, backend, verbose)
