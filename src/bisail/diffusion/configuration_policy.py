@@ -23,6 +23,11 @@ class PolicyConfig:
     horizon: int = HORIZON
     dim: int = MOTION_DIM
 
+    @property
+    def cond_dim(self) -> int:
+        """The width of the condition vector the network reads."""
+        return self.obs_dim
+
     def validate(self) -> PolicyConfig:
         check_sizes("policy config", self)
         if self.obs_dim < 1 or self.layers < 1 or self.width < 8 or self.width % self.heads:

@@ -34,6 +34,10 @@ KIND = "bisail.task_policy"
 class TaskPolicy:
     """A conditional denoiser (a ``Denoiser``: ``eps(x_t, t, cond)``) for one task."""
 
+    kind = KIND
+    config_class: type[PolicyConfig] = PolicyConfig
+    network_class: type[PolicyTransformer] = PolicyTransformer
+
     def __init__(
         self,
         network: PolicyTransformer,
@@ -78,7 +82,13 @@ class TaskPolicy:
         generator: torch.Generator | None = None,
     ) -> PriorSample:
         """``n`` motions per observation (DDIM, ``steps`` default 10): ``(B n, N, D)``."""
-        cond = self.condition(obs).repeat_interleave(n, dim=0)
+        return self.sample_condition(self.condition(obs).repeat_interleave(n, dim=0), steps, generator)
+
+    @torch.inference_mode()
+    def sample_condition(
+        self, cond: torch.Tensor, steps: int | None = None, generator: torch.Generator | None = None
+    ) -> PriorSample:
+        """One motion per row of ``cond (B, cond_dim)`` (from ``condition``): ``(B, N, D)``."""
         noise = torch.randn((len(cond), self.config.horizon, self.config.dim), generator=generator).to(self.device)
         x0 = self.schedule.sample(lambda x, t: self.eps(x, t, cond), noise, steps)
         return PriorSample(x0, self.normalizer.inverse(x0))
@@ -99,12 +109,12 @@ class TaskPolicy:
         return save_checkpoint(
             directory,
             weights,
-            {"kind": KIND, "task": self.task, **write_shared(self)},
+            {"kind": self.kind, "task": self.task, **write_shared(self)},
         )
 
     @classmethod
     def load(cls, directory: str | Path, device: str | torch.device = "cpu") -> TaskPolicy:
-        weights, cfg = load_checkpoint(directory, KIND)
+        weights, cfg = load_checkpoint(directory, cls.kind)
         schedule, normalizer, embodiment = read_shared(cfg, directory)
         missing = [k for k in ("network", "task") if k not in cfg] + [
             k for k in ("obs_mean", "obs_std") if k not in weights
@@ -112,12 +122,12 @@ class TaskPolicy:
         if missing:
             raise CheckpointError(f"{directory}: checkpoint lacks {', '.join(missing)}")
         try:
-            config, task = PolicyConfig.from_dict(cfg["network"]), str(cfg["task"])
+            config, task = cls.config_class.from_dict(cfg["network"]), str(cfg["task"])
         except ConfigError as exc:
             raise CheckpointError(f"{directory}: {exc}") from None
         obs_mean, obs_std = weights.pop("obs_mean"), weights.pop("obs_std")
         check_motion_shape(config, Path(directory))
-        network = build_for_weights(lambda: PolicyTransformer(config), weights, Path(directory))
+        network = build_for_weights(lambda: cls.network_class(config), weights, Path(directory))
         return cls(
             network.to(device), config, schedule, normalizer, obs_mean, obs_std, task, embodiment, cfg.get("meta", {})
         )
