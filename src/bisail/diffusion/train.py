@@ -21,9 +21,10 @@ from bisail.core.errors import CheckpointError, ConfigError
 from bisail.core.files import remove_temporaries, write_atomic
 from bisail.core.normalizer import MotionNormalizer
 from bisail.diffusion.configuration_bmp import BMPConfig
+from bisail.diffusion.configuration_lang_policy import LangPolicyConfig
 from bisail.diffusion.configuration_policy import PolicyConfig
+from bisail.diffusion.lang_policy import LangPolicy
 from bisail.diffusion.losses import prior_loss
-from bisail.diffusion.modeling_policy import PolicyTransformer
 from bisail.diffusion.networks import build_network
 from bisail.diffusion.policy import TaskPolicy
 from bisail.diffusion.prior import MotionPrior
@@ -86,10 +87,14 @@ class PriorTrainer:
         normalizer: MotionNormalizer | None = None,
         cond: tuple[torch.Tensor, torch.Tensor] | None = None,
         task: str | None = None,
+        meta: dict[str, Any] | None = None,
     ) -> None:
         """``network`` a ``BMPConfig`` trains a prior; a ``PolicyConfig`` with ``cond`` (raw train and
         validation observations ``(M, O)``) and ``task`` trains a task policy, usually with the prior's
-        ``schedule`` and ``normalizer`` (without one, it is fitted on ``train``)."""
+        ``schedule`` and ``normalizer`` (without one, it is fitted on ``train``). A ``LangPolicyConfig``
+        trains a language-conditioned policy: ``cond`` is then ``(M, O + text_dim)``, observations
+        followed by sentence embeddings, and only the observations are standardised. ``meta`` is saved
+        with the model (and must match on resume)."""
         from accelerate import Accelerator
 
         self.cfg, self.out = cfg.validate(), Path(out)
@@ -97,6 +102,9 @@ class PriorTrainer:
         self.embodiment, self.net_cfg, self.task = embodiment, network.validate(), task
         if isinstance(network, PolicyConfig) and (cond is None or task is None):
             raise ConfigError("training a task policy needs observations and a task name")
+        if isinstance(network, PolicyConfig) and cond is not None and cond[0].shape[1] != network.cond_dim:
+            raise ConfigError(f"training a task policy: conditions of width {cond[0].shape[1]}, the network "
+                              f"reads {network.cond_dim}")  # fmt: skip
         self.schedule = schedule if isinstance(schedule, NoiseSchedule) else NoiseSchedule(schedule)
         self.normalizer = normalizer or MotionNormalizer.fit(train)
         self.train_x = self.normalizer.transform(train).float()
@@ -104,11 +112,16 @@ class PriorTrainer:
         self.obs_mean = self.obs_std = None
         self.train_c = self.val_c = None
         if cond is not None:
-            self.obs_mean, self.obs_std = cond[0].float().mean(0), cond[0].float().std(0).clamp_min(1e-3)
-            self.train_c = (cond[0].float() - self.obs_mean) / self.obs_std
-            self.val_c = (cond[1].float() - self.obs_mean) / self.obs_std
+            n = network.obs_dim if isinstance(network, PolicyConfig) else cond[0].shape[1]
+            obs = cond[0].float()[:, :n]
+            self.obs_mean, self.obs_std = obs.mean(0), obs.std(0).clamp_min(1e-3)
+            self.train_c, self.val_c = (self._standardise(c.float(), n) for c in cond)
         torch.manual_seed(cfg.seed)
-        self.model = PolicyTransformer(network) if isinstance(network, PolicyConfig) else build_network(network)
+        self.policy_class = LangPolicy if isinstance(network, LangPolicyConfig) else TaskPolicy
+        if isinstance(network, PolicyConfig):
+            self.model: torch.nn.Module = self.policy_class.network_class(network)
+        else:
+            self.model = build_network(network)
         self.ema = copy.deepcopy(self.model).requires_grad_(False).to(self.accelerator.device)
         self.optimizer = torch.optim.AdamW(self.model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
         # Stepped here once per optimizer step (not prepared: Accelerate would step it once per process).
@@ -123,9 +136,16 @@ class PriorTrainer:
             "normalizer": self.normalizer.to_dict(),
             "train_motions": len(train),
             "task": task,
+            "meta": meta or {},
         }
+        self.extra_meta = meta or {}
         self.step = 0
         self.history: list[dict[str, float]] = []
+
+    def _standardise(self, cond: torch.Tensor, n: int) -> torch.Tensor:
+        """``cond (M, C)`` with its first ``n`` columns (the observation) standardised."""
+        assert self.obs_mean is not None and self.obs_std is not None
+        return torch.cat([(cond[:, :n] - self.obs_mean) / self.obs_std, cond[:, n:]], dim=1)
 
     # -- one step -----------------------------------------------------------------------------
 
@@ -178,11 +198,11 @@ class PriorTrainer:
     def prior(self) -> MotionPrior | TaskPolicy:
         """The EMA model as what it is: a ``MotionPrior``, or a ``TaskPolicy`` when trained with
         observations."""
-        meta = {"train": asdict(self.cfg), "step": self.step}
+        meta = {**self.extra_meta, "train": asdict(self.cfg), "step": self.step}
         net = copy.deepcopy(self.ema).cpu()
         if isinstance(self.net_cfg, PolicyConfig):
             assert self.obs_mean is not None and self.obs_std is not None and self.task is not None
-            return TaskPolicy(
+            return self.policy_class(
                 net, self.net_cfg, self.schedule, self.normalizer, self.obs_mean, self.obs_std, self.task,
                 self.embodiment, meta,
             )  # fmt: skip
@@ -230,8 +250,8 @@ class PriorTrainer:
             run, history = json.loads(state["run"]), json.loads(state["history"])
         except Exception as exc:  # torch raises several types for a corrupt file
             raise CheckpointError(f"{path}: corrupt training state ({str(exc).splitlines()[0]})") from None
-        for key in ("network", "train", "schedule", "normalizer", "train_motions", "task"):
-            if run.get(key) != json.loads(json.dumps(self.run_identity[key])):
+        for key in ("network", "train", "schedule", "normalizer", "train_motions", "task", "meta"):
+            if run.get(key, {} if key == "meta" else None) != json.loads(json.dumps(self.run_identity[key])):
                 raise CheckpointError(
                     f"{self.out}: was trained with another {key.replace('_', ' ')} (resuming needs the same "
                     "data, flags and config); nothing was changed"
