@@ -15,6 +15,14 @@ demonstration ``feedback`` lists, which are used only where a variation has no h
   Objective the reasoning produced in the session's first round (``bisail.eval.e2e_baselines``).
 - ``dsrl``: DSRL-style CEM over the policy's initial noise toward the same Objective's reward,
   counting the evaluations it needed (``bisail.eval.e2e_baselines``).
+- ``lang``: an end-to-end language-conditioned policy (YAY / LATTE style, ``bisail.eval.e2e_lang``):
+  one sample given the observation and the phrasing's sentence embedding, no reasoning. Trained on the
+  adapted demos of a training split of the variations; its rows also carry ``TSR_id`` (variations it
+  was trained on, phrasings it was not) and ``TSR_ood`` (held-out variations) with their ``_std`` and
+  ``units_id`` / ``units_ood``. Without a checkpoint the row is not run: ``unavailable`` says why.
+
+A baseline's motion that cannot be executed at all (NaN, degenerate rotation channels) fails its unit
+(``executable: 0``) instead of stopping the run.
 
 The baselines are executed as they come (the paper's baselines have no gate); the gate's verdict on
 each is reported as ``safe``. Where the reasoning refuses the text, ``idmp`` and ``dsrl`` get no
@@ -29,6 +37,7 @@ atomically under ``runs/bench-e2e/...`` and reused on a rerun (resume).
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import time
@@ -42,6 +51,7 @@ import torch
 
 from bisail.core.errors import BisailError, ConfigError
 from bisail.core.files import CACHE_BYTES, read_data, write_atomic
+from bisail.core.motion import valid_rotations
 from bisail.eval.bench_modulation import weights_digest
 from bisail.eval.e2e_baselines import DMPConfig, NoiseSearchConfig, dsrl_motion, idmp_motion
 from bisail.modulation import ModulationConfig, coordination_error
@@ -53,9 +63,10 @@ from bisail.tasks.execution import TRACK_IK
 from bisail.tasks.predicates import intent_holds
 from bisail.tasks.variations import KINDS
 
-METHODS = ("bisail", "dp", "idmp", "dsrl")
+METHODS = ("bisail", "dp", "idmp", "dsrl", "lang")
 METHOD_TITLES = {"bisail": "BiSAIL (ours)", "dp": "DP (unadapted)", "idmp": "IDMP-style DMPs",
-                 "dsrl": "DSRL-style noise search"}  # fmt: skip
+                 "dsrl": "DSRL-style noise search", "lang": "Language-conditioned DP"}  # fmt: skip
+SPLITS = (("id", 0.0), ("ood", 1.0))  # the lang row's units by ``heldout_variation``
 QUICK_SEEDS, FULL_SEEDS = 2, 5
 QUICK_PHRASINGS = 1  # per variation; the full mode takes every held-out phrasing
 RETRIES = 2
@@ -112,6 +123,8 @@ class E2ESetup:
     safety: SafetyConfig = field(default_factory=SafetyConfig)
     pos_tol: float = 0.01
     rot_tol: float = 0.05
+    lang: Any | None = None  # a LangPolicy for the ``lang`` row
+    unavailable: dict[str, str] = field(default_factory=dict)  # rows asked for but not run, and why
 
     def __post_init__(self) -> None:
         unknown = [m for m in self.methods if m not in METHODS]
@@ -119,6 +132,23 @@ class E2ESetup:
             raise ConfigError(f"--methods: unknown row {unknown[0]!r} (expected some of {', '.join(METHODS)})")
         if "dsrl" in self.methods and self.policy is None:
             raise ConfigError(f"--methods dsrl: steers a task policy's noise, and {self.task.name} has none here")
+        if "lang" in self.methods and self.lang is None:
+            raise ConfigError(f"--methods lang: needs a language-conditioned policy for {self.task.name}")
+        if self.lang is not None and self.lang.task != self.task.name:
+            raise ConfigError(f"language policy: trained for {self.lang.task!r}, not {self.task.name!r}")
+
+    @functools.cached_property
+    def lang_digest(self) -> str | None:
+        """What the ``lang`` row's cached numbers depend on beyond ``key()``: its checkpoint."""
+        if self.lang is None:
+            return None
+        return weights_digest(self.lang.network) + "-" + hashlib.sha1(
+            json.dumps(self.lang.meta, sort_keys=True, default=str).encode()).hexdigest()[:8]  # fmt: skip
+
+    def missing(self, found: dict[str, Any]) -> list[str]:
+        """The methods a cached unit ``found`` lacks (``lang``: or holds for another checkpoint)."""
+        stale = lambda m: m == "lang" and found[m].get("policy") != self.lang_digest  # noqa: E731
+        return [m for m in self.methods if m not in found or stale(m)]
 
     def key(self) -> str:
         """A short hash of everything a unit's numbers depend on except the method list and phrasings."""
@@ -150,7 +180,7 @@ def run_unit(setup: E2ESetup, phrasing: Phrasing, seed: int, cached: dict[str, A
     scene = task.scene(seed, phrasing.variation)
     original = unadapted_motion(task, scene, setup.policy, seed)
     found = {**cached, "text": phrasing.text, "source": phrasing.source}
-    missing = [m for m in setup.methods if m not in cached]
+    missing = setup.missing(cached)
     gate = SafetyGate(setup.safety)
     if "bisail" in missing or ({"idmp", "dsrl"} & set(missing) and "objective" not in found):
         found.update(_run_session(setup, var, scene, original, phrasing.text, seed, gate))
@@ -161,8 +191,14 @@ def run_unit(setup: E2ESetup, phrasing: Phrasing, seed: int, cached: dict[str, A
     motions, extra = {}, {}
     for m in baselines:
         t0 = time.perf_counter()
-        info: dict[str, float] = {}
-        if m == "dp" or objective is None:
+        info: dict[str, Any] = {}
+        if m == "lang":
+            from bisail.eval.e2e_lang import held_out_variations, lang_motion
+
+            motion = lang_motion(setup.lang, task.observation(scene), phrasing.text, seed)
+            info.update(heldout_variation=float(phrasing.variation in held_out_variations(setup.lang)),
+                        policy=setup.lang_digest)  # fmt: skip
+        elif m == "dp" or objective is None:
             motion = original
         elif m == "idmp":
             motion, targets = idmp_motion(original, objective, scene, setup.dmp)
@@ -172,6 +208,13 @@ def run_unit(setup: E2ESetup, phrasing: Phrasing, seed: int, cached: dict[str, A
                                          setup.search)  # fmt: skip
             info["evaluations"] = float(search.evaluations)
         motions[m], extra[m] = motion, {**info, "latency": time.perf_counter() - t0, "rounds": 1.0}
+    # a motion that cannot be executed at all (NaN, degenerate rotations) fails its unit, not the run
+    broken = [m for m, x in motions.items() if not (torch.isfinite(x).all() and valid_rotations(x).all())]
+    for m in broken:
+        found[m] = {"ia": 0.0, "ta": 0.0, "cs": 0.0, "tsr": 0.0, **extra[m], "safe": 0.0, "executable": 0.0}
+        del motions[m]
+    if not motions:
+        return found
     batch = torch.cat([*motions.values(), original]).float()
     verdicts, _ = gate.check_motions(task, batch, scene)
     ex = task.execute(batch, scene)
@@ -218,7 +261,7 @@ def run_bench(
     for done, (phrasing, seed) in enumerate(units, 1):
         path = cache / setup.key() / f"{phrasing.variation}-{phrasing.tag}-{seed}.json" if cache else None
         found = read_data(path, "cached unit", "json", CACHE_BYTES, allow_nan=True) if path and path.is_file() else {}
-        if any(m not in found for m in setup.methods):
+        if setup.missing(found):
             found = run_unit(setup, phrasing, seed, found)
             if path:
                 _write_atomic(path, found)
@@ -246,11 +289,31 @@ def run_bench(
             row["safe"] = 100 * float(np.mean([u["safe"] for u in values]))
             row["evaluations"] = float(np.median([u.get("evaluations", 0.0) for u in values]))
             row["units"] = float(len(values))
+            if method == "lang":
+                for split, flag in SPLITS:
+                    part = {k: u for k, u in mine.items() if u["heldout_variation"] == flag}
+                    by_seed = [100 * _mean([u["tsr"] for (p, s), u in part.items() if s == seed])
+                               for seed in range(setup.seeds)]  # fmt: skip
+                    row[f"TSR_{split}"], row[f"TSR_{split}_std"] = _mean(by_seed), _std(by_seed)
+                    row[f"units_{split}"] = float(len(part))
+                    per_seed[f"{name}/{kind}/{method}/{split}"] = by_seed
             rows[f"{name}/{kind}/{method}"] = row
         _average(rows, per_seed, [f"{name}/{k}/{method}" for k in kinds], f"{name}/all/{method}")
     return {"rows": rows, "per_seed": per_seed, "tasks": [name], "kinds": kinds, "seeds": setup.seeds,
             "phrasings": sorted({p.source for p in setup.phrasings}), "units": len(units),
-            "retries": setup.retries, "config": setup.base.to_dict()}  # fmt: skip
+            "retries": setup.retries, "config": setup.base.to_dict(),
+            "unavailable": dict(setup.unavailable)}  # fmt: skip
+
+
+def _mean(values: list[float]) -> float:
+    """The mean of the finite ``values``; NaN when there is none."""
+    finite = [v for v in values if np.isfinite(v)]
+    return float(np.mean(finite)) if finite else float("nan")
+
+
+def _std(values: list[float]) -> float:
+    finite = [v for v in values if np.isfinite(v)]
+    return float(np.std(finite)) if finite else float("nan")
 
 
 def _average(rows: dict[str, dict[str, float]], per_seed: dict[str, list[float]], parts: list[str], name: str) -> None:
@@ -259,11 +322,18 @@ def _average(rows: dict[str, dict[str, float]], per_seed: dict[str, list[float]]
     parts = [p for p in parts if p in rows]
     if not parts:
         return
-    rows[name] = {k: float(np.nanmean([rows[p][k] for p in parts])) for k in rows[parts[0]]}
-    rows[name]["units"] = float(sum(rows[p]["units"] for p in parts))
+    rows[name] = {k: _mean([rows[p][k] for p in parts]) for k in rows[parts[0]]}
+    for k in rows[name]:
+        if k.startswith("units"):
+            rows[name][k] = float(sum(rows[p][k] for p in parts))
     seeds = np.mean([per_seed[p] for p in parts], axis=0)
     per_seed[name] = [float(x) for x in seeds]
     rows[name]["TSR_std"] = float(np.std(seeds))
+    for split, _ in SPLITS:  # the lang row's ID / OOD spreads, over seeds of the means over parts
+        if all(f"{p}/{split}" in per_seed for p in parts):
+            by_seed = [_mean(list(col)) for col in zip(*(per_seed[f"{p}/{split}"] for p in parts), strict=True)]
+            per_seed[f"{name}/{split}"] = by_seed
+            rows[name][f"TSR_{split}_std"] = _std(by_seed)
 
 
 def combine_tasks(results: list[dict[str, Any]]) -> dict[str, Any]:
@@ -272,10 +342,15 @@ def combine_tasks(results: list[dict[str, Any]]) -> dict[str, Any]:
     rows = {k: v for r in results for k, v in r["rows"].items()}
     per_seed = {k: v for r in results for k, v in r["per_seed"].items()}
     tasks = [t for r in results for t in r["tasks"]]
-    methods = list(dict.fromkeys(k.split("/")[2] for k in rows))
+    unavailable: dict[str, str] = {}
+    for r in results:
+        for m, why in r.get("unavailable", {}).items():
+            unavailable[m] = f"{unavailable[m]}; {why}" if m in unavailable else why
+    # a row missing in some task has no mean over the tasks (it would be a mean over fewer tasks)
+    methods = [m for m in dict.fromkeys(k.split("/")[2] for k in rows) if m not in unavailable]
     for method in methods:
         for kind in (*KINDS, "all"):
             _average(rows, per_seed, [f"{t}/{kind}/{method}" for t in tasks], f"all/{kind}/{method}")
     first = results[0]
-    return {**first, "rows": rows, "per_seed": per_seed, "tasks": tasks,
+    return {**first, "rows": rows, "per_seed": per_seed, "tasks": tasks, "unavailable": unavailable,
             "kinds": [k for k in KINDS if any(k in r["kinds"] for r in results)]}  # fmt: skip
