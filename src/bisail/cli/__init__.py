@@ -7,7 +7,7 @@ from collections.abc import Sequence
 
 import typer
 
-from bisail.cli import e2e, modulate, prior, reasoning, robot, safety, tasks  # noqa: F401  (register their commands)
+from bisail.cli import e2e, lang, modulate, prior, reasoning, robot, safety, tasks  # noqa: F401  (register)
 from bisail.cli.common import app
 from bisail.core.errors import BisailError
 

@@ -22,11 +22,18 @@ def bench_e2e_cmd(
     phrasings: Annotated[
         int | None, typer.Option(min=1, help="At most this many phrasings per variation (full: all held-out).")
     ] = None,
-    methods: Annotated[str | None, typer.Option(help="Comma-separated rows of bisail,dp,idmp,dsrl.")] = None,
+    methods: Annotated[str | None, typer.Option(help="Comma-separated rows of bisail,dp,idmp,dsrl,lang.")] = None,
     variations: Annotated[str | None, typer.Option(help="Comma-separated variations of one task.")] = None,
     retries: Annotated[int, typer.Option(min=0, max=10, help="Reflection rounds after the first.")] = 2,
     prior: PriorOpt = Path("models/aloha-prior"),
     policy: PolicyOpt = "auto",
+    lang_policy: Annotated[
+        str,
+        typer.Option(
+            help="The lang row's language-conditioned policy: 'auto' (models/lang-policies/TASK; without one the "
+            "row is marked not available), or a checkpoint folder (one task)."
+        ),
+    ] = "auto",
     work: Annotated[Path, typer.Option(help="Per-unit results (resumable).")] = Path("runs/bench-e2e"),
     overrides: SetOpt = None,
     json_path: JsonOpt = None,
@@ -35,7 +42,8 @@ def bench_e2e_cmd(
     """Paper Table IV: task success (intent and task and coordination on the executed motion) per
     variation kind and task for BiSAIL's loop with up to --retries reflection rounds, the unadapted task
     policy (DP), IDMP-style DMPs and DSRL-style noise steering, on held-out feedback phrasings; with
-    rounds, latency per round, safety and evaluations."""
+    rounds, latency per round, safety and evaluations; and an end-to-end language-conditioned policy
+    (lang), in-distribution and held-out variations apart."""
     from bisail.core.errors import ConfigError
     from bisail.eval.bench_e2e import (
         FULL_SEEDS,
@@ -60,6 +68,8 @@ def bench_e2e_cmd(
     tasks = tuple(TASKS) if task == "all" else (task,)
     if variations and len(tasks) > 1:
         raise ConfigError("--variations: name one task with --task, not all")
+    if lang_policy != "auto" and len(tasks) > 1:
+        raise ConfigError("--lang-policy PATH: name one task with --task, not all")
     config = _config("bmm", overrides or [])
     n_seeds = seeds or (QUICK_SEEDS if quick else FULL_SEEDS)
     limit = phrasings or (QUICK_PHRASINGS if quick else None)
@@ -71,12 +81,15 @@ def bench_e2e_cmd(
             if t.variation(v) is None:
                 raise ConfigError(f"--variations: {name} has no variation {v!r}")
         base, pol = _models(name, prior, policy)
-        setups.append(E2ESetup(t, base, pol, rows, tuple(held_out(t, names, limit)), n_seeds, config, retries))
+        lang, unavailable = _lang_policy(name, lang_policy) if "lang" in rows else (None, {})
+        mine = tuple(m for m in rows if m not in unavailable)
+        setups.append(E2ESetup(t, base, pol, mine, tuple(held_out(t, names, limit)), n_seeds, config, retries,
+                               lang=lang, unavailable=unavailable))  # fmt: skip
     results = []
     for setup in setups:
         with progress_bar() as bar:
             job = bar.add_task(f"{setup.task.name}: {len(setup.phrasings)} phrasings x {setup.seeds} seeds x "
-                               f"{len(rows)} methods")  # fmt: skip
+                               f"{len(setup.methods)} methods")  # fmt: skip
             results.append(run_bench(setup, work / setup.task.name, on_progress=functools.partial(_advance, bar, job)))
     result = results[0] if len(results) == 1 else combine_tasks(results)
     _print_table4(result, rows)
@@ -91,25 +104,61 @@ def bench_e2e_cmd(
         console.print(f"wrote {plot_e2e(result, plot, METHOD_TITLES)}")
 
 
+def _lang_policy(task: str, option: str):
+    """The lang row's policy, or None and why it is not available (``auto`` without a checkpoint)."""
+    from bisail.core.errors import CheckpointError
+    from bisail.diffusion.lang_policy import LangPolicy
+    from bisail.eval.e2e_lang import LANG_POLICIES
+
+    path = LANG_POLICIES / task if option == "auto" else Path(option)
+    if option == "auto" and not (path / "config.json").is_file():
+        why = f"no language-conditioned policy in {path} (train one: bisail train lang-policy {task})"
+        return None, {"lang": why}
+    lang = LangPolicy.load(path)
+    if lang.task != task:
+        raise CheckpointError(f"{path}: a language policy for {lang.task!r}, not {task!r}")
+    return lang, {}
+
+
 def _print_table4(result: dict, methods: tuple[str, ...]) -> None:
     from bisail.eval.bench_e2e import METHOD_TITLES
 
     rows, tasks = result["rows"], result["tasks"]
     avg = "all" if len(tasks) > 1 else tasks[0]
+    unavailable = result.get("unavailable", {})
+    na = "n/a"
     for kind in result["kinds"]:
         table = Table(title=f"Table IV, {kind} variations: TSR % (mean ± std over {result['seeds']} seeds)")
         for col in ("method", *tasks, "Avg. TSR"):
             table.add_column(col, justify="left" if col == "method" else "right")
         for m in methods:
             cells = [rows.get(f"{t}/{kind}/{m}") for t in [*tasks, avg]]
-            table.add_row(METHOD_TITLES[m], *(f"{c['TSR']:.1f} ± {c['TSR_std']:.1f}" if c else "-" for c in cells))
+            empty = na if m in unavailable else "-"
+            table.add_row(METHOD_TITLES[m], *(f"{c['TSR']:.1f} ± {c['TSR_std']:.1f}" if c else empty for c in cells))
         console.print(table)
     table = Table(title="Over every kind and task: TSR and its parts, rounds, latency, safety, evaluations")
     for col in ("method", "TSR %", "IA %", "TA %", "CS %", "rounds", "latency / round ms", "safe %", "evaluations"):
         table.add_column(col, justify="left" if col == "method" else "right")
     for m in methods:
-        r = rows[f"{avg}/all/{m}"]
+        r = rows.get(f"{avg}/all/{m}")
+        if r is None:
+            table.add_row(METHOD_TITLES[m], *[na] * 8)
+            continue
         parts = [f"{r[k]:.1f}" for k in ("IA", "TA", "CS")]
         table.add_row(METHOD_TITLES[m], f"{r['TSR']:.1f} ± {r['TSR_std']:.1f}", *parts, f"{r['rounds']:.2f}",
                       f"{r['latency_ms']:.0f}", f"{r['safe']:.0f}", f"{r['evaluations']:.0f}")  # fmt: skip
     console.print(table)
+    if "lang" in methods and "lang" not in unavailable:
+        split = Table(title="Language-conditioned DP: TSR % on variations it was trained on (ID, new phrasings) "
+                            "and held-out variations (OOD)")  # fmt: skip
+        for col in ("kind", "ID TSR %", "ID units", "OOD TSR %", "OOD units"):
+            split.add_column(col, justify="left" if col == "kind" else "right")
+        for kind in [*result["kinds"], "all"]:
+            r = rows.get(f"{avg}/{kind}/lang")
+            if r is None:
+                continue
+            cell = lambda s, r=r: "-" if r[f"units_{s}"] == 0 else f"{r[f'TSR_{s}']:.1f} ± {r[f'TSR_{s}_std']:.1f}"  # noqa: E731
+            split.add_row(kind, cell("id"), f"{r['units_id']:.0f}", cell("ood"), f"{r['units_ood']:.0f}")
+        console.print(split)
+    for m, why in unavailable.items():
+        console.print(f"[yellow]{METHOD_TITLES[m]}: not available: {why}[/yellow]")
