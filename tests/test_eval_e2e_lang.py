@@ -174,8 +174,10 @@ def test_the_bench_reports_id_and_ood_apart_and_reruns_only_for_another_checkpoi
     result = bench_e2e.run_bench(setup, tmp_path)
     row = result["rows"]["bowl_shelve/preference/lang"]
     assert row["units_id"] == 1 and row["units_ood"] == 1  # left_side trained on, right_side held out
-    assert {"TSR", "TSR_std", "IA", "TA", "CS", "TSR_id", "TSR_ood", "TSR_id_std", "TSR_ood_std"} <= set(row)
+    split_keys = {f"{m}_{s}{x}" for m in ("TSR", "IA") for s in ("id", "ood") for x in ("", "_std")}
+    assert {"TSR", "TSR_std", "IA", "TA", "CS"} | split_keys <= set(row)
     assert row["TSR"] == pytest.approx((row["TSR_id"] + row["TSR_ood"]) / 2)
+    assert row["IA"] == pytest.approx((row["IA_id"] + row["IA_ood"]) / 2)
     assert set(result["rows"]["bowl_shelve/preference/dp"]) == set(result["rows"]["bowl_shelve/all/dp"])
     assert "TSR_id" not in result["rows"]["bowl_shelve/preference/dp"]  # the other rows keep their keys
     assert result["unavailable"] == {}

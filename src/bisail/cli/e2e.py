@@ -151,14 +151,15 @@ def _print_table4(result: dict, methods: tuple[str, ...]) -> None:
     if "lang" in methods and "lang" not in unavailable:
         split = Table(title="Language-conditioned DP: TSR % on variations it was trained on (ID, new phrasings) "
                             "and held-out variations (OOD)")  # fmt: skip
-        for col in ("kind", "ID TSR %", "ID units", "OOD TSR %", "OOD units"):
+        for col in ("kind", "ID TSR %", "ID IA %", "ID units", "OOD TSR %", "OOD IA %", "OOD units"):
             split.add_column(col, justify="left" if col == "kind" else "right")
         for kind in [*result["kinds"], "all"]:
             r = rows.get(f"{avg}/{kind}/lang")
             if r is None:
                 continue
-            cell = lambda s, r=r: "-" if r[f"units_{s}"] == 0 else f"{r[f'TSR_{s}']:.1f} ± {r[f'TSR_{s}_std']:.1f}"  # noqa: E731
-            split.add_row(kind, cell("id"), f"{r['units_id']:.0f}", cell("ood"), f"{r['units_ood']:.0f}")
+            cell = lambda m, s, r=r: "-" if not r[f"units_{s}"] else f"{r[f'{m}_{s}']:.1f} ± {r[f'{m}_{s}_std']:.1f}"  # noqa: E731
+            split.add_row(kind, cell("TSR", "id"), cell("IA", "id"), f"{r['units_id']:.0f}", cell("TSR", "ood"),
+                          cell("IA", "ood"), f"{r['units_ood']:.0f}")  # fmt: skip
         console.print(split)
     for m, why in unavailable.items():
         console.print(f"[yellow]{METHOD_TITLES[m]}: not available: {why}[/yellow]")

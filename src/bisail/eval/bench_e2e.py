@@ -17,9 +17,10 @@ demonstration ``feedback`` lists, which are used only where a variation has no h
   counting the evaluations it needed (``bisail.eval.e2e_baselines``).
 - ``lang``: an end-to-end language-conditioned policy (YAY / LATTE style, ``bisail.eval.e2e_lang``):
   one sample given the observation and the phrasing's sentence embedding, no reasoning. Trained on the
-  adapted demos of a training split of the variations; its rows also carry ``TSR_id`` (variations it
-  was trained on, phrasings it was not) and ``TSR_ood`` (held-out variations) with their ``_std`` and
-  ``units_id`` / ``units_ood``. Without a checkpoint the row is not run: ``unavailable`` says why.
+  adapted demos of a training split of the variations; its rows also carry ``TSR_id`` and ``IA_id``
+  (variations it was trained on, phrasings it was not) and ``TSR_ood`` and ``IA_ood`` (held-out
+  variations) with their ``_std``, and ``units_id`` / ``units_ood``. Without a checkpoint the row is
+  not run: ``unavailable`` says why.
 
 A baseline's motion that cannot be executed at all (NaN, degenerate rotation channels) fails its unit
 (``executable: 0``) instead of stopping the run.
@@ -292,11 +293,13 @@ def run_bench(
             if method == "lang":
                 for split, flag in SPLITS:
                     part = {k: u for k, u in mine.items() if u["heldout_variation"] == flag}
-                    by_seed = [100 * _mean([u["tsr"] for (p, s), u in part.items() if s == seed])
-                               for seed in range(setup.seeds)]  # fmt: skip
-                    row[f"TSR_{split}"], row[f"TSR_{split}_std"] = _mean(by_seed), _std(by_seed)
+                    for metric in ("TSR", "IA"):
+                        by_seed = [100 * _mean([u[metric.lower()] for (p, s), u in part.items() if s == seed])
+                                   for seed in range(setup.seeds)]  # fmt: skip
+                        row[f"{metric}_{split}"], row[f"{metric}_{split}_std"] = _mean(by_seed), _std(by_seed)
+                        if metric == "TSR":
+                            per_seed[f"{name}/{kind}/{method}/{split}"] = by_seed
                     row[f"units_{split}"] = float(len(part))
-                    per_seed[f"{name}/{kind}/{method}/{split}"] = by_seed
             rows[f"{name}/{kind}/{method}"] = row
         _average(rows, per_seed, [f"{name}/{k}/{method}" for k in kinds], f"{name}/all/{method}")
     return {"rows": rows, "per_seed": per_seed, "tasks": [name], "kinds": kinds, "seeds": setup.seeds,
