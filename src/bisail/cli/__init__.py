@@ -9,6 +9,7 @@ import typer
 
 from bisail.cli import (  # noqa: F401  (register their commands)
     e2e,
+    lang,
     modulate,
     prior,
     reasoning,
