@@ -71,7 +71,7 @@ def test_the_mixture_folder_round_trips_and_bad_specs_are_refused(parts, tmp_pat
     mixture = parts[3]
     mixture.save(tmp_path / "p")
     again = load_task_policy(tmp_path / "p")
-    assert isinstance(again, PolicyMixture) and again.broad_share == 0.25
+    assert isinstance(again, PolicyMixture) and (again.broad_share, again.nominal_margin) == (0.25, 0.1)
     for mine, theirs in ((mixture.nominal, again.nominal), (mixture.broad, again.broad)):
         for (k, a), (_, b) in zip(mine.network.state_dict().items(), theirs.network.state_dict().items(), strict=True):
             assert torch.equal(a, b), k
@@ -89,3 +89,21 @@ def test_the_mixture_folder_round_trips_and_bad_specs_are_refused(parts, tmp_pat
                                MotionNormalizer(torch.full((20,), -0.5), torch.full((20,), 0.5)), "aloha")  # fmt: skip
     with pytest.raises(CheckpointError):
         mixture.check_composable(other)
+
+
+def test_the_broad_chains_motion_is_returned_only_when_it_beats_the_nominal_chains_by_the_margin():
+    from types import SimpleNamespace
+
+    x = torch.arange(8.0)[:, None, None].expand(8, 16, 20)
+    every = lambda x: torch.ones(len(x), dtype=torch.bool)  # noqa: E731 (all within the coordination tolerance)
+    config = ModulationConfig(population=8).with_(reward_tie=0.0)  # the argmax of what takes part
+
+    def chosen(r: list[float], margin: float) -> int:
+        fake = SimpleNamespace(config=config, coordinated=every, experts=(None, None),
+                               expert_rows=((0, 4), (4, 8)), policy=SimpleNamespace(nominal_margin=margin))  # fmt: skip
+        return Modulator.choose(fake, x, torch.tensor(r))
+
+    close = [-0.05, -0.2, -0.3, -0.4, 0.0, -0.1, -0.2, -0.3]  # the broad chains 0.05 better: within 0.1
+    far = [-0.25, -0.3, -0.3, -0.4, 0.0, -0.1, -0.2, -0.3]  # 0.25 better: beyond it
+    assert chosen(close, 0.1) == 0 and chosen(far, 0.1) == 4
+    assert chosen(close, 0.0) == 4  # no margin: the best of all

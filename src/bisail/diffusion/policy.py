@@ -146,27 +146,35 @@ class PolicyMixture:
     board). The mixture ``(1 - s) p_nominal + s p_broad`` keeps both: modulation composes a share ``s``
     (``broad_share``) of its chains with the broad expert and the rest with the nominal one, and the
     candidates compete on the reward (each expert's chains draw their elites from their own rows, so a
-    nominal chain is never handed a broad one's motion); the tie-break likelihood is the nominal
-    expert's, the skill as demonstrated judging how task-like a candidate is (the likelier expert's
-    let the broad one's floating set-downs win on BowlShelve's carry_higher).
+    nominal chain is never handed a broad one's motion). The returned motion is the nominal chains'
+    unless the broad chains' best score beats theirs by more than ``nominal_margin`` (reward units): a
+    task constraint the Objective does not state (the bowl set down, not floating over the board) lives
+    only in the nominal expert, so the broad one wins only where the nominal one clearly cannot do what
+    was asked (the top board). The tie-break likelihood is the nominal expert's too.
 
     ``condition``, ``eps`` and ``sample`` are the nominal expert's: the unadapted skill is the one
     demonstrated, the broad expert only widens the search. On disk: the nominal checkpoint in a folder,
     the broad one in its ``broad/`` sub-folder and ``mixture.json`` with the share.
     """
 
-    def __init__(self, nominal: TaskPolicy, broad: TaskPolicy, broad_share: float = 0.5) -> None:
+    def __init__(
+        self, nominal: TaskPolicy, broad: TaskPolicy, broad_share: float = 0.5, nominal_margin: float = 0.1
+    ) -> None:
         if not 0.0 < broad_share < 1.0 or not np.isfinite(broad_share):
             raise ConfigError(f"policy mixture: broad_share {broad_share}: expected strictly between 0 and 1")
+        if not (np.isfinite(nominal_margin) and nominal_margin >= 0):
+            raise ConfigError(f"policy mixture: nominal_margin {nominal_margin}: expected a finite value >= 0")
         if (broad.task, broad.embodiment) != (nominal.task, nominal.embodiment):
             raise CheckpointError(f"policy mixture: the broad expert is for {broad.task}/{broad.embodiment}, "
                                   f"the nominal one for {nominal.task}/{nominal.embodiment}")  # fmt: skip
         nominal.check_composable(broad)  # one normaliser, one schedule
         self.nominal, self.broad, self.broad_share = nominal, broad, float(broad_share)
+        self.nominal_margin = float(nominal_margin)
         self.task, self.embodiment = nominal.task, nominal.embodiment
         self.config, self.schedule, self.normalizer = nominal.config, nominal.schedule, nominal.normalizer
         self.network = torch.nn.ModuleDict({"nominal": nominal.network, "broad": broad.network})
-        self.meta = {"nominal": nominal.meta, "broad": broad.meta, "broad_share": self.broad_share}
+        self.meta = {"nominal": nominal.meta, "broad": broad.meta, "broad_share": self.broad_share,
+                     "nominal_margin": self.nominal_margin}  # fmt: skip
 
     @property
     def experts(self) -> tuple[TaskPolicy, TaskPolicy]:
@@ -197,7 +205,8 @@ class PolicyMixture:
         self.nominal.save(directory)
         self.broad.save(directory / "broad")
         write_json(directory / MIXTURE_FILE, {"schema_version": 1, "kind": MIXTURE_KIND, "broad": "broad",
-                                              "broad_share": self.broad_share}, "--out")  # fmt: skip
+                                              "broad_share": self.broad_share,
+                                              "nominal_margin": self.nominal_margin}, "--out")  # fmt: skip
         return directory
 
 
@@ -217,7 +226,8 @@ def load_task_policy(directory: str | Path, experts: str = "all") -> TaskPolicy 
     broad = Path(data["broad"])
     if broad.is_absolute() or ".." in broad.parts:
         raise CheckpointError(f"{spec}: 'broad' must be a folder inside {directory}, got {data['broad']!r}")
-    share = data.get("broad_share", 0.5)
-    if not isinstance(share, (int, float)) or isinstance(share, bool):
-        raise CheckpointError(f"{spec}: broad_share must be a number, got {share!r}")
-    return PolicyMixture(nominal, TaskPolicy.load(directory / broad), float(share))
+    share, margin = data.get("broad_share", 0.5), data.get("nominal_margin", 0.1)
+    for name, value in (("broad_share", share), ("nominal_margin", margin)):
+        if not isinstance(value, (int, float)) or isinstance(value, bool):
+            raise CheckpointError(f"{spec}: {name} must be a number, got {value!r}")
+    return PolicyMixture(nominal, TaskPolicy.load(directory / broad), float(share), float(margin))

@@ -327,6 +327,11 @@ class Modulator:
             ok = self.coordinated(x) & (r > INVALID / 2)
             if ok.any():
                 r = torch.where(ok, r, torch.full_like(r, INVALID))
+        if self.experts and len(r) == self.config.population:  # a mixture: the nominal expert's unless clearly worse
+            (a, b), (c, d) = self.expert_rows
+            nominal, broad = r[a:b].max(), r[c:d].max()
+            if nominal > INVALID / 2 and broad - nominal <= self.policy.nominal_margin:
+                r = torch.cat([r[a:b], torch.full_like(r[c:d], INVALID)])
         best = int(torch.argmax(r))
         if self.config.reward_tie <= 0 or not self.config.likelihood_levels:
             return best
