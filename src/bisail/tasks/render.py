@@ -16,14 +16,32 @@ from bisail.tasks.scene import Scene
 VIEWS = {"front": (0.0, -30.0), "side": (300.0, -25.0), "top": (0.0, -75.0)}
 
 
-def _camera(scene: Scene, view: str, distance: float) -> mujoco.MjvCamera:
+def free_camera(lookat: np.ndarray, view: str, distance: float) -> mujoco.MjvCamera:
+    """A free camera aimed at ``lookat (3,)`` from one of ``VIEWS`` at ``distance`` (m)."""
     camera = mujoco.MjvCamera()
     camera.type = mujoco.mjtCamera.mjCAMERA_FREE
-    points = [o.pos for o in scene.objects.values()] + list(scene.start.pos)
-    camera.lookat[:] = np.mean(points, axis=0)
+    camera.lookat[:] = lookat
     camera.distance = distance
     camera.azimuth, camera.elevation = VIEWS[view]
     return camera
+
+
+def scene_centre(scene: Scene) -> np.ndarray:
+    """The middle of the scene's objects and start end effectors ``(3,)``: where a still picture looks."""
+    points = [o.pos for o in scene.objects.values()] + list(scene.start.pos)
+    return np.mean(points, axis=0)
+
+
+def gl_error(exc: Exception) -> BisailError:
+    """The one-line error of a failed offscreen GL context."""
+    backend = os.environ.get("MUJOCO_GL", "(default)")
+    return BisailError(f"offscreen rendering failed with MUJOCO_GL={backend} ({exc}); set MUJOCO_GL=egl")
+
+
+def fit_offscreen(model: mujoco.MjModel, width: int, height: int) -> None:
+    """Grow the model's offscreen buffer to hold a ``width`` x ``height`` picture."""
+    model.vis.global_.offwidth = max(model.vis.global_.offwidth, width)
+    model.vis.global_.offheight = max(model.vis.global_.offheight, height)
 
 
 def render_states(
@@ -35,12 +53,13 @@ def render_states(
     height: int = 480,
     view: str = "front",
     distance: float = 1.5,
+    lookat: np.ndarray | None = None,
 ) -> np.ndarray:
     """RGB frames ``(T, height, width, 3)`` uint8 of the scene model ``robot`` at joints ``q (T, nq)``
-    and grippers ``grip (T, 2)``."""
-    robot.model.vis.global_.offwidth = max(robot.model.vis.global_.offwidth, width)
-    robot.model.vis.global_.offheight = max(robot.model.vis.global_.offheight, height)
-    camera = _camera(scene, view, distance)
+    and grippers ``grip (T, 2)``, seen from ``view`` aimed at ``lookat (3,)`` (default: the scene's
+    centre)."""
+    fit_offscreen(robot.model, width, height)
+    camera = free_camera(scene_centre(scene) if lookat is None else lookat, view, distance)
     frames = []
     try:
         with mujoco.Renderer(robot.model, height, width) as renderer:
@@ -50,8 +69,7 @@ def render_states(
                 renderer.update_scene(robot.data, camera=camera)
                 frames.append(renderer.render().copy())
     except Exception as exc:  # GL context creation fails with several exception types
-        backend = os.environ.get("MUJOCO_GL", "(default)")
-        raise BisailError(f"offscreen rendering failed with MUJOCO_GL={backend} ({exc}); set MUJOCO_GL=egl") from None
+        raise gl_error(exc) from None
     return np.stack(frames)
 
 
