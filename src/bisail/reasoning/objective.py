@@ -189,6 +189,17 @@ class Objective(BaseModel):
                     )
         return self
 
+    def obstacles(self) -> dict[str, str]:
+        """The names the ``keep_away`` and ``pass_above`` terms keep the motion clear of -> what they ask
+        (``"keep away"``, ``"pass above"``, or both joined), in the order the terms name them."""
+        asks: dict[str, list[str]] = {}
+        for term in self.terms:
+            if isinstance(term, KeepAway | PassAbove) and term.obstacle is not None:
+                ask = term.kind.replace("_", " ")
+                if ask not in asks.setdefault(term.obstacle, []):
+                    asks[term.obstacle].append(ask)
+        return {name: ", ".join(kinds) for name, kinds in asks.items()}
+
 
 def _first_error(exc: ValidationError) -> str:
     err = exc.errors()[0]
