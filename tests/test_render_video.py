@@ -148,3 +148,12 @@ def test_the_objective_names_its_obstacles_and_keypoints_resolve_to_their_object
         {"kind": "keep_away", "point": "right", "obstacle": "shelf.top.center"}]})  # fmt: skip
     assert mixed.obstacles() == {"lamp": "pass above, keep away", "shelf.top.center": "keep away"}
     assert set(object_geoms(robot, scene, [*mixed.obstacles(), "person"])) == {"lamp", "shelf.top"}
+
+
+def test_an_odd_sized_video_is_written_and_the_header_keeps_the_frame_even(tmp_path):
+    from bisail.tasks.render import save_video
+
+    assert all(header_height(h) % 2 == 0 for h in range(100, 800, 7))
+
+    frames = np.zeros((2, 121, 161, 3), np.uint8)
+    assert save_video(frames, tmp_path / "odd.mp4").stat().st_size > 0

@@ -74,11 +74,13 @@ def render_states(
 
 
 def save_video(frames: np.ndarray, path: str | Path, fps: int = 20) -> Path:
-    """Write frames ``(T, H, W, 3)`` as an MP4 (H.264 through imageio-ffmpeg) or, for ``.gif``, a GIF;
-    atomically."""
+    """Write frames ``(T, H, W, 3)`` as an MP4 (H.264 through imageio-ffmpeg; an odd height or width
+    gets its last row or column repeated) or, for ``.gif``, a GIF; atomically."""
     import imageio.v3 as iio
 
     path = Path(path)
+    if path.suffix != ".gif":  # H.264 in 4:2:0 needs even sides
+        frames = np.pad(frames, ((0, 0), (0, frames.shape[1] % 2), (0, frames.shape[2] % 2), (0, 0)), mode="edge")
 
     def write(tmp: Path) -> None:
         if path.suffix == ".gif":

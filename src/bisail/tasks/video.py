@@ -257,7 +257,8 @@ def header_height(height: int) -> int:
     """Pixels of the band above the panels (a title line and two lines of feedback) for panels
     ``height`` pixels high."""
     font = _font(_font_size(height))
-    return 3 * _line_height(font) + 2 * max(2, font.size // 3)
+    band = 3 * _line_height(font) + 2 * max(2, font.size // 3)
+    return band + band % 2  # even, as H.264's 4:2:0 frames must be
 
 
 def _font_size(height: int) -> int:
