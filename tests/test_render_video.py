@@ -157,3 +157,21 @@ def test_an_odd_sized_video_is_written_and_the_header_keeps_the_frame_even(tmp_p
 
     frames = np.zeros((2, 121, 161, 3), np.uint8)
     assert save_video(frames, tmp_path / "odd.mp4").stat().st_size > 0
+
+
+def test_adapt_labels_each_side_with_its_outcome():
+    from types import SimpleNamespace
+
+    from bisail.cli.modulate import _video_panels
+
+    q, grip = np.zeros((2, 3, 12)), np.ones((2, 3, 2))
+    outcome = SimpleNamespace(intent=True, base_intent=False, task_success=True, base_task_success=True,
+                              coordination_error=(0.004, 0.2))  # fmt: skip
+    r = SimpleNamespace(outcome=outcome, execution=SimpleNamespace(q=q, grip=grip),
+                        selection=SimpleNamespace(source="candidate 3"))  # fmt: skip
+    original, executed = _video_panels(r)
+    assert original.label == "original" and original.outcome == "intent no · task yes"
+    assert executed.label == "candidate 3 (fallback)"
+    assert executed.outcome == "intent yes · task yes · coordination no"  # 0.2 rad is over 0.05
+    outcome.intent = None
+    assert _video_panels(r)[0].outcome == "task yes"

@@ -7,7 +7,6 @@ import json
 from pathlib import Path
 from typing import Annotated
 
-import numpy as np
 import typer
 from rich.markup import escape
 from rich.table import Table
@@ -162,12 +161,35 @@ def adapt_cmd(
     write_json(out / "report.json", report)
     console.print(f"wrote {plot} and {out / 'report.json'}")
     if video:
-        from bisail.tasks.render import render_states, save_video
+        from bisail.tasks.render import save_video
+        from bisail.tasks.video import comparison_video
 
-        robot, ex = t.robot_for(scene), last.execution
-        frames = [render_states(robot, scene, ex.q[i], ex.grip[i], width=480, height=360) for i in (1, 0)]
-        path = save_video(np.concatenate(frames, axis=2), out / "original_vs_adapted.mp4")
-        console.print(f"wrote {path} (left: original, right: adapted)")
+        panels, obstacles = _video_panels(last), last.objective.obstacles()
+        frames, camera = comparison_video(t.robot_for(scene), scene, panels, title, feedback, obstacles)
+        path = save_video(frames, out / "original_vs_adapted.mp4")
+        console.print(f"wrote {path} (left: original, right: {panels[1].label}; {camera.line()})")
+
+
+def _video_panels(r) -> list:
+    """The original and the executed motion of round ``r`` as video panels, with their outcome lines
+    (coordination within bench e2e's CS tolerance)."""
+    from bisail.eval.bench_e2e import E2ESetup
+    from bisail.tasks.video import Panel
+
+    out, ex = r.outcome, r.execution
+
+    def yes(flag: bool | None) -> str:
+        return "-" if flag is None else "yes" if flag else "no"
+
+    pos, rot = out.coordination_error
+    coordinated = pos <= E2ESetup.pos_tol and rot <= E2ESetup.rot_tol
+    intent = out.intent is not None
+    before = [f"intent {yes(out.base_intent)}"] * intent + [f"task {yes(out.base_task_success)}"]
+    after = [f"intent {yes(out.intent)}"] * intent + [f"task {yes(out.task_success)}"]
+    after.append(f"coordination {yes(coordinated)}")
+    label = "adapted" if r.selection.source == "adapted" else f"{r.selection.source} (fallback)"
+    return [Panel("original", ex.q[1], ex.grip[1], " · ".join(before)),
+            Panel(label, ex.q[0], ex.grip[0], " · ".join(after))]  # fmt: skip
 
 
 def _print_round(r, title: str, reflect: bool = True) -> None:
