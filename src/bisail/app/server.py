@@ -15,7 +15,7 @@ from bisail.app.draw import SceneModel
 from bisail.app.geometry import geom_meshes
 from bisail.core.errors import CheckpointError
 from bisail.core.scene import Scene
-from bisail.diffusion.policy import TaskPolicy
+from bisail.diffusion.policy import PolicyMixture, TaskPolicy, load_task_policy
 from bisail.diffusion.prior import MotionPrior
 from bisail.embodiment import DualArm
 from bisail.modulation import ModulationConfig
@@ -48,7 +48,7 @@ class App:
         self.settings, self.backend = settings, backend
         self.config = settings.config.validate()
         self.prior = MotionPrior.load(settings.prior)
-        self._policies: dict[str, TaskPolicy | None] = {}
+        self._policies: dict[str, TaskPolicy | PolicyMixture | None] = {}
         self._models: dict[int, SceneModel] = {}
         # the task scene models are cached and shared (tasks.base.robot_for): one tab simulates at a time
         self.sim = threading.Lock()
@@ -79,11 +79,11 @@ class App:
 
     # -- what the tabs share (call with ``sim`` held) ---------------------------------------------------
 
-    def policy(self, task: str) -> TaskPolicy | None:
+    def policy(self, task: str) -> TaskPolicy | PolicyMixture | None:
         """The task policy in ``<policies>/<task>``, or None without one (the scripted skill, the prior)."""
         if task not in self._policies:
             path = self.settings.policies / task
-            policy = TaskPolicy.load(path) if (path / "config.json").is_file() else None
+            policy = load_task_policy(path) if (path / "config.json").is_file() else None
             if policy is not None and policy.task != task:
                 raise CheckpointError(f"{path}: a policy for {policy.task!r}, not {task!r}")
             self._policies[task] = policy

@@ -28,7 +28,7 @@ from bisail.core.errors import ConfigError, ShapeError
 from bisail.core.files import write_json
 from bisail.core.motion import HORIZON, MOTION_DIM, decode_from_start
 from bisail.core.scene import Scene
-from bisail.diffusion.policy import TaskPolicy
+from bisail.diffusion.policy import PolicyMixture, TaskPolicy
 from bisail.diffusion.prior import MotionPrior
 from bisail.modulation import Adaptation, ModulationConfig, adapt, coordination_error
 from bisail.reasoning.backends import LLMBackend
@@ -120,7 +120,9 @@ class Round:
         return entry
 
 
-def unadapted_motion(task: KitchenTask, scene: Scene, policy: TaskPolicy | None, seed: int) -> torch.Tensor:
+def unadapted_motion(
+    task: KitchenTask, scene: Scene, policy: TaskPolicy | PolicyMixture | None, seed: int
+) -> torch.Tensor:
     """The skill before any adaptation, ``(1, 16, 20)``: one task-policy sample (seeded), or the scripted
     demonstration without a policy."""
     if policy is None:
@@ -144,7 +146,7 @@ class Session:
         scene: Scene,
         backend: LLMBackend | None,
         prior: MotionPrior,
-        policy: TaskPolicy | None = None,
+        policy: TaskPolicy | PolicyMixture | None = None,
         *,
         config: ModulationConfig | None = None,
         gate: SafetyGate | None = None,
