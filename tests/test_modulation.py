@@ -343,15 +343,15 @@ def test_the_near_best_window_is_a_share_of_the_valid_spread_and_the_likeliest_i
 
     x = torch.arange(10.0)[:, None, None].expand(10, 16, 20)
     every = lambda x: torch.ones(len(x), dtype=torch.bool)  # noqa: E731 (all within the coordination tolerance)
-    fake = SimpleNamespace(config=ModulationConfig(), task_likelihood=task_likelihood, coordinated=every)
+    one = {"coordinated": every, "experts": ()}  # a single task policy
+    fake = SimpleNamespace(config=ModulationConfig(), task_likelihood=task_likelihood, **one)
     assert ModulationConfig().reward_tie == 0.1 and ModulationConfig().reward_tie_scale == "spread"
     assert Modulator.choose(fake, x, r) == 1  # of 10 and 9.9 the likelier
     assert seen[-1][:, 0, 0].tolist() == [0.0, 1.0]
     absolute = SimpleNamespace(config=ModulationConfig().with_(reward_tie=0.8, reward_tie_scale="absolute"),
-                               task_likelihood=task_likelihood, coordinated=every)  # fmt: skip
+                               task_likelihood=task_likelihood, **one)  # fmt: skip
     assert Modulator.choose(absolute, x, r) == 2  # within 0.8 of 10: 10, 9.9 and 9.3
-    argmax = SimpleNamespace(config=ModulationConfig().with_(reward_tie=0.0), task_likelihood=task_likelihood,
-                             coordinated=every)  # fmt: skip
+    argmax = SimpleNamespace(config=ModulationConfig().with_(reward_tie=0.0), task_likelihood=task_likelihood, **one)
     assert Modulator.choose(argmax, x, r) == 0
 
 
