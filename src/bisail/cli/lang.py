@@ -5,11 +5,10 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Annotated
 
-import numpy as np
 import typer
 
 from bisail.cli.common import MAX_SEED, console, finite, progress_bar, train_app
-from bisail.cli.tasks import TaskArg
+from bisail.cli.tasks import TaskArg, fit_policy, policy_prior, policy_split, policy_train_config
 from bisail.core.files import check_output
 
 
@@ -42,9 +41,8 @@ def train_lang_policy_cmd(
     variation's demonstration phrasings (MiniLM sentence embeddings); the held-out variations stay out.
     Shares the prior's normaliser and noise schedule, like the task policy."""
     from bisail.core.errors import CheckpointError
-    from bisail.diffusion import MotionPrior
     from bisail.diffusion.configuration_lang_policy import LangPolicyConfig
-    from bisail.diffusion.train import PriorTrainer, TrainConfig
+    from bisail.diffusion.train import PriorTrainer
     from bisail.eval.e2e_lang import LANG_POLICIES, lang_conditions
     from bisail.tasks import get_task
     from bisail.tasks.lang_demos import generate_lang_demos, language_split, load_lang_demos, save_lang_demos
@@ -54,11 +52,7 @@ def train_lang_policy_cmd(
     demos = demos or Path("data/lang-demos") / f"{task}.zarr"
     if not demos.exists():  # made here
         check_output(demos, "--demos", "folder")
-    if out.exists() and not resume and any(out.iterdir()):
-        raise CheckpointError(f"{out}: already holds a run; pass --resume to continue it, or choose another --out")
-    base = MotionPrior.load(prior)
-    if base.embodiment != t.embodiment:
-        raise CheckpointError(f"{prior}: a prior for {base.embodiment!r}, the task runs on {t.embodiment!r}")
+    base = policy_prior(prior, t, out, resume)
     if not demos.exists():
         split = language_split(t)
         console.print(f"{task}: training variations {', '.join(split.train)}; held out {', '.join(split.heldout)}")
@@ -71,25 +65,15 @@ def train_lang_policy_cmd(
     data = load_lang_demos(demos)
     if data.task != task:
         raise CheckpointError(f"{demos}: demos of {data.task!r}, not {task!r}")
-    cut = np.quantile(data.seeds, 0.9)  # the last tenth of the scenes validates
-    train_rows, val_rows = np.flatnonzero(data.seeds <= cut), np.flatnonzero(data.seeds > cut)
-    val_rows = val_rows if len(val_rows) else train_rows[:64]
-    cfg = TrainConfig(steps=steps, batch=batch, lr=lr, warmup=max(1, min(500, steps // 10)),
-                      lambda_diversity=0.0, lambda_smooth=0.0, val_every=max(1, steps // 10),
-                      checkpoint_every=max(1, steps // 4), seed=seed)  # fmt: skip
+    train_rows, val_rows = policy_split(data.seeds)
     net = LangPolicyConfig(obs_dim=data.obs.shape[1], width=width, layers=layers)
     cond = lang_conditions(data)
     trainer = PriorTrainer(
-        data.motion[train_rows], data.motion[val_rows], t.embodiment, out, net, cfg, base.schedule,
-        base.normalizer, (cond[train_rows], cond[val_rows]), task, {"split": data.split.to_dict()},
+        data.motion[train_rows], data.motion[val_rows], t.embodiment, out, net,
+        policy_train_config(steps, batch, lr, seed), base.schedule, base.normalizer,
+        (cond[train_rows], cond[val_rows]), task, {"split": data.split.to_dict()},
     )  # fmt: skip
-    if resume and not trainer.load_state(missing_ok=True):
-        console.print(f"{out}: no checkpoint saved yet (stopped before the first), starting at step 0")
-    console.print(f"training the {task} language policy on {len(train_rows)} rows ({len(val_rows)} validate); "
-                  f"held out: {', '.join(data.split.heldout)}")  # fmt: skip
-    with progress_bar(fields="loss {task.fields[loss]:.4f}") as bar:
-        job = bar.add_task("train", total=steps, completed=trainer.step, loss=float("nan"))
-        result = trainer.fit(on_step=lambda step, info: bar.update(job, completed=step, loss=info["loss"]))
-    trainer.save()
-    val = trainer.history[-1]["val"] if trainer.history else float("nan")
-    console.print(f"step {result['step']}: {task} language policy in {out} (validation diffusion loss {val:.4f})")
+    step, val = fit_policy(trainer, steps, resume,
+                           f"training the {task} language policy on {len(train_rows)} rows ({len(val_rows)} "
+                           f"validate); held out: {', '.join(data.split.heldout)}")  # fmt: skip
+    console.print(f"step {step}: {task} language policy in {out} (validation diffusion loss {val:.4f})")

@@ -190,6 +190,49 @@ def _policy_skill(policy, path: Path):
     return skill
 
 
+def policy_prior(prior: Path, task, out: Path, resume: bool):
+    """The prior a task policy shares its normaliser and schedule with, after refusing an ``out`` that
+    holds another run (without ``--resume``) and a prior of another embodiment."""
+    from bisail.core.errors import CheckpointError
+    from bisail.diffusion import MotionPrior
+
+    if out.exists() and not resume and any(out.iterdir()):
+        raise CheckpointError(f"{out}: already holds a run; pass --resume to continue it, or choose another --out")
+    base = MotionPrior.load(prior)
+    if base.embodiment != task.embodiment:
+        raise CheckpointError(f"{prior}: a prior for {base.embodiment!r}, the task runs on {task.embodiment!r}")
+    return base
+
+
+def policy_split(seeds: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Train and validation rows of a demo set: the last tenth of the scenes validates."""
+    cut = np.quantile(seeds, 0.9)
+    train_rows, val_rows = np.flatnonzero(seeds <= cut), np.flatnonzero(seeds > cut)
+    return train_rows, val_rows if len(val_rows) else train_rows[:64]
+
+
+def policy_train_config(steps: int, batch: int, lr: float, seed: int):
+    """A task policy's training schedule (no diversity or smoothness terms; ten validations, four checkpoints)."""
+    from bisail.diffusion.train import TrainConfig
+
+    return TrainConfig(steps=steps, batch=batch, lr=lr, warmup=max(1, min(500, steps // 10)),
+                       lambda_diversity=0.0, lambda_smooth=0.0, val_every=max(1, steps // 10),
+                       checkpoint_every=max(1, steps // 4), seed=seed)  # fmt: skip
+
+
+def fit_policy(trainer, steps: int, resume: bool, start: str) -> tuple[int, float]:
+    """Resume ``trainer`` if asked, print ``start``, train with a progress bar and save; returns the last
+    step and validation loss."""
+    if resume and not trainer.load_state(missing_ok=True):
+        console.print(f"{trainer.out}: no checkpoint saved yet (stopped before the first), starting at step 0")
+    console.print(start)
+    with progress_bar(fields="loss {task.fields[loss]:.4f}") as bar:
+        job = bar.add_task("train", total=steps, completed=trainer.step, loss=float("nan"))
+        result = trainer.fit(on_step=lambda step, info: bar.update(job, completed=step, loss=info["loss"]))
+    trainer.save()
+    return result["step"], trainer.history[-1]["val"] if trainer.history else float("nan")
+
+
 @train_app.command("policy")
 def train_policy_cmd(
     task: TaskArg,
@@ -230,9 +273,8 @@ def train_policy_cmd(
     """Train a task's diffusion policy p(motion | observation) on its scripted demos, sharing the prior's
     normaliser and noise schedule (so their scores compose)."""
     from bisail.core.errors import CheckpointError
-    from bisail.diffusion import MotionPrior
     from bisail.diffusion.configuration_policy import PolicyConfig
-    from bisail.diffusion.train import PriorTrainer, TrainConfig
+    from bisail.diffusion.train import PriorTrainer
     from bisail.tasks import get_task
     from bisail.tasks.demos import generate_demos, load_demos, save_demos
 
@@ -244,11 +286,7 @@ def train_policy_cmd(
     demos = demos or Path("data/demos") / f"{task}.zarr"
     if not demos.exists():  # made here
         check_output(demos, "--demos", "folder")
-    if out.exists() and not resume and any(out.iterdir()):
-        raise CheckpointError(f"{out}: already holds a run; pass --resume to continue it, or choose another --out")
-    base = MotionPrior.load(prior)
-    if base.embodiment != t.embodiment:
-        raise CheckpointError(f"{prior}: a prior for {base.embodiment!r}, the task runs on {t.embodiment!r}")
+    base = policy_prior(prior, t, out, resume)
     if not demos.exists():
         with progress_bar() as bar:
             job = bar.add_task(f"scripting {task} demos", total=seeds)
@@ -258,31 +296,19 @@ def train_policy_cmd(
     data = load_demos(demos)
     if data.task != task:
         raise CheckpointError(f"{demos}: demos of {data.task!r}, not {task!r}")
-    cut = np.quantile(data.seeds, 0.9)  # the last tenth of the scenes validates
-    train_rows, val_rows = np.flatnonzero(data.seeds <= cut), np.flatnonzero(data.seeds > cut)
-    val_rows = val_rows if len(val_rows) else train_rows[:64]
-    cfg = TrainConfig(steps=steps, batch=batch, lr=lr, warmup=max(1, min(500, steps // 10)),
-                      lambda_diversity=0.0, lambda_smooth=0.0, val_every=max(1, steps // 10),
-                      checkpoint_every=max(1, steps // 4), seed=seed)  # fmt: skip
+    train_rows, val_rows = policy_split(data.seeds)
     net = PolicyConfig(obs_dim=data.obs.shape[1], width=width, layers=layers)
     trainer = PriorTrainer(
-        data.motion[train_rows], data.motion[val_rows], t.embodiment, out, net, cfg, base.schedule,
-        base.normalizer, (data.obs[train_rows], data.obs[val_rows]), task,
+        data.motion[train_rows], data.motion[val_rows], t.embodiment, out, net,
+        policy_train_config(steps, batch, lr, seed), base.schedule, base.normalizer,
+        (data.obs[train_rows], data.obs[val_rows]), task,
     )  # fmt: skip
-    if resume and not trainer.load_state(missing_ok=True):
-        console.print(f"{out}: no checkpoint saved yet (stopped before the first), starting at step 0")
-    console.print(f"training the {task} policy on {len(train_rows)} demos ({len(val_rows)} validate)")
-    with progress_bar(fields="loss {task.fields[loss]:.4f}") as bar:
-        job = bar.add_task("train", total=steps, completed=trainer.step, loss=float("nan"))
-        result = trainer.fit(on_step=lambda step, info: bar.update(job, completed=step, loss=info["loss"]))
-    trainer.save()
-    val = trainer.history[-1]["val"] if trainer.history else float("nan")
-    console.print(f"step {result['step']}: {task} policy in {out} (validation diffusion loss {val:.4f})")
+    start = f"training the {task} policy on {len(train_rows)} demos ({len(val_rows)} validate)"
+    step, val = fit_policy(trainer, steps, resume, start)
+    console.print(f"step {step}: {task} policy in {out} (validation diffusion loss {val:.4f})")
     if mixture_share is not None:
-        from bisail.core.files import write_json
-        from bisail.diffusion.policy import MIXTURE_FILE, MIXTURE_KIND, load_task_policy
+        from bisail.diffusion.policy import load_task_policy, write_mixture_spec
 
-        write_json(out.parent / MIXTURE_FILE, {"schema_version": 1, "kind": MIXTURE_KIND, "broad": out.name,
-                                               "broad_share": mixture_share}, "--out")  # fmt: skip
+        write_mixture_spec(out.parent, out.name, mixture_share)
         load_task_policy(out.parent)  # the pair composes (one normaliser, one schedule) or this fails here
         console.print(f"{out.parent}: a two-expert policy, {mixture_share:.0%} of the search's chains broad")

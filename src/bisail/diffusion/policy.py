@@ -199,15 +199,20 @@ class PolicyMixture:
             expert.check_composable(prior)
 
     def save(self, directory: str | Path) -> Path:
-        from bisail.core.files import write_json
-
         directory = Path(directory)
         self.nominal.save(directory)
         self.broad.save(directory / "broad")
-        write_json(directory / MIXTURE_FILE, {"schema_version": 1, "kind": MIXTURE_KIND, "broad": "broad",
-                                              "broad_share": self.broad_share,
-                                              "nominal_margin": self.nominal_margin}, "--out")  # fmt: skip
+        write_mixture_spec(directory, "broad", self.broad_share, self.nominal_margin)
         return directory
+
+
+def write_mixture_spec(directory: str | Path, broad: str, broad_share: float, nominal_margin: float = 0.1) -> Path:
+    """``directory/mixture.json``: the nominal policy in ``directory`` has its broad expert in ``broad/``."""
+    from bisail.core.files import write_json
+
+    spec = {"schema_version": 1, "kind": MIXTURE_KIND, "broad": broad, "broad_share": broad_share,
+            "nominal_margin": nominal_margin}  # fmt: skip
+    return write_json(Path(directory) / MIXTURE_FILE, spec, "--out")
 
 
 def load_task_policy(directory: str | Path, experts: str = "all") -> TaskPolicy | PolicyMixture:

@@ -13,6 +13,7 @@ import shutil
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import torch
@@ -69,19 +70,25 @@ def generate_demos(
     )
 
 
-def save_demos(demos: Demos, path: str | Path, obs_names: list[str]) -> Path:
+def write_demo_group(path: str | Path, arrays: dict[str, np.ndarray], attrs: dict[str, Any]) -> Path:
+    """A demo store: ``arrays`` under ``data/`` and ``attrs``, written beside ``path`` and moved over it."""
     path = Path(path)
     tmp = path.with_name(path.name + ".tmp")
     shutil.rmtree(tmp, ignore_errors=True)
     group = zarr.open_group(str(tmp), mode="w")
-    group.create_array("data/motion", data=demos.motion.numpy())
-    group.create_array("data/obs", data=demos.obs.numpy())
-    group.create_array("data/seed", data=demos.seeds.astype(np.int64))
-    group.attrs.update(task=demos.task, embodiment=demos.embodiment, obs_names=obs_names, attempts=demos.attempts)
+    for name, data in arrays.items():
+        group.create_array(f"data/{name}", data=data)
+    group.attrs.update(**attrs)
     if path.exists():
         shutil.rmtree(path)
     os.replace(tmp, path)
     return path
+
+
+def save_demos(demos: Demos, path: str | Path, obs_names: list[str]) -> Path:
+    arrays = {"motion": demos.motion.numpy(), "obs": demos.obs.numpy(), "seed": demos.seeds.astype(np.int64)}
+    return write_demo_group(path, arrays, {"task": demos.task, "embodiment": demos.embodiment,
+                                           "obs_names": obs_names, "attempts": demos.attempts})  # fmt: skip
 
 
 def load_demos(path: str | Path) -> Demos:

@@ -20,8 +20,6 @@ temporary folder and renamed, as the task policy's demos are.
 
 from __future__ import annotations
 
-import os
-import shutil
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -32,7 +30,7 @@ import zarr
 
 from bisail.core.errors import DatasetError, TaskError
 from bisail.tasks.base import KitchenTask
-from bisail.tasks.demos import generate_demos
+from bisail.tasks.demos import generate_demos, write_demo_group
 from bisail.tasks.predicates import intent_holds
 from bisail.tasks.variations import KINDS
 
@@ -137,23 +135,11 @@ def generate_lang_demos(
 
 
 def save_lang_demos(demos: LangDemos, path: str | Path, obs_names: list[str]) -> Path:
-    path = Path(path)
-    tmp = path.with_name(path.name + ".tmp")
-    shutil.rmtree(tmp, ignore_errors=True)
-    group = zarr.open_group(str(tmp), mode="w")
-    group.create_array("data/motion", data=demos.motion.numpy())
-    group.create_array("data/obs", data=demos.obs.numpy())
-    group.create_array("data/seed", data=demos.seeds.astype(np.int64))
-    group.create_array("data/text", data=demos.text.astype(np.int64))
-    group.create_array("data/variation", data=demos.variation.astype(np.int64))
-    group.attrs.update(
-        task=demos.task, embodiment=demos.embodiment, obs_names=obs_names, attempts=demos.attempts,
-        texts=demos.texts, variations=demos.variations, split=demos.split.to_dict(),
-    )  # fmt: skip
-    if path.exists():
-        shutil.rmtree(path)
-    os.replace(tmp, path)
-    return path
+    arrays = {"motion": demos.motion.numpy(), "obs": demos.obs.numpy(), "seed": demos.seeds.astype(np.int64),
+              "text": demos.text.astype(np.int64), "variation": demos.variation.astype(np.int64)}  # fmt: skip
+    attrs = {"task": demos.task, "embodiment": demos.embodiment, "obs_names": obs_names, "attempts": demos.attempts,
+             "texts": demos.texts, "variations": demos.variations, "split": demos.split.to_dict()}  # fmt: skip
+    return write_demo_group(path, arrays, attrs)
 
 
 def load_lang_demos(path: str | Path) -> LangDemos:
