@@ -9,7 +9,7 @@ coverage reward with the soft coverage gradient (the sampler's reward-gradient c
 ``coverage_softness``, its selection none) and the clearance held per level or measured at every move,
 and offset terms measured from a given original. Each case's whole ``ModulationConfig`` is stored with
 the outputs (the file's metadata) and read back by the test, so a later change of a default leaves the
-comparison alone.
+comparison alone; a field added later is read back at the value that behaves as before (``load``).
 """
 
 from __future__ import annotations
@@ -101,4 +101,7 @@ def load() -> tuple[dict[str, torch.Tensor], str, dict[str, dict[str, Any]]]:
 
     with safe_open(str(GOLDEN), "pt") as f:
         meta = f.metadata()
-    return load_file(str(GOLDEN)), meta["torch"], json.loads(meta["configs"])
+    configs = json.loads(meta["configs"])
+    for config in configs.values():  # fields added since, at the values that reproduce the recorded behaviour
+        config.setdefault("hold_exact", False)
+    return load_file(str(GOLDEN)), meta["torch"], configs

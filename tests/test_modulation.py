@@ -443,3 +443,24 @@ def test_a_plain_function_with_the_same_values_is_a_reward_adapt_takes_alike(bow
     a = adapt(prior, None, goal, scene, config=config, seed=3)
     b = adapt(prior, None, plain, scene, config=config, seed=3)
     assert torch.equal(a.motion, b.motion) and a.reward == b.reward
+
+
+def test_a_uni_category_holds_the_other_arm_on_the_original_exactly_and_only_then(bowl):
+    from bisail.tasks.execution import decode_from_start
+
+    task, scene, prior, _ = bowl
+    terms = [{"kind": "reach", "point": "right", "target": "shelf.lower.center", "tolerance": 0.01}]
+    reward = objective_reward(Objective.parse({"coordination": "uni_r", "terms": terms}), scene)
+    original = task.demo(scene, np.random.default_rng(0), noise=0.0)
+    config = ModulationConfig(population=8, iterations=2)
+    held = adapt(prior, None, reward, scene, config=config, original=original, seed=3)
+    want = decode_from_start(original, scene.start)
+    for motion in (held.motion, held.candidates, held.initial):  # the first, the last population and the choice
+        got = decode_from_start(motion, scene.start)
+        np.testing.assert_allclose(got.pos[:, :, 0], want.pos[:, :, 0].expand_as(got.pos[:, :, 0]), atol=1e-5)
+        np.testing.assert_allclose(got.rot[:, :, 0], want.rot[:, :, 0].expand_as(got.rot[:, :, 0]), atol=1e-5)
+    assert held.residual == pytest.approx(0.0, abs=1e-8)  # the uni energy is the held arm's drift
+    soft = adapt(prior, None, reward, scene, config=method_config("hold_soft", config), original=original, seed=3)
+    assert soft.residual > 1e-6  # the energy alone leaves some drift (the moved arm is free in both)
+    sym = objective_reward(Objective.parse({"coordination": "sym", "terms": terms}), scene)
+    assert adapt(prior, None, sym, scene, config=config, original=original, seed=3).residual > 1e-6  # not projected

@@ -69,6 +69,9 @@ class ModulationConfig:
     first: First = "prior"  # the first population: prior samples (the paper), or the composition from noise
     first_moves: int = 1  # Langevin moves per level of that first, full chain (1: one guided DDIM step per level)
     hold_other: bool = True  # uni_l / uni_r: keep the other arm on its original motion (ours; not the paper's)
+    # uni_l / uni_r with hold_other: besides its energy, every population's other arm is set to the original's
+    # channels (a projection on that constraint; each arm decodes from its own channels), so no drift remains
+    hold_exact: bool = True
     cem_elites: float = 0.25  # CEM: share of the population refitted
     mppi_sigma: float = 0.1  # MPPI / CEM floor: std of the Gaussian mutations (normalised units)
 
@@ -107,6 +110,7 @@ class ModulationConfig:
             ),
             (self.metric_locality > 0, "metric_locality must be > 0"),
             (isinstance(self.choose_coordinated, bool), "choose_coordinated must be true or false"),
+            (isinstance(self.hold_exact, bool), "hold_exact must be true or false"),
             (
                 min(self.coordination_pos_tol, self.coordination_rot_tol, self.coverage_softness) >= 0,
                 "coordination_pos_tol, coordination_rot_tol and coverage_softness must be >= 0",
@@ -165,6 +169,7 @@ METHODS: dict[str, dict[str, Any]] = {
     "any_coordination": {"choose_coordinated": False},  # choose among all candidates, coordinated or not
     "soft_coverage": {"coverage_softness": 0.01},  # coverage terms with a soft share's gradient
     "even_weights": {"prior_weight": 0.5, "policy_weight": 0.5},
+    "hold_soft": {"hold_exact": False},  # uni: the other arm held by the energy alone, as before
     "bmm": {},
 }
 METHOD_TITLES = {
@@ -188,6 +193,7 @@ METHOD_TITLES = {
     "any_coordination": "BMM (choice not held to the category)",
     "soft_coverage": "BMM (soft coverage gradient)",
     "even_weights": "BMM (w_phi = w_theta = 0.5)",
+    "hold_soft": "BMM (uni: other arm by the energy alone)",
     "bmm": "BMM (ours)",
 }
 

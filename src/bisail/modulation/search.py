@@ -28,7 +28,7 @@ import torch
 
 from bisail.core.coordination import check_category
 from bisail.core.errors import ConfigError, ObjectiveError, ShapeError
-from bisail.core.motion import HORIZON, MOTION_DIM, BimanualPoses, decode_from_start, encode, valid_rotations
+from bisail.core.motion import ARM_DIM, HORIZON, MOTION_DIM, BimanualPoses, decode_from_start, encode, valid_rotations
 from bisail.core.scene import Scene, StartState
 from bisail.diffusion.prior import MotionPrior
 from bisail.diffusion.schedule import NoiseSchedule
@@ -351,6 +351,17 @@ class Modulator:
             pos, rot = coordination_error(self.category, self.decode(x), self.original_poses, self.config.hold_other)
         return (pos <= self.config.coordination_pos_tol) & (rot <= self.config.coordination_rot_tol)
 
+    def hold(self, x: torch.Tensor) -> torch.Tensor:
+        """``uni_l`` / ``uni_r`` with ``hold_other`` and ``hold_exact``: the population ``x`` with the arm
+        that is not adapted set to the original motion's channels (each arm decodes from its own ten
+        channels and its start, so its poses are the original's exactly); other categories: ``x``."""
+        if not (self.config.hold_other and self.config.hold_exact and self.category in ("uni_l", "uni_r")):
+            return x
+        arm = slice(ARM_DIM, 2 * ARM_DIM) if self.category == "uni_l" else slice(0, ARM_DIM)
+        held = x.clone()
+        held[..., arm] = self.original_x[..., arm].to(x)
+        return held
+
     def residuals(self, x: torch.Tensor) -> torch.Tensor:
         with torch.no_grad():
             return coordination_energy(
@@ -490,15 +501,17 @@ def adapt(
     mod = Modulator(prior, policy, reward, scene, start, config, observation, original,
                     torch.Generator().manual_seed(seed))  # fmt: skip
     if config.search == "posthoc":  # as many prior samples as the search scores in all its rounds
-        x, r, history = search(_prior_samples(mod, config.population * (config.iterations + 1)), mod.rewards, None, 0)
+        first = mod.hold(_prior_samples(mod, config.population * (config.iterations + 1)))
+        x, r, history = search(first, mod.rewards, None, 0)
         initial = x
     else:
         sampler = level_sampler(mod)
 
         def mutate(x: torch.Tensor, r: torch.Tensor, k: int) -> torch.Tensor:
             if config.search == "diffusion":
-                return diffusion_mutation(x, r, sampler, config, k, mod.gen, mod.expert_rows if mod.experts else None)
-            return gaussian_mutation(x, r, config, mod.gen)
+                groups = mod.expert_rows if mod.experts else None
+                return mod.hold(diffusion_mutation(x, r, sampler, config, k, mod.gen, groups))
+            return mod.hold(gaussian_mutation(x, r, config, mod.gen))
 
         if config.first == "composed" and config.sampler != "prior":  # the first population from the composition
             noise = torch.randn((config.population, HORIZON, MOTION_DIM), generator=mod.gen)
@@ -509,6 +522,7 @@ def adapt(
                 initial[diverged] = _prior_samples(mod, int(diverged.sum()))
         else:
             initial = _prior_samples(mod, config.population)
+        initial = mod.hold(initial)
         x, r, history = search(initial, mod.rewards, mutate, config.iterations)
     best = mod.choose(x, r)
     residual = float(mod.residuals(x[best : best + 1])[0])
