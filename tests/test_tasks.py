@@ -149,3 +149,25 @@ def test_tasks_whose_geometry_allows_run_on_the_dual_franka(name):
         scene = task.scene(seed)
         outcome = task.success(task.execute(task.demo(scene, np.random.default_rng(seed)), scene), scene)
         assert outcome.ok[0], (name, seed, outcome.reasons[0])
+
+
+def test_broad_cutting_plans_cut_where_they_say_within_the_cuttable_part():
+    task = get_task("vegetable_cutting")
+    rng = np.random.default_rng(0)
+    oks = []
+    for seed in range(3):
+        scene = task.scene(seed)
+        hand_y = scene.keypoints["hand.left"][1]
+        lo, hi = scene.regions["carrot.cuttable"][:, 1] - hand_y
+        plans = [task.broad_plan(scene, rng) for _ in range(6)]
+        ex = task.execute(torch.cat([task.demo(scene, rng, noise=0.0, plan=p) for p in plans]), scene)
+        edge = ex.point("knife.edge")
+        for b, (plan, ok) in enumerate(zip(plans, task.success(ex, scene).ok, strict=True)):
+            a, c = plan["cuts"]
+            assert lo < c < a < hi and 0.015 <= a - c <= 0.04 and abs(plan["x"]) <= 0.01
+            oks.append(ok)
+            if ok:  # the edge's deepest points over each cut are where the plan put them
+                for y in (a, c):
+                    near = np.abs(edge[b, :, 1] - hand_y - y) < 0.003
+                    assert near.any() and edge[b, near, 2].min() < 0.016
+    assert np.mean(oks) >= 0.3  # cuts near the hand hit the holding wrist; the demo set keeps the successes

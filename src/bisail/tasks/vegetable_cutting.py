@@ -96,6 +96,16 @@ class VegetableCutting(KitchenTask):
             frames.append(Keyframe(s, pos, scene.start.rot, scene.start.grip))
         return frames
 
+    def broad_plan(self, scene: Scene, rng: np.random.Generator) -> dict[str, Any]:
+        """Two cuts anywhere in the cuttable part of the carrot, 1.5 to 4 cm apart (the first nearer the
+        hand, 2 mm of blade clear of the region's ends), and the blade up to 1 cm either side of the
+        carrot's axis (the 6 cm blade still spans its 3 cm width)."""
+        hand_y = scene.keypoints["hand.left"][1]
+        lo, hi = scene.regions["carrot.cuttable"][:, 1] - hand_y + [0.002, -0.002]
+        gap = float(rng.uniform(0.015, min(0.04, hi - lo)))
+        a = float(rng.uniform(lo + gap, hi))
+        return {"cuts": [a, a - gap], "x": float(rng.uniform(-0.01, 0.01))}
+
     def goal_reached(self, execution: Execution, scene: Scene) -> Outcome:
         cut = intent_holds({"kind": "cuts", "count": 2, "spacing": [0.015, 1.0]}, execution, scene)
         return Outcome.combine(
