@@ -107,3 +107,23 @@ def test_the_broad_chains_motion_is_returned_only_when_it_beats_the_nominal_chai
     far = [-0.25, -0.3, -0.3, -0.4, 0.0, -0.1, -0.2, -0.3]  # 0.25 better: beyond it
     assert chosen(close, 0.1) == 0 and chosen(far, 0.1) == 4
     assert chosen(close, 0.0) == 4  # no margin: the best of all
+
+
+def test_the_near_best_tie_break_stays_in_the_chosen_experts_chains_under_that_experts_likelihood():
+    from types import SimpleNamespace
+
+    x = torch.arange(8.0)[:, None, None].expand(8, 16, 20)
+    every = lambda x: torch.ones(len(x), dtype=torch.bool)  # noqa: E731
+    asked = []
+
+    def likelihood(rows: torch.Tensor, expert: int | None) -> torch.Tensor:
+        asked.append((rows[:, 0, 0].long().tolist(), expert))
+        return -rows[:, 0, 0] if expert == 0 else rows[:, 0, 0]  # the nominal expert likes low rows, the broad high
+
+    config = ModulationConfig(population=8).with_(reward_tie=1.0, reward_tie_scale="absolute")
+    fake = SimpleNamespace(config=config, coordinated=every, experts=(None, None), expert_rows=((0, 4), (4, 8)),
+                           policy=SimpleNamespace(nominal_margin=0.1), task_likelihood=likelihood)  # fmt: skip
+    far = torch.tensor([-0.5, -0.6, -2.0, -2.0, 0.0, -0.2, -0.3, -3.0])  # the broad chains 0.5 better
+    assert Modulator.choose(fake, x, far) == 6 and asked[-1] == ([4, 5, 6], 1)  # rows 0, 1 are near too, but nominal
+    close = torch.tensor([-0.05, -0.6, -2.0, -2.0, 0.0, -0.2, -0.3, -3.0])
+    assert Modulator.choose(fake, x, close) == 0 and asked[-1] == ([0, 1], 0)

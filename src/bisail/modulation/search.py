@@ -298,10 +298,11 @@ class Modulator:
 
         return self.clock.run("reward", run)
 
-    def task_likelihood(self, x: torch.Tensor) -> torch.Tensor:
+    def task_likelihood(self, x: torch.Tensor, expert: int | None = None) -> torch.Tensor:
         """``(B,)`` a denoising estimate of ``log p_theta(x)`` for clean normalised motions (the prior's
-        without a policy): minus the mean squared noise-prediction error at ``likelihood_levels``
-        timesteps, the same noise for every candidate (common random numbers) so they compare."""
+        without a policy; ``expert``: that expert's of a mixture): minus the mean squared noise-prediction
+        error at ``likelihood_levels`` timesteps, the same noise for every candidate (common random
+        numbers) so they compare."""
         levels = self.config.likelihood_levels
         gen = torch.Generator().manual_seed(0)
         total = torch.zeros(len(x))
@@ -311,8 +312,10 @@ class Modulator:
                 tt = torch.full((len(x),), t, dtype=torch.long)
                 x_t = self.schedule.add_noise(x, noise, tt)
                 if self.policy is not None:
-                    cond = self.cond[: len(x)] if len(x) <= len(self.cond) else self.cond[:1].expand(len(x), -1)
-                    eps = self.clock.run("policy", self.policy.eps, x_t, tt, cond)
+                    net, cond = (self.policy, self.cond) if expert is None else (self.experts[expert],
+                                                                                self.expert_conds[expert])
+                    cond = cond[: len(x)] if len(x) <= len(cond) else cond[:1].expand(len(x), -1)
+                    eps = self.clock.run("policy", net.eps, x_t, tt, cond)
                 else:
                     eps = self.clock.run("prior", self.prior.eps, x_t, tt)
                 total -= ((eps - noise) ** 2).mean(dim=(1, 2))
@@ -327,11 +330,15 @@ class Modulator:
             ok = self.coordinated(x) & (r > INVALID / 2)
             if ok.any():
                 r = torch.where(ok, r, torch.full_like(r, INVALID))
+        expert = None
         if self.experts and len(r) == self.config.population:  # a mixture: the nominal expert's unless clearly worse
             (a, b), (c, d) = self.expert_rows
             nominal, broad = r[a:b].max(), r[c:d].max()
-            if nominal > INVALID / 2 and broad - nominal <= self.policy.nominal_margin:
-                r = torch.cat([r[a:b], torch.full_like(r[c:d], INVALID)])
+            expert = 0 if nominal > INVALID / 2 and broad - nominal <= self.policy.nominal_margin else 1
+            # the chosen expert's chains only, and their likelihood under that expert (the tie-break below)
+            keep = torch.zeros_like(r, dtype=torch.bool)
+            keep[slice(a, b) if expert == 0 else slice(c, d)] = True
+            r = torch.where(keep, r, torch.full_like(r, INVALID))
         best = int(torch.argmax(r))
         if self.config.reward_tie <= 0 or not self.config.likelihood_levels:
             return best
@@ -342,7 +349,7 @@ class Modulator:
         near = torch.nonzero(r >= r[best] - window).flatten()
         if len(near) == 1:
             return best
-        return int(near[torch.argmax(self.task_likelihood(x[near]))])
+        return int(near[torch.argmax(self.task_likelihood(x[near], expert))])
 
     def coordinated(self, x: torch.Tensor) -> torch.Tensor:
         """``(B,)`` whether each normalised motion's worst-step coordination residual (planned, on the
