@@ -177,11 +177,12 @@ def test_adapt_returns_the_best_of_the_last_population_with_its_report(bowl):
     assert paper.calls == {"prior": 10 + 4 * (4 + 3 + 2 + 1), "policy": 4 * (4 + 3 + 2 + 1)}
     assert {"prior", "policy", "energy", "reward", "total"} <= set(paper.timings)
     result = adapt(prior, policy, objective, scene, observation=task.observation(scene), seed=1)
-    # ours: the same rounds, and the policy's likelihood of the near-best (2 levels) when there is more than one
-    assert result.calls["prior"] == 10 + 40 and result.calls["policy"] in (40, 40 + 2)
+    # ours: the same rounds at J = 3 moves a level, and the policy's likelihood of the near-best (2 levels) when
+    # there is more than one
+    assert result.calls["prior"] == 10 + 30 and result.calls["policy"] in (30, 30 + 2)
     composed = adapt(prior, policy, objective, scene, config=method_config("composed_first"),
                      observation=task.observation(scene), seed=1)  # fmt: skip
-    assert composed.calls["prior"] == 10 + 40 and composed.calls["policy"] in (10 + 40, 10 + 40 + 2)  # 10 guided levels
+    assert composed.calls["prior"] == 10 + 30 and composed.calls["policy"] in (10 + 30, 10 + 30 + 2)  # 10 guided levels
     chosen = int(torch.nonzero((result.candidates == result.motion).flatten(1).all(1))[0])
     r = result.candidate_rewards
     valid = r[r > INVALID / 2]
@@ -337,7 +338,8 @@ def test_the_near_best_window_is_a_share_of_the_valid_spread_and_the_likeliest_i
     likelihood = torch.tensor([0.0, 1.0, 5.0, 9.0, 9.0, 9.0, 9.0, 9.0, 9.0, 9.0])
     seen = []
 
-    def task_likelihood(x):
+    def task_likelihood(x, expert=None):
+        assert expert is None  # a single policy: its own likelihood
         seen.append(x.clone())
         return likelihood[x[:, 0, 0].long()]
 
@@ -394,8 +396,8 @@ def test_the_clearance_held_per_level_is_measured_once_a_level_instead_of_at_eve
         adapt(prior, policy, objective, scene, config=config, observation=task.observation(scene), seed=1)
         counts[every] = len(calls)
     # by hand: the 5 populations are scored once each (first + K = 4 rounds); the rounds denoise mu = 4, 3, 2, 1
-    # levels of J = 4 moves each: 40 guided moves, that is 40 measurements per move or 10 per level
-    assert counts == {"move": 5 + 40, "level": 5 + 10}
+    # levels of J = 3 moves each: 30 guided moves, that is 30 measurements per move or 10 per level
+    assert counts == {"move": 5 + 30, "level": 5 + 10}
     # a reward of step functions only (PlateWiping's coverage) has no gradient of its own: held clearance still runs
     from bisail.tasks import get_task
 

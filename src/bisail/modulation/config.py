@@ -1,7 +1,7 @@
 """``ModulationConfig``: every constant of the search and the sampler, and the baselines as presets.
 
-Defaults (how they were chosen is in the README, "The levers, measured"): the paper's M = 32, K = 4,
-J = 4 and 10 sampling levels; ``zeta``, ``mu``, the guidance and step-size scales from a sweep of the
+Defaults (how they were chosen is in the README, "The levers, measured"): the paper's M = 32, K = 4
+and 10 sampling levels, J = 3 moves per level (the paper's 4 in the ``paper`` and ``j4`` rows); ``zeta``, ``mu``, the guidance and step-size scales from a sweep of the
 paper's configuration, and the reward guidance, clearance, selection and expert weights from
 ``bisail bench modulation --quick --diagnose`` on BowlShelve, one lever at a time.
 """
@@ -28,7 +28,9 @@ ClearanceEvery = Literal["move", "level"]
 class ModulationConfig:
     population: int = 32  # M
     iterations: int = 4  # K
-    mcmc_steps: int = 4  # J: Langevin moves per level, the last one advancing to the next level
+    # J: Langevin moves per level, the last one advancing to the next level. The paper's 4 (the `paper` row and
+    # `j4`); 3 measured as good on BowlShelve's 20 trials (87.0 against 87.5 all three) at 411 against 566 ms
+    mcmc_steps: int = 3
     sample_steps: int = 10  # DDIM levels of the shared schedule
     zeta: float = 10.0  # elite softmax temperature, per unit of the reward's spread (rewards are standardised)
     mu: int = 4  # levels of the truncated chain: noise the elites to level 10 - mu, denoise mu levels
@@ -146,7 +148,7 @@ class ModulationConfig:
 # Paper Sec. V-D, Table III: each baseline is BMM with one piece swapped.
 # The paper's BMM: the reward only selects, the first population is the prior's, equal expert weights.
 PAPER = {"reward_guidance": 0.0, "clearance": 0.0, "reward_tie": 0.0, "choose_coordinated": False,
-         "prior_weight": 0.5, "policy_weight": 0.5}  # fmt: skip
+         "prior_weight": 0.5, "policy_weight": 0.5, "mcmc_steps": 4}  # fmt: skip
 # Paper Sec. V-D, Table III: each baseline is BMM with one piece swapped; then our levers, one removed at a time.
 METHODS: dict[str, dict[str, Any]] = {
     "posthoc": {"search": "posthoc"},  # rank prior samples (same network budget), no mutation, no composition
@@ -170,6 +172,7 @@ METHODS: dict[str, dict[str, Any]] = {
     "soft_coverage": {"coverage_softness": 0.01},  # coverage terms with a soft share's gradient
     "even_weights": {"prior_weight": 0.5, "policy_weight": 0.5},
     "hold_soft": {"hold_exact": False},  # uni: the other arm held by the energy alone, as before
+    "j4": {"mcmc_steps": 4},  # the paper's J = 4 moves per level
     "bmm": {},
 }
 METHOD_TITLES = {
@@ -194,6 +197,7 @@ METHOD_TITLES = {
     "soft_coverage": "BMM (soft coverage gradient)",
     "even_weights": "BMM (w_phi = w_theta = 0.5)",
     "hold_soft": "BMM (uni: other arm by the energy alone)",
+    "j4": "BMM (J = 4 moves per level)",
     "bmm": "BMM (ours)",
 }
 
