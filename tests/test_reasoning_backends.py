@@ -232,7 +232,7 @@ def test_unusable_replies_are_retried_with_the_reason_then_handed_to_the_fallbac
     assert type(info.value) is BackendError
 
 
-def test_esa_cot_messages_and_the_llm_rows_of_table_one():
+def test_esa_cot_messages_and_the_llm_rows_of_table_one(monkeypatch):
     from bisail.eval.bench_reasoning import bench_reasoning
     from bisail.reasoning.esa_cot import messages
     from bisail.tasks import get_task
@@ -251,6 +251,8 @@ def test_esa_cot_messages_and_the_llm_rows_of_table_one():
         def complete(self, conversation, schema=None):
             return json.dumps(GOOD["objective"])
 
+    # the canned endpoint never looks at the image: a fixed one instead of a MuJoCo render per item
+    monkeypatch.setattr("bisail.tasks.render.scene_png", lambda scene: b"\x89PNG fake")
     rows = bench_reasoning(Canned(), ("few_shot",))["rows"]
     assert set(rows) == {"offline", "offline (held-out paraphrases)", "offline (held-out, people)", "canned: few_shot"}
     # the canned answer names BowlShelve's shelf: executable in BowlShelve scenes only (the other tasks
