@@ -1,9 +1,10 @@
 """``ModulationConfig``: every constant of the search and the sampler, and the baselines as presets.
 
 Defaults (how they were chosen is in the README, "The levers, measured"): the paper's M = 32, K = 4
-and 10 sampling levels, J = 3 moves per level (the paper's 4 in the ``paper`` and ``j4`` rows); ``zeta``, ``mu``, the guidance and step-size scales from a sweep of the
-paper's configuration, and the reward guidance, clearance, selection and expert weights from
-``bisail bench modulation --quick --diagnose`` on BowlShelve, one lever at a time.
+and 10 sampling levels, J = 3 moves per level (the paper's 4 in the ``paper`` and ``j4`` rows); ``zeta``,
+``mu``, the guidance and step-size scales from a sweep of the paper's configuration, and the reward
+guidance, clearance, selection and expert weights from ``bisail bench modulation --quick --diagnose``
+on BowlShelve, one lever at a time.
 """
 
 from __future__ import annotations
