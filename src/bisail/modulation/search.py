@@ -312,8 +312,8 @@ class Modulator:
                 tt = torch.full((len(x),), t, dtype=torch.long)
                 x_t = self.schedule.add_noise(x, noise, tt)
                 if self.policy is not None:
-                    net, cond = (self.policy, self.cond) if expert is None else (self.experts[expert],
-                                                                                self.expert_conds[expert])
+                    net = self.policy if expert is None else self.experts[expert]
+                    cond = self.cond if expert is None else self.expert_conds[expert]
                     cond = cond[: len(x)] if len(x) <= len(cond) else cond[:1].expand(len(x), -1)
                     eps = self.clock.run("policy", net.eps, x_t, tt, cond)
                 else:
