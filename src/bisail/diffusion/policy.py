@@ -150,7 +150,8 @@ class PolicyMixture:
     unless the broad chains' best score beats theirs by more than ``nominal_margin`` (reward units): a
     task constraint the Objective does not state (the bowl set down, not floating over the board) lives
     only in the nominal expert, so the broad one wins only where the nominal one clearly cannot do what
-    was asked (the top board). The tie-break likelihood is the nominal expert's too.
+    was asked (the top board). The near-best tie-break then stays within the winning expert's chains,
+    under that expert's likelihood (``Modulator.choose``).
 
     ``condition``, ``eps`` and ``sample`` are the nominal expert's: the unadapted skill is the one
     demonstrated, the broad expert only widens the search. On disk: the nominal checkpoint in a folder,

@@ -325,7 +325,9 @@ class Modulator:
         """The index of the returned motion: among the candidates within ``reward_tie`` of the best
         reward (or that share of best - median, ``reward_tie_scale`` "spread"), the one the task policy
         finds most likely (``reward_tie`` 0: the argmax of the reward). With ``choose_coordinated``, only
-        the candidates within the coordination tolerance take part, unless none is."""
+        the candidates within the coordination tolerance take part, unless none is. With a two-expert
+        policy only one expert's chains take part (the nominal one's unless the broad ones beat them by
+        ``nominal_margin``), judged by that expert's likelihood."""
         if self.config.choose_coordinated:
             ok = self.coordinated(x) & (r > INVALID / 2)
             if ok.any():
