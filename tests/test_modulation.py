@@ -11,11 +11,8 @@ import torch
 from bisail.core import CheckpointError
 from bisail.core.errors import ConfigError, ObjectiveError, ShapeError
 from bisail.core.motion import BimanualPoses, decode
-from bisail.core.normalizer import MotionNormalizer
 from bisail.core.rotations import make_pose, se3_exp
-from bisail.diffusion import BMPConfig, MotionPrior, NoiseSchedule
-from bisail.diffusion.configuration_policy import PolicyConfig
-from bisail.diffusion.modeling_policy import PolicyTransformer
+from bisail.diffusion import MotionPrior, NoiseSchedule
 from bisail.diffusion.policy import TaskPolicy
 from bisail.diffusion.schedule import ScheduleConfig
 from bisail.modulation import METHODS, LevelSampler, ModulationConfig, adapt, coordination_energy, method_config
@@ -23,6 +20,7 @@ from bisail.modulation.energies import coordination_residual
 from bisail.modulation.search import INVALID, diffusion_mutation, search
 from bisail.reasoning.objective import Objective
 from bisail.reasoning.rewards import objective_reward
+from tinymodels import tiny_normalizer, tiny_policy, tiny_prior
 
 # -- the sampler on two Gaussian "denoisers" ---------------------------------------------------------
 
@@ -150,16 +148,11 @@ def bowl():
 
     task = get_task("bowl_shelve")
     scene = task.scene(0, "carry_higher")
-    normalizer = MotionNormalizer(torch.full((20,), -0.3), torch.full((20,), 0.3))
-    prior = MotionPrior.create(BMPConfig(width=32, layers=1, heads=2), NoiseSchedule(), normalizer, "aloha")
     objective = objective_reward(Objective.parse(task.variations["carry_higher"].objective), scene)
-    return task, scene, prior, objective
+    return task, scene, tiny_prior(), objective
 
 
-def _policy(prior: MotionPrior, normalizer: MotionNormalizer | None = None) -> TaskPolicy:
-    config = PolicyConfig(obs_dim=14, width=32, layers=1, heads=2)
-    return TaskPolicy(PolicyTransformer(config), config, prior.schedule, normalizer or prior.normalizer,
-                      torch.zeros(14), torch.ones(14), "bowl_shelve", "aloha")  # fmt: skip
+_policy = tiny_policy
 
 
 def test_adapt_returns_the_best_of_the_last_population_with_its_report(bowl):
@@ -223,7 +216,7 @@ def test_adapt_refuses_bad_inputs_with_a_named_reason(bowl):
                                                                  "target": "shelf.middle.center"}]})  # fmt: skip
     with pytest.raises(ObjectiveError, match=r"unknown name 'shelf.middle.center'"):
         objective_reward(unknown, scene)  # checked against the scene before adapt is called
-    foreign = _policy(prior, MotionNormalizer(torch.full((20,), -0.5), torch.full((20,), 0.5)))
+    foreign = _policy(prior, tiny_normalizer(0.5))
     with pytest.raises(CheckpointError, match="different normalisers"):
         adapt(prior, foreign, objective, scene, observation=task.observation(scene))
     with pytest.raises(ShapeError, match="original motion"):
@@ -236,7 +229,6 @@ def test_adapt_refuses_bad_inputs_with_a_named_reason(bowl):
 def test_compositional_mcmc_keeps_the_grasp_that_prior_only_denoising_loses():
     """With the shipped prior and BowlShelve policy, the sym energy inside MCMC holds the two grippers'
     relative pose; the same search with prior-only denoising (w/o MCMC) does not."""
-    from bisail.diffusion.policy import TaskPolicy
     from bisail.tasks import get_task
 
     prior, policy = MotionPrior.load("models/aloha-prior"), TaskPolicy.load("models/policies/bowl_shelve")

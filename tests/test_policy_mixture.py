@@ -1,5 +1,6 @@
 """The two-expert task policy (``PolicyMixture``): which expert denoises which chain, elites drawn
-within an expert's chains, the nominal expert as the tie-break's judge, and its checkpoint folder."""
+within an expert's chains, the margin rule and the tie-break within the winning expert, and its
+checkpoint folder."""
 
 import json
 
@@ -8,30 +9,24 @@ import torch
 
 from bisail.core import CheckpointError
 from bisail.core.errors import ConfigError
-from bisail.core.normalizer import MotionNormalizer
-from bisail.diffusion import BMPConfig, MotionPrior, NoiseSchedule
-from bisail.diffusion.configuration_policy import PolicyConfig
-from bisail.diffusion.modeling_policy import PolicyTransformer
 from bisail.diffusion.policy import PolicyMixture, TaskPolicy, load_task_policy
 from bisail.modulation import ModulationConfig
 from bisail.modulation.search import Modulator, elite_rows
 from bisail.reasoning.objective import Objective
 from bisail.reasoning.rewards import objective_reward
 from bisail.tasks import get_task
+from tinymodels import tiny_normalizer, tiny_policy, tiny_prior
 
 
 @pytest.fixture(scope="module")
 def parts():
     task = get_task("bowl_shelve")
     scene = task.scene(0, "carry_higher")
-    normalizer = MotionNormalizer(torch.full((20,), -0.3), torch.full((20,), 0.3))
-    prior = MotionPrior.create(BMPConfig(width=32, layers=1, heads=2), NoiseSchedule(), normalizer, "aloha")
+    prior = tiny_prior()
 
     def policy(seed: int, mean: float) -> TaskPolicy:
         torch.manual_seed(seed)
-        config = PolicyConfig(obs_dim=14, width=32, layers=1, heads=2)
-        return TaskPolicy(PolicyTransformer(config), config, prior.schedule, normalizer,
-                          torch.full((14,), mean), torch.ones(14), "bowl_shelve", "aloha")  # fmt: skip
+        return tiny_policy(prior, obs_mean=mean)
 
     mixture = PolicyMixture(policy(1, 0.0), policy(2, 0.5), broad_share=0.25)
     reward = objective_reward(Objective.parse(task.variations["carry_higher"].objective), scene)
@@ -52,7 +47,7 @@ def test_each_chain_is_denoised_by_its_own_expert_with_its_own_observation_stand
     assert not torch.allclose(got[6:], mixture.nominal.eps(x[6:], tt[6:], mixture.nominal.condition(obs).expand(2, -1)))
     assert not torch.allclose(mixture.nominal.condition(obs), mixture.broad.condition(obs))  # each standardises
     assert torch.equal(mod._policy_eps(x[:5], tt[:5]), nominal[:5])  # a smaller batch: the first rows' experts
-    # the likelihood (the tie-break) and the unadapted skill are the nominal expert's
+    # the mixture's own eps (the unadapted skill's sampler) is the nominal expert's
     cond = mixture.condition(obs).expand(8, -1)
     assert torch.equal(mixture.eps(x, tt, cond), mixture.nominal.eps(x, tt, cond))
 
@@ -85,8 +80,7 @@ def test_the_mixture_folder_round_trips_and_bad_specs_are_refused(parts, tmp_pat
     spec.write_text(json.dumps({"kind": "bisail.policy_mixture", "broad": "broad", "broad_share": 1.0}))
     with pytest.raises(ConfigError):
         load_task_policy(tmp_path / "p")
-    other = MotionPrior.create(BMPConfig(width=32, layers=1, heads=2), NoiseSchedule(),
-                               MotionNormalizer(torch.full((20,), -0.5), torch.full((20,), 0.5)), "aloha")  # fmt: skip
+    other = tiny_prior(tiny_normalizer(0.5))
     with pytest.raises(CheckpointError):
         mixture.check_composable(other)
 
