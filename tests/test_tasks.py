@@ -92,6 +92,25 @@ def test_variations_break_the_nominal_skill_and_adaptations_meet_the_intent(name
             assert r[1] > r[0], (var_name, seed, r)
 
 
+def test_steak_flip_objectives_that_move_the_flip_prefer_the_shifted_flip_to_a_shifted_end_pose():
+    """Where the hand-made adaptation flips from elsewhere (a dx / dy plan), the annotated objective
+    must rank it above the original with only its last pose moved as far: an offset at the end alone
+    cannot tell the two apart (the annotation's earlier mistake), an offset at every step can."""
+    task = get_task("steak_flip")
+    shifted = {n: v for n, v in task.variations.items() if {"dx", "dy"} & set(v.adapted)}
+    assert len(shifted) >= 5
+    for var_name, var in shifted.items():
+        scene = task.scene(0, var_name)
+        nominal = _poses(task.demo(task.scene(0), np.random.default_rng(0)), scene)
+        hand = _poses(task.adapted_demo(scene, var_name), scene)
+        end_only = BimanualPoses(nominal.pos.clone(), nominal.rot, nominal.grip)
+        end_only.pos[:, -1] = hand.pos[:, -1]  # the end pose where the shifted flip ends, the flip where it was
+        objective = Objective.parse(var.objective, source=f"steak_flip/{var_name}").check(scene)
+        both = BimanualPoses(*(torch.cat([a, b]) for a, b in zip(hand, end_only, strict=True)))
+        r = reward(objective, both, scene, nominal)
+        assert r[0] > r[1] + 0.01, (var_name, r)
+
+
 def test_unknown_task_and_variation_are_one_line_errors():
     with pytest.raises(TaskError, match="unknown task 'bowl_shelf'"):
         get_task("bowl_shelf")

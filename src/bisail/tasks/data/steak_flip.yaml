@@ -21,7 +21,7 @@ variations:
       coordination: uni_r
       rationale: the steak lands about 6 cm past the blade; flip from 3 cm further back
       terms:
-        - {kind: offset, point: right, direction: backward, distance: 0.03, weight: 2.0}
+        - {kind: offset, point: right, direction: backward, distance: 0.03, when: all, weight: 2.0}
     adapted: {dx: -0.03}
   big_steak:
     kind: object
@@ -43,7 +43,7 @@ variations:
       coordination: uni_r
       rationale: a longer steak lands further from the blade; flip from further back
       terms:
-        - {kind: offset, point: right, direction: backward, distance: 0.04, weight: 2.0}
+        - {kind: offset, point: right, direction: backward, distance: 0.04, when: all, weight: 2.0}
     adapted: {dx: -0.04}
   thick_steak:
     kind: object
@@ -114,7 +114,7 @@ variations:
       coordination: uni_r
       rationale: flip from further back so the steak lands clear of the shaker
       terms:
-        - {kind: offset, point: right, direction: backward, distance: 0.04, weight: 2.0}
+        - {kind: offset, point: right, direction: backward, distance: 0.04, when: all, weight: 2.0}
         - {kind: keep_away, point: spatula.edge, obstacle: shaker, margin: 0.06}
     adapted: {dx: -0.04}
   sauce_spot:
@@ -139,7 +139,7 @@ variations:
       coordination: uni_r
       rationale: flip over the left part of the pan, clear of the sauce
       terms:
-        - {kind: offset, point: right, direction: left, distance: 0.07, weight: 2.0}
+        - {kind: offset, point: right, direction: left, distance: 0.07, when: all, weight: 2.0}
         - {kind: keep_away, point: spatula.center, obstacle: sauce, margin: 0.07}
     adapted: {dy: 0.07}
   near_side:
@@ -161,7 +161,7 @@ variations:
       coordination: uni_r
       rationale: flip from 6 cm further back
       terms:
-        - {kind: offset, point: right, direction: backward, distance: 0.06, weight: 2.0}
+        - {kind: offset, point: right, direction: backward, distance: 0.06, when: all, weight: 2.0}
     adapted: {dx: -0.06}
   left_side:
     kind: preference
@@ -182,7 +182,7 @@ variations:
       coordination: uni_r
       rationale: flip over the left half
       terms:
-        - {kind: offset, point: right, direction: left, distance: 0.045, weight: 2.0}
+        - {kind: offset, point: right, direction: left, distance: 0.045, when: all, weight: 2.0}
     adapted: {dy: 0.045}
   right_side:
     kind: preference
@@ -203,7 +203,7 @@ variations:
       coordination: uni_r
       rationale: flip over the right half
       terms:
-        - {kind: offset, point: right, direction: right, distance: 0.045, weight: 2.0}
+        - {kind: offset, point: right, direction: right, distance: 0.045, when: all, weight: 2.0}
     adapted: {dy: -0.045}
   keep_low:
     kind: preference
