@@ -65,6 +65,21 @@ def test_grounding_rules_on_hand_checked_sentences(reasoner):
     assert ("offset", "left") in _keys(reasoner.reason("the sauce is right there, flip it further left", sauce))
 
 
+@pytest.mark.parametrize(
+    ("task", "feedback", "when"),
+    [
+        ("steak_flip", "flip it from further back", "all"),  # the flip happens elsewhere: every step moves
+        ("steak_flip", "flip it 3 cm more to the left", "all"),
+        ("bowl_shelve", "put the bowl 3 cm more to the left", "end"),  # only where the bowl ends up moves
+    ],
+)
+def test_an_offset_moves_every_step_where_the_skill_acts_in_place_and_the_end_where_it_carries(
+    reasoner, task, feedback, when
+):
+    offsets = [t for t in reasoner.reason(feedback, _scene(task)).objective.terms if t.kind == "offset"]
+    assert offsets and all(t.when == when for t in offsets), offsets
+
+
 def test_what_cannot_be_grounded_is_refused_saying_what_was_understood(reasoner):
     with pytest.raises(
         ReasoningError, match=r"could not ground 'sing me a song' in bowl_shelve \(understood: sing, song"

@@ -111,7 +111,11 @@ class Offset(_Directed):
     kind: Literal["offset"] = "offset"
     point: str
     distance: float = Field(ge=-1, le=1, description="Metres along direction (negative: opposite).")
-    when: Literal["end", "all"] = "end"
+    when: Literal["end", "all"] = Field(
+        "end",
+        description="'end': where the motion ends moves (put something elsewhere); 'all': every step moves, the "
+        "same action done elsewhere (flip, cut, stir from another place).",
+    )
 
 
 class Orientation(_Directed):

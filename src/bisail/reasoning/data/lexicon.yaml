@@ -294,18 +294,20 @@ tasks:
     context: the left hand holds a pan, the right flips a steak with a spatula (asym; the flipping arm adapts)
     coordination: uni_r
     point: right
+    # where the skill acts, not where it ends: "more to the left" shifts the whole flip (an offset at every step)
+    offset_when: all
     surface: pan.surface
     nominal: []
     obstacle_above:
       - {kind: keep_away, point: spatula.center, obstacle: "{obstacle}", margin: 0.06, weight: 2.0}
       - {kind: keep_away, point: right, obstacle: "{obstacle}", margin: 0.06}
     obstacle_on_surface:
-      - {kind: offset, point: right, direction: "{away_direction}", distance: 0.04, weight: 2.0}
+      - {kind: offset, point: right, direction: "{away_direction}", distance: 0.04, when: all, weight: 2.0}
       - {kind: keep_away, point: spatula.edge, obstacle: "{obstacle}", margin: 0.06}
     bare_sides: true
     sides:
       left: &steak_side
-        - {kind: offset, point: right, direction: "{direction}", distance: 0.045, weight: 2.0}
+        - {kind: offset, point: right, direction: "{direction}", distance: 0.045, when: all, weight: 2.0}
       right: *steak_side
       near: *steak_side
       far: *steak_side
@@ -316,7 +318,7 @@ tasks:
                over the rim]
         exclusive: true
         terms:
-          - {kind: offset, point: right, direction: backward, distance: 0.035, weight: 2.0}
+          - {kind: offset, point: right, direction: backward, distance: 0.035, when: all, weight: 2.0}
       - means: lift the steak higher before turning it
         when: [thick, room to turn, raise the spatula more, higher first, go higher, lift it higher]
         exclusive: true

@@ -297,7 +297,7 @@ class OfflineReasoner:
                 distance = stated or general["default_distance"]
                 understood.append(word)
                 terms.append({"kind": "offset", "point": task["point"], "direction": direction, "distance": distance,
-                              "weight": 2.0})  # fmt: skip
+                              "when": task.get("offset_when", "end"), "weight": 2.0})  # fmt: skip
                 said.append(f"move {distance * 100:.3g} cm {direction}")
                 plain = not terms[:-1]
 
