@@ -192,6 +192,41 @@ def test_adapt_returns_the_best_of_the_last_population_with_its_report(bowl):
     assert torch.equal(result.motion, again.motion)  # seeded
 
 
+def test_a_first_population_from_the_original_starts_near_it_at_the_first_rounds_depth(bowl):
+    """first="original": M copies of the original diffused to level steps - mu and denoised by the
+    composition, so no prior chain from noise (10 levels fewer prior calls, mu levels of J moves more
+    policy calls) and a start nearer the original than the prior's samples; "mixed": half of each."""
+    task, scene, prior, objective = bowl
+    policy, obs = _policy(prior), task.observation(scene)
+    runs = {f: adapt(prior, policy, objective, scene, config=ModulationConfig(first=f), observation=obs, seed=3)
+            for f in ("prior", "original", "mixed")}  # fmt: skip
+    base = runs["prior"].calls
+    assert runs["original"].calls["prior"] == base["prior"] - 10 + 4 * 3
+    # (+- 2: the likelihood of the near-best, taken only when more than one candidate is near the best)
+    assert runs["original"].calls["policy"] - base["policy"] in (4 * 3 - 2, 4 * 3, 4 * 3 + 2)
+    x = {f: prior.normalizer.transform(a.initial) for f, a in runs.items()}
+    ref = prior.normalizer.transform(runs["prior"].original)
+    far = {f: (v - ref).flatten(1).norm(dim=1) for f, v in x.items()}
+    assert far["original"].mean() < far["prior"].mean() - 1.0
+    assert torch.unique(x["original"], dim=0).shape[0] == 32  # each copy noised on its own
+    assert far["mixed"][:16].mean() < far["prior"].mean() - 1.0
+    assert far["mixed"][16:].mean() > far["original"].mean() + 1.0
+
+
+def test_the_prior_left_out_below_prior_min_t_only_where_a_policy_denoises(bowl):
+    """prior_min_t = 20 on the timesteps 90, 80, ..., 0: the rounds start at levels 6, 7, 8, 9 (mu 4 -> 1),
+    so the prior takes part at t = 30, 20 of the first round and t = 20 of the second, J = 3 moves each:
+    10 (the first population) + 9 prior calls, by hand. Without a policy it stays at every level."""
+    task, scene, prior, objective = bowl
+    policy, obs = _policy(prior), task.observation(scene)
+    cfg = ModulationConfig(prior_min_t=20)
+    with_policy = adapt(prior, policy, objective, scene, config=cfg, observation=obs, seed=2)
+    assert with_policy.calls["prior"] == 10 + 3 * (2 + 1)
+    assert with_policy.calls["policy"] in (30, 32)
+    alone = adapt(prior, None, objective, scene, config=cfg, observation=obs, seed=2)
+    assert alone.calls["prior"] in (40, 42)  # 10 + 3 * (4 + 3 + 2 + 1), + 2 for the near-best's likelihood
+
+
 @pytest.mark.parametrize("method", list(METHODS))
 def test_every_baseline_runs_and_returns_a_finite_motion(bowl, method):
     task, scene, prior, objective = bowl

@@ -20,7 +20,7 @@ Sampler = Literal["mcmc", "guidance", "prior"]
 RewardFrame = Literal["category", "free"]
 RewardSchedule = Literal["annealed", "posterior"]
 RewardMetric = Literal["smooth", "euclidean"]
-First = Literal["prior", "composed"]
+First = Literal["prior", "composed", "original", "mixed"]
 TieScale = Literal["absolute", "spread"]
 ClearanceEvery = Literal["move", "level"]
 
@@ -42,6 +42,7 @@ class ModulationConfig:
     # the task (where to set the bowl down) that the Objective's terms do not say
     prior_weight: float = 0.3
     policy_weight: float = 0.7
+    prior_min_t: int = 0  # with a task policy, the prior takes part at timesteps >= this only (0: at every level)
     guidance: float = 0.3  # g, on the energy c / (1 - ab_t) (see search.Modulator.score_fn)
     step_scale: float = 0.3  # Langevin step gamma_k = step_scale * beta_k (the level's effective beta)
     # The reward's gradient in the sampler (the posterior of Eq. 2; modulation.guidance): lambda, its level
@@ -69,7 +70,9 @@ class ModulationConfig:
     coordination_pos_tol: float = 0.01  # m
     coordination_rot_tol: float = 0.05  # rad
     likelihood_levels: tuple[int, ...] = (10, 30)  # timesteps of that denoising estimate of log p_theta
-    first: First = "prior"  # the first population: prior samples (the paper), or the composition from noise
+    # the first population: prior samples (the paper), the composition from noise, the original motion diffused
+    # mu levels and denoised by the composition ("original"), or half of each of the last two ("mixed")
+    first: First = "prior"
     first_moves: int = 1  # Langevin moves per level of that first, full chain (1: one guided DDIM step per level)
     hold_other: bool = True  # uni_l / uni_r: keep the other arm on its original motion (ours; not the paper's)
     # uni_l / uni_r with hold_other: besides its energy, every population's other arm is set to the original's
@@ -79,7 +82,7 @@ class ModulationConfig:
     mppi_sigma: float = 0.1  # MPPI / CEM floor: std of the Gaussian mutations (normalised units)
 
     def validate(self) -> ModulationConfig:
-        ints = ("population", "iterations", "mcmc_steps", "sample_steps", "mu", "first_moves")
+        ints = ("population", "iterations", "mcmc_steps", "sample_steps", "mu", "first_moves", "prior_min_t")
         for name in ints:
             if not isinstance(getattr(self, name), int) or isinstance(getattr(self, name), bool):
                 raise ConfigError(f"modulation config: {name} must be an integer, got {getattr(self, name)!r}")
@@ -98,7 +101,7 @@ class ModulationConfig:
             (self.population >= 2, "population must be >= 2"),
             (self.iterations >= 0, "iterations must be >= 0"),
             (self.mcmc_steps >= 1 and self.first_moves >= 1, "mcmc_steps and first_moves must be >= 1"),
-            (self.first in ("prior", "composed"), f"unknown first population {self.first!r}"),
+            (self.first in ("prior", "composed", "original", "mixed"), f"unknown first population {self.first!r}"),
             (self.reward_tie_scale in ("absolute", "spread"), f"unknown reward_tie_scale {self.reward_tie_scale!r}"),
             (self.clearance_every in ("move", "level"), f"unknown clearance_every {self.clearance_every!r}"),
             (1 <= self.mu <= self.sample_steps, f"mu must be in [1, sample_steps={self.sample_steps}]"),
@@ -169,11 +172,14 @@ METHODS: dict[str, dict[str, Any]] = {
     "reward_argmax": {"reward_tie": 0.0},  # return the argmax of the reward, not the likeliest of the near-best
     "tie_absolute": {"reward_tie": 0.01, "reward_tie_scale": "absolute"},  # near-best: within 0.01 of the best
     "composed_first": {"first": "composed"},  # the first population from the composition (10 guided levels)
+    "original_first": {"first": "original"},  # the first population: the original diffused and denoised (SDEdit)
+    "mixed_first": {"first": "mixed"},  # half of it so, half prior samples
     "any_coordination": {"choose_coordinated": False},  # choose among all candidates, coordinated or not
     "soft_coverage": {"coverage_softness": 0.01},  # coverage terms with a soft share's gradient
     "even_weights": {"prior_weight": 0.5, "policy_weight": 0.5},
     "hold_soft": {"hold_exact": False},  # uni: the other arm held by the energy alone, as before
     "j4": {"mcmc_steps": 4},  # the paper's J = 4 moves per level
+    "prior_coarse": {"prior_min_t": 20},  # the prior at the coarse levels only (t >= 20), the policy alone below
     "bmm": {},
 }
 METHOD_TITLES = {
@@ -194,11 +200,14 @@ METHOD_TITLES = {
     "reward_argmax": "BMM (reward argmax)",
     "tie_absolute": "BMM (tie: 0.01 of the best)",
     "composed_first": "BMM (first population composed)",
+    "original_first": "BMM (first population from the original)",
+    "mixed_first": "BMM (first population half original, half prior)",
     "any_coordination": "BMM (choice not held to the category)",
     "soft_coverage": "BMM (soft coverage gradient)",
     "even_weights": "BMM (w_phi = w_theta = 0.5)",
     "hold_soft": "BMM (uni: other arm by the energy alone)",
     "j4": "BMM (J = 4 moves per level)",
+    "prior_coarse": "BMM (prior at t >= 20 only)",
     "bmm": "BMM (ours)",
 }
 

@@ -177,7 +177,10 @@ class Modulator:
         tt = torch.full((len(x),), t, dtype=torch.long)
         total, weight = torch.zeros_like(x), 0.0
         with torch.no_grad():
-            if with_prior and self.config.prior_weight > 0:
+            # the prior's generic smoothness shapes the coarse levels; below prior_min_t the task policy alone
+            # denoises the fine detail (a cut's depth, a grasp), where the prior would blur what the task needs
+            prior_here = self.policy is None or t >= self.config.prior_min_t
+            if with_prior and self.config.prior_weight > 0 and prior_here:
                 total = total + self.config.prior_weight * self.clock.run("prior", self.prior.eps, x, tt)
                 weight += self.config.prior_weight
             if with_policy and self.policy is not None and self.config.policy_weight > 0:
@@ -389,6 +392,17 @@ def _prior_samples(mod: Modulator, n: int) -> torch.Tensor:
         )
 
 
+def _from_original(mod: Modulator, sampler: LevelSampler, n: int) -> torch.Tensor:
+    """``n`` copies of the original motion diffused to the first round's level and denoised by the
+    composition (SDEdit from what the robot does now): the search starts where the skill already does
+    the task, and the reward's gradient and the mutations move it from there."""
+    cfg = mod.config
+    start = cfg.sample_steps - cfg.mu_at(0)
+    with torch.no_grad():
+        noised = mod.schedule.noise_to_level(mod.original_x.expand(n, -1, -1), start, mod.gen, cfg.sample_steps)
+    return sampler.denoise(noised, start)
+
+
 def _standardised(r: torch.Tensor) -> torch.Tensor:
     """Rewards standardised over the valid candidates; invalid ones get -inf (weight 0 in a softmax)."""
     valid = r > INVALID / 2
@@ -529,6 +543,11 @@ def adapt(
             diverged = ~torch.isfinite(initial).flatten(1).all(dim=1)  # a too-stiff guidance (CG at g = 300)
             if diverged.any():
                 initial[diverged] = _prior_samples(mod, int(diverged.sum()))
+        elif config.first in ("original", "mixed"):
+            initial = _from_original(mod, sampler, config.population if config.first == "original"
+                                     else config.population // 2)  # fmt: skip
+            if len(initial) < config.population:
+                initial = torch.cat([initial, _prior_samples(mod, config.population - len(initial))])
         else:
             initial = _prior_samples(mod, config.population)
         initial = mod.hold(initial)
