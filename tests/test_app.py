@@ -71,7 +71,9 @@ def _pick(page, label: str, option: str) -> None:
 
 def _say(page, text: str) -> None:
     _field(page, "what should change?").fill(text)
-    page.get_by_role("button", name="Adapt", exact=True).click()
+    # the click returns once the page is idle again: with another tab's round on the server, that can take longer
+    # than Playwright's 30 s default on a slow machine
+    page.get_by_role("button", name="Adapt", exact=True).click(timeout=WAIT_MS)
 
 
 def _nodes(page) -> tuple[int, int]:
