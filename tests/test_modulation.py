@@ -225,6 +225,9 @@ def test_the_prior_left_out_below_prior_min_t_only_where_a_policy_denoises(bowl)
     assert with_policy.calls["policy"] in (30, 32)
     alone = adapt(prior, None, objective, scene, config=cfg, observation=obs, seed=2)
     assert alone.calls["prior"] in (40, 42)  # 10 + 3 * (4 + 3 + 2 + 1), + 2 for the near-best's likelihood
+    # the prior-only sampler (no_mcmc) has no policy in its chain either: the prior denoises every level, once
+    prior_only = adapt(prior, policy, objective, scene, config=method_config("no_mcmc", cfg), observation=obs, seed=2)
+    assert prior_only.calls["prior"] == 10 + (4 + 3 + 2 + 1)
 
 
 @pytest.mark.parametrize("method", list(METHODS))
@@ -452,10 +455,11 @@ def test_adapt_with_the_reward_as_a_callable_is_bit_identical_to_adapt_on_the_ob
     # chaotic in its resampling, cannot be compared past them; they are still held to the recorded values closely.
     starts = [k for k in now if k.endswith((".initial", ".original"))]
     same_arithmetic = recorded_with == torch.__version__ and all(torch.equal(now[k], golden[k]) for k in starts)
-    for key in now if same_arithmetic else starts:
-        if same_arithmetic:
-            assert torch.equal(now[key], golden[key]), key
-        else:
+    if same_arithmetic:
+        for key, value in now.items():
+            assert torch.equal(value, golden[key]), key
+    else:
+        for key in starts:
             torch.testing.assert_close(now[key], golden[key], rtol=1e-4, atol=1e-5, msg=key)
 
 

@@ -10,7 +10,7 @@ on BowlShelve, one lever at a time.
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass, replace
-from typing import Any, Literal
+from typing import Any, Literal, get_args
 
 from bisail.core.errors import ConfigError
 from bisail.modulation.guidance import FRAMES, METRICS, SCHEDULES
@@ -101,7 +101,8 @@ class ModulationConfig:
             (self.population >= 2, "population must be >= 2"),
             (self.iterations >= 0, "iterations must be >= 0"),
             (self.mcmc_steps >= 1 and self.first_moves >= 1, "mcmc_steps and first_moves must be >= 1"),
-            (self.first in ("prior", "composed", "original", "mixed"), f"unknown first population {self.first!r}"),
+            (self.first in get_args(First), f"unknown first population {self.first!r}"),
+            (self.prior_min_t >= 0, "prior_min_t must be >= 0"),
             (self.reward_tie_scale in ("absolute", "spread"), f"unknown reward_tie_scale {self.reward_tie_scale!r}"),
             (self.clearance_every in ("move", "level"), f"unknown clearance_every {self.clearance_every!r}"),
             (1 <= self.mu <= self.sample_steps, f"mu must be in [1, sample_steps={self.sample_steps}]"),

@@ -177,13 +177,14 @@ class Modulator:
         tt = torch.full((len(x),), t, dtype=torch.long)
         total, weight = torch.zeros_like(x), 0.0
         with torch.no_grad():
+            policy_here = with_policy and self.policy is not None and self.config.policy_weight > 0
             # the prior's generic smoothness shapes the coarse levels; below prior_min_t the task policy alone
             # denoises the fine detail (a cut's depth, a grasp), where the prior would blur what the task needs
-            prior_here = self.policy is None or t >= self.config.prior_min_t
+            prior_here = not policy_here or t >= self.config.prior_min_t
             if with_prior and self.config.prior_weight > 0 and prior_here:
                 total = total + self.config.prior_weight * self.clock.run("prior", self.prior.eps, x, tt)
                 weight += self.config.prior_weight
-            if with_policy and self.policy is not None and self.config.policy_weight > 0:
+            if policy_here:
                 total = total + self.config.policy_weight * self.clock.run("policy", self._policy_eps, x, tt)
                 weight += self.config.policy_weight
         if weight == 0:
@@ -544,10 +545,10 @@ def adapt(
             if diverged.any():
                 initial[diverged] = _prior_samples(mod, int(diverged.sum()))
         elif config.first in ("original", "mixed"):
-            initial = _from_original(mod, sampler, config.population if config.first == "original"
-                                     else config.population // 2)  # fmt: skip
-            if len(initial) < config.population:
-                initial = torch.cat([initial, _prior_samples(mod, config.population - len(initial))])
+            n = config.population if config.first == "original" else config.population // 2
+            initial = _from_original(mod, sampler, n)
+            if n < config.population:
+                initial = torch.cat([initial, _prior_samples(mod, config.population - n)])
         else:
             initial = _prior_samples(mod, config.population)
         initial = mod.hold(initial)
