@@ -30,7 +30,9 @@ app.add_typer(bench_app, name="bench")
 app.add_typer(train_app, name="train")
 app.add_typer(prior_app, name="prior")
 app.add_typer(task_app, name="task")
-console = Console()
+# soft_wrap: a line longer than the terminal is left to the terminal to fold, so a path printed by
+# "wrote PATH" stays one string a person (or a script) can copy; tables are still laid out to the width
+console = Console(soft_wrap=True)
 RobotArg = Annotated[str, typer.Argument(help="A built-in embodiment (aloha, dual_panda) or a robot YAML/JSON file.")]
 
 
