@@ -190,3 +190,36 @@ def test_broad_cutting_plans_cut_where_they_say_within_the_cuttable_part():
                     near = np.abs(edge[b, :, 1] - hand_y - y) < 0.003
                     assert near.any() and edge[b, near, 2].min() < 0.016
     assert np.mean(oks) >= 0.3  # cuts near the hand hit the holding wrist; the demo set keeps the successes
+
+
+def test_broad_wiping_plans_wipe_the_extent_or_the_half_they_say():
+    """PlateWiping's broad plans, executed: a stretched pattern's strokes span 0.12 m x its x scale and
+    0.10 m x its y scale (the nominal strokes' extents, by hand from STROKES), a half's strokes stay on
+    its side of the plate's centre; most of them still wipe the plate."""
+    from bisail.tasks.plate_wiping import HALVES
+
+    task = get_task("plate_wiping")
+    rng = np.random.default_rng(1)
+    kinds, oks = set(), []
+    for seed in range(3):
+        scene = task.scene(seed)
+        centre = scene.keypoints["plate.center"]
+        plans = [task.broad_plan(scene, rng) for _ in range(8)]
+        ex = task.execute(torch.cat([task.demo(scene, rng, noise=0.0, plan=p) for p in plans]), scene)
+        sponge = ex.point("sponge.bottom")
+        strokes = sponge[:, round(0.15 * (sponge.shape[1] - 1)) :]  # from the first stroke's corner on
+        for b, (plan, ok) in enumerate(zip(plans, task.success(ex, scene).ok, strict=True)):
+            kinds.add(next(iter(plan)))
+            oks.append(ok)
+            if not ok:
+                continue
+            if "half" in plan:
+                axis, sign = HALVES[plan["half"]]
+                assert (sign * (strokes[b, :, axis] - centre[axis]) > -0.005).all(), plan
+            else:
+                sx, sy = plan["scale"]
+                assert 0.6 <= sx <= 2.0 and 0.6 <= sy <= 2.0
+                extent = strokes[b, :, :2].max(axis=0) - strokes[b, :, :2].min(axis=0)
+                assert np.allclose(extent, [0.12 * sx, 0.10 * sy], atol=0.01), (plan, extent)
+    assert kinds == {"half", "scale"} and np.mean(oks) >= 0.6
+

@@ -91,6 +91,15 @@ class PlateWiping(KitchenTask):
             frames.append(Keyframe(float(s), pos, scene.start.rot, scene.start.grip))
         return frames
 
+    def broad_plan(self, scene: Scene, rng: np.random.Generator) -> dict[str, Any]:
+        """Strokes over any part of the plate the task accepts: in a quarter of the plans squeezed into
+        one of its halves, else the stroke pattern stretched 0.6 to 2 times along each axis (from
+        strokes well inside the rim to strokes past it: the policy observes where the plate is, not
+        how big it is), so the policy learns wiping rather than one pattern."""
+        if rng.random() < 0.25:
+            return {"half": str(rng.choice(list(HALVES)))}
+        return {"scale": [float(v) for v in rng.uniform(0.6, 2.0, 2)]}
+
     def goal_reached(self, execution: Execution, scene: Scene) -> Outcome:
         spec = {"kind": "covers", "point": "sponge.bottom", "region": "plate.surface", "share": 0.4, "radius": 0.03,
                 "height": 0.015}  # fmt: skip
