@@ -223,3 +223,32 @@ def test_broad_wiping_plans_wipe_the_extent_or_the_half_they_say():
                 assert np.allclose(extent, [0.12 * sx, 0.10 * sy], atol=0.01), (plan, extent)
     assert kinds == {"half", "scale"} and np.mean(oks) >= 0.6
 
+
+def test_broad_stirring_plans_stir_the_circle_or_the_half_they_say():
+    """StirFry's broad plans, executed: the spatula's tip circles at the plan's radius about the plan's
+    centre (a chord between keyframes 60 degrees apart sags by r (1 - cos 30) = 0.13 r), a half's circle
+    is centred in that half (half the pan's radius off its centre, by the keyframes' construction)."""
+    from bisail.tasks.stir_fry import SIDES
+
+    task = get_task("stir_fry")
+    rng = np.random.default_rng(2)
+    kinds, oks = set(), []
+    for seed in range(3):
+        scene = task.scene(seed)
+        pan = scene.keypoints["pan.center"][:2]
+        plans = [task.broad_plan(scene, rng) for _ in range(8)]
+        ex = task.execute(torch.cat([task.demo(scene, rng, noise=0.0, plan=p) for p in plans]), scene)
+        tip = ex.point("spatula.tip")
+        circle = tip[:, round(0.12 * (tip.shape[1] - 1)) :, :2]  # from the circle's first keyframe on
+        for b, (plan, ok) in enumerate(zip(plans, task.success(ex, scene).ok, strict=True)):
+            kinds.add("side" if "side" in plan else "circle")
+            oks.append(ok)
+            if "side" in plan:
+                axis = np.array(SIDES[plan["side"]])
+                centre = pan + 0.5 * scene.meta["radius"] * axis
+            else:
+                centre = pan + np.asarray(plan["centre"])
+                assert 0.025 <= plan["radius"] <= 0.08 and np.abs(plan["centre"]).max() <= 0.01
+            r = np.linalg.norm(circle[b] - centre, axis=1)
+            assert r.max() < plan["radius"] + 0.01 and r.mean() > 0.8 * plan["radius"], (plan, r.min(), r.max())
+    assert kinds == {"side", "circle"} and np.mean(oks) >= 0.8
