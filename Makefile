@@ -27,8 +27,8 @@ demo: $(STAMP)
 	$(BIN)/bisail task show bowl_shelve --variation vase_in_path --out out/bowl_shelve.png
 	$(BIN)/bisail adapt --task bowl_shelve --variation lamp_above --feedback "watch out for the lamp, keep the bowl low" --out out/adapt
 
-# One worker per core, a test file's tests on one worker (its module fixtures built once); each worker
-# runs torch on one thread (tests/conftest.py): 10.3 minutes here on 2 cores against 25.6 in one process.
+# One worker per core, a test file's tests on one worker (its module fixtures built once), one torch
+# thread each (tests/conftest.py): 9.5 minutes here on 2 cores against 25.6 in one process.
 test: $(STAMP)
 	$(BIN)/python -m pytest -q -n auto --dist loadfile
 

@@ -194,8 +194,9 @@ def test_broad_cutting_plans_cut_where_they_say_within_the_cuttable_part():
 
 def test_broad_wiping_plans_wipe_the_extent_or_the_half_they_say():
     """PlateWiping's broad plans, executed: a stretched pattern's strokes span 0.12 m x its x scale and
-    0.10 m x its y scale (the nominal strokes' extents, by hand from STROKES), a half's strokes stay on
-    its side of the plate's centre; most of them still wipe the plate."""
+    0.10 m x its y scale (the nominal strokes' extents, by hand from STROKES), a half's strokes lie
+    between 0.15 and 0.85 of that half's extent from the plate's centre (the keyframes' squeeze); the
+    geometry holds for every plan, and most of them still wipe the plate."""
     from bisail.tasks.plate_wiping import HALVES
 
     task = get_task("plate_wiping")
@@ -204,23 +205,24 @@ def test_broad_wiping_plans_wipe_the_extent_or_the_half_they_say():
     for seed in range(3):
         scene = task.scene(seed)
         centre = scene.keypoints["plate.center"]
-        plans = [task.broad_plan(scene, rng) for _ in range(8)]
+        plans = [task.broad_plan(scene, rng) for _ in range(8)] + [{"half": h} for h in HALVES]
         ex = task.execute(torch.cat([task.demo(scene, rng, noise=0.0, plan=p) for p in plans]), scene)
         sponge = ex.point("sponge.bottom")
         strokes = sponge[:, round(0.15 * (sponge.shape[1] - 1)) :]  # from the first stroke's corner on
         for b, (plan, ok) in enumerate(zip(plans, task.success(ex, scene).ok, strict=True)):
             kinds.add(next(iter(plan)))
-            oks.append(ok)
-            if not ok:
-                continue
+            if b < 8:
+                oks.append(ok)
             if "half" in plan:
                 axis, sign = HALVES[plan["half"]]
-                assert (sign * (strokes[b, :, axis] - centre[axis]) > -0.005).all(), plan
+                extent = scene.regions["plate.surface"][1, axis] - centre[axis]
+                along = sign * (strokes[b, :, axis] - centre[axis]) / extent
+                assert along.min() > 0.15 - 0.05 and along.max() < 0.85 + 0.05, (plan, along.min(), along.max())
             else:
                 sx, sy = plan["scale"]
                 assert 0.6 <= sx <= 2.0 and 0.6 <= sy <= 2.0
                 extent = strokes[b, :, :2].max(axis=0) - strokes[b, :, :2].min(axis=0)
-                assert np.allclose(extent, [0.12 * sx, 0.10 * sy], atol=0.01), (plan, extent)
+                assert np.allclose(extent, [0.12 * sx, 0.10 * sy], atol=0.002), (plan, extent)
     assert kinds == {"half", "scale"} and np.mean(oks) >= 0.6
 
 
@@ -246,9 +248,10 @@ def test_broad_stirring_plans_stir_the_circle_or_the_half_they_say():
             if "side" in plan:
                 axis = np.array(SIDES[plan["side"]])
                 centre = pan + 0.5 * scene.meta["radius"] * axis
+                assert 0.025 <= plan["radius"] <= 0.05
             else:
                 centre = pan + np.asarray(plan["centre"])
                 assert 0.025 <= plan["radius"] <= 0.08 and np.abs(plan["centre"]).max() <= 0.01
             r = np.linalg.norm(circle[b] - centre, axis=1)
-            assert r.max() < plan["radius"] + 0.01 and r.mean() > 0.8 * plan["radius"], (plan, r.min(), r.max())
+            assert r.max() < plan["radius"] + 0.005 and r.min() > 0.85 * plan["radius"], (plan, r.min(), r.max())
     assert kinds == {"side", "circle"} and np.mean(oks) >= 0.8

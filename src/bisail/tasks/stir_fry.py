@@ -88,10 +88,10 @@ class StirFry(KitchenTask):
         return frames
 
     def broad_plan(self, scene: Scene, rng: np.random.Generator) -> dict[str, Any]:
-        """Stirring anywhere the task accepts: in a third of the plans a smaller circle (2.5 to 5 cm) in
-        one of the pan's halves, else a circle of 2.5 to 8 cm (past the nominal pan's wall: the policy
-        observes where the pan is, not how big it is) centred up to 1 cm off the pan's centre; the demo
-        set keeps the plans that still stir."""
+        """Stirring anywhere the task accepts: in a third of the plans a smaller circle (radius 2.5 to
+        5 cm) in one of the pan's halves, else a circle of radius 2.5 to 8 cm (past the nominal pan's
+        wall: the policy observes where the pan is, not how big it is) centred up to 1 cm off the pan's
+        centre along each axis; the demo set keeps the plans that still stir."""
         if rng.random() < 1 / 3:
             return {"side": str(rng.choice(list(SIDES))), "radius": float(rng.uniform(0.025, 0.05))}
         return {"radius": float(rng.uniform(0.025, 0.08)), "centre": [float(v) for v in rng.uniform(-0.01, 0.01, 2)]}
