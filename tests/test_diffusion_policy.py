@@ -9,6 +9,7 @@ from bisail.diffusion import BMPConfig, MotionPrior, NoiseSchedule
 from bisail.diffusion.configuration_policy import PolicyConfig
 from bisail.diffusion.policy import TaskPolicy
 from bisail.diffusion.train import PriorTrainer, TrainConfig
+from tinymodels import MODELS
 
 
 def _conditional(n: int, seed: int) -> tuple[torch.Tensor, torch.Tensor]:
@@ -75,8 +76,8 @@ def test_the_shipped_bowl_shelve_policy_composes_with_the_prior_and_does_the_tas
 
     from bisail.tasks import get_task
 
-    policy = TaskPolicy.load("models/policies/bowl_shelve")
-    policy.check_composable(MotionPrior.load("models/aloha-prior"))
+    policy = TaskPolicy.load(MODELS / "policies" / "bowl_shelve")
+    policy.check_composable(MotionPrior.load(MODELS / "aloha-prior"))
     task = get_task("bowl_shelve")
     ok = []
     for seed in range(200, 206):  # scenes it never saw (its demos come from seeds 0-149)

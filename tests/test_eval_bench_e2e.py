@@ -22,6 +22,7 @@ from bisail.eval.e2e_baselines import (
 )
 from bisail.reasoning.objective import Objective
 from bisail.reasoning.rewards import point_path
+from tinymodels import MODELS
 
 N = 16
 
@@ -131,7 +132,7 @@ def setup(bowl):
     from bisail.modulation import ModulationConfig
 
     task = bowl[0]
-    prior, policy = MotionPrior.load("models/aloha-prior"), TaskPolicy.load("models/policies/bowl_shelve")
+    prior, policy = MotionPrior.load(MODELS / "aloha-prior"), TaskPolicy.load(MODELS / "policies" / "bowl_shelve")
     said = tuple(bench_e2e.phrasings(task, ("tall_bowl", "left_side"), 1))
     return bench_e2e.E2ESetup(task, prior, policy, ("dp",), said, 1, ModulationConfig())
 

@@ -22,6 +22,7 @@ from bisail.eval.e2e_lang import embed_feedback, lang_conditions
 from bisail.tasks import TASKS, get_task
 from bisail.tasks.lang_demos import NOMINAL, generate_lang_demos, language_split, load_lang_demos, save_lang_demos
 from bisail.tasks.variations import KINDS
+from tinymodels import MODELS
 
 torch.set_num_threads(1)
 
@@ -162,8 +163,8 @@ def test_the_bench_reports_id_and_ood_apart_and_reruns_only_for_another_checkpoi
     from bisail.diffusion import MotionPrior
     from bisail.modulation import ModulationConfig
 
-    prior = MotionPrior.load("models/aloha-prior")
-    policy = TaskPolicy.load("models/policies/bowl_shelve")
+    prior = MotionPrior.load(MODELS / "aloha-prior")
+    policy = TaskPolicy.load(MODELS / "policies" / "bowl_shelve")
     torch.manual_seed(0)
     config = LangPolicyConfig(obs_dim=len(bowl.observation_names()), width=32, layers=1, heads=2)
     lang = LangPolicy(LangPolicyTransformer(config), config, prior.schedule, prior.normalizer,

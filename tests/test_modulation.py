@@ -20,7 +20,7 @@ from bisail.modulation.energies import coordination_residual
 from bisail.modulation.search import INVALID, diffusion_mutation, search
 from bisail.reasoning.objective import Objective
 from bisail.reasoning.rewards import objective_reward
-from tinymodels import tiny_normalizer, tiny_policy, tiny_prior
+from tinymodels import MODELS, tiny_normalizer, tiny_policy, tiny_prior
 
 # -- the sampler on two Gaussian "denoisers" ---------------------------------------------------------
 
@@ -269,7 +269,7 @@ def test_compositional_mcmc_keeps_the_grasp_that_prior_only_denoising_loses():
     relative pose; the same search with prior-only denoising (w/o MCMC) does not."""
     from bisail.tasks import get_task
 
-    prior, policy = MotionPrior.load("models/aloha-prior"), TaskPolicy.load("models/policies/bowl_shelve")
+    prior, policy = MotionPrior.load(MODELS / "aloha-prior"), TaskPolicy.load(MODELS / "policies" / "bowl_shelve")
     task = get_task("bowl_shelve")
     objective = Objective.parse(task.variations["lamp_above"].objective)
     residual = {"bmm": [], "no_mcmc": []}

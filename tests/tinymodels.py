@@ -3,6 +3,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import torch
 
 from bisail.core.normalizer import MotionNormalizer
@@ -10,6 +12,9 @@ from bisail.diffusion import BMPConfig, MotionPrior, NoiseSchedule
 from bisail.diffusion.configuration_policy import PolicyConfig
 from bisail.diffusion.modeling_policy import PolicyTransformer
 from bisail.diffusion.policy import TaskPolicy
+
+# The shipped models, found from the repository root whatever directory pytest runs in.
+MODELS = Path(__file__).resolve().parents[1] / "models"
 
 
 def tiny_normalizer(half: float = 0.3) -> MotionNormalizer:
