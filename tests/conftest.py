@@ -23,10 +23,8 @@ def robot(request, aloha, dual_panda) -> DualArm:
 
 
 def pytest_configure(config):
-    """Under pytest-xdist each worker runs torch on one thread, so the workers share the cores
-    rather than each spreading over all of them; the subprocesses the tests start inherit
-    OMP_NUM_THREADS. (A whole-suite run is on one thread anyway: test_eval_e2e_lang sets it when
-    collected; this holds for any subset of files too.)"""
-    if os.environ.get("PYTEST_XDIST_WORKER"):
-        os.environ["OMP_NUM_THREADS"] = "1"
-        torch.set_num_threads(1)
+    """The whole suite runs torch on one thread, in one process or in each pytest-xdist worker (the
+    workers share the cores rather than each spreading over all of them), and the subprocesses the
+    tests start inherit OMP_NUM_THREADS: the same float reductions whichever files are run."""
+    os.environ["OMP_NUM_THREADS"] = "1"
+    torch.set_num_threads(1)

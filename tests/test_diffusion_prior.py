@@ -9,6 +9,7 @@ from bisail.core import CheckpointError
 from bisail.diffusion import BMPConfig, Denoiser, MotionPrior
 from bisail.diffusion.losses import diversity_loss, prior_loss, smoothness_loss
 from bisail.diffusion.train import PriorTrainer, TrainConfig
+from tinymodels import MODELS
 
 
 def test_diversity_loss_hand_checked():
@@ -158,10 +159,7 @@ def test_resume_refuses_another_config(tmp_path):
 
 
 def test_the_shipped_default_prior_loads_and_samples():
-    from pathlib import Path
-
-    shipped = Path(__file__).resolve().parents[1] / "models" / "aloha-prior"
-    prior = MotionPrior.load(shipped)
+    prior = MotionPrior.load(MODELS / "aloha-prior")
     assert prior.embodiment == "aloha" and prior.config.width == 64 and prior.config.layers == 2
     sample = prior.sample(8, generator=torch.Generator().manual_seed(0))
     assert sample.motion.shape == (8, 16, 20) and torch.isfinite(sample.motion).all()

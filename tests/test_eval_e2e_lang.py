@@ -24,8 +24,6 @@ from bisail.tasks.lang_demos import NOMINAL, generate_lang_demos, language_split
 from bisail.tasks.variations import KINDS
 from tinymodels import MODELS
 
-torch.set_num_threads(1)
-
 
 @pytest.fixture(scope="module")
 def bowl():

@@ -210,8 +210,8 @@ def test_broad_wiping_plans_wipe_the_extent_or_the_half_they_say():
         sponge = ex.point("sponge.bottom")
         strokes = sponge[:, round(0.15 * (sponge.shape[1] - 1)) :]  # from the first stroke's corner on
         for b, (plan, ok) in enumerate(zip(plans, task.success(ex, scene).ok, strict=True)):
-            kinds.add(next(iter(plan)))
-            if b < 8:
+            if b < 8:  # the broad plans' own kinds and success; the four named halves only for geometry
+                kinds.add(next(iter(plan)))
                 oks.append(ok)
             if "half" in plan:
                 axis, sign = HALVES[plan["half"]]
