@@ -9,6 +9,7 @@ import pytest
 
 from bisail.core import EmbodimentError
 from bisail.embodiment import DualArm, load_spec
+from bisail.embodiment.describe import base_poses
 from clitools import assert_one_line_error, run_cli
 
 PANDA_URDF = Path(pybullet_data.getDataPath()) / "franka_panda" / "panda.urdf"
@@ -46,7 +47,7 @@ def test_user_robot_from_yaml_and_json(tmp_path, dual_panda):
     for name in ("robot.yaml", "robot.json"):
         robot = DualArm.load(tmp_path / name)
         assert robot.nq == 14
-        np.testing.assert_allclose(robot.base_poses()[:, :3, 3], [[0, 0.3, 0], [0, -0.3, 0]], atol=1e-9)
+        np.testing.assert_allclose(base_poses(robot)[:, :3, 3], [[0, 0.3, 0], [0, -0.3, 0]], atol=1e-9)
     # The hand + 10 cm frame is 0.5 cm short of the built-in panda_grasptarget (hand + 10.5 cm) along z.
     pos, _ = robot.fk(robot.home)
     ref_pos, ref_rot = dual_panda.fk(dual_panda.home)

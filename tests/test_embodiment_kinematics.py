@@ -9,6 +9,8 @@ import pybullet_data
 import pytest
 from scipy.spatial.transform import Rotation
 
+from bisail.embodiment.describe import base_poses
+
 PANDA_URDF = Path(pybullet_data.getDataPath()) / "franka_panda" / "panda.urdf"
 
 
@@ -24,7 +26,7 @@ def test_panda_fk_and_jacobian_match_pinocchio(dual_panda, panda_pin):
     qs = dual_panda.random_q(120, rng)
     pos, rot = dual_panda.fk(qs)
     jac_left, jac_right = dual_panda.jacobian(qs)
-    bases = dual_panda.base_poses()
+    bases = base_poses(dual_panda)
     for b, q in enumerate(qs):
         for side, (q_arm, jac) in enumerate(zip(dual_panda.split(q), (jac_left, jac_right), strict=True)):
             q_pin = np.zeros(model.nq)
@@ -77,7 +79,7 @@ def test_aloha_stretched_arm_is_singular(aloha):
 
 
 def test_world_frame_convention(robot):
-    bases = robot.base_poses()[:, :3, 3]
+    bases = base_poses(robot)[:, :3, 3]
     np.testing.assert_allclose(bases.mean(axis=0), 0.0, atol=1e-9)  # origin midway between the bases
     assert bases[0, 1] > 0 > bases[1, 1]  # left arm on +y
     np.testing.assert_allclose(bases[:, 2], 0.0, atol=1e-9)  # bases on the table top, z = 0

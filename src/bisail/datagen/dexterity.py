@@ -24,6 +24,7 @@ from bisail.datagen.config import DexterityConfig
 from bisail.datagen.sampling import fibonacci_sphere, frames_from_directions
 from bisail.embodiment import DualArm, IKSettings
 from bisail.embodiment.chain import manipulability
+from bisail.embodiment.describe import table_box
 from bisail.embodiment.ik import solve_arm
 
 SCHEMA_VERSION = 1
@@ -176,7 +177,7 @@ def build_arm_dexterity(
     lo = np.floor(pos.min(axis=0) / cfg.voxel) * cfg.voxel
     lo[2] = max(lo[2], cfg.z_min)
     hi = np.ceil(pos.max(axis=0) / cfg.voxel) * cfg.voxel
-    table = robot.table_box() if cfg.region == "table" else None
+    table = table_box(robot) if cfg.region == "table" else None
     if table is not None:
         lo[:2] = np.maximum(lo[:2], np.floor((table[0, :2] - cfg.table_margin) / cfg.voxel) * cfg.voxel)
         hi[:2] = np.minimum(hi[:2], np.ceil((table[1, :2] + cfg.table_margin) / cfg.voxel) * cfg.voxel)

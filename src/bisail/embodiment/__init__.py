@@ -1,6 +1,7 @@
 """Dual-arm robots in MuJoCo: loading (MJCF/URDF), FK, Jacobians, manipulability, IK, collisions."""
 
-from bisail.embodiment.dualarm import Collisions, Contact, DualArm
+from bisail.embodiment.collisions import Collisions, Contact
+from bisail.embodiment.dualarm import DualArm
 from bisail.embodiment.ik import IKResult, IKSettings
 from bisail.embodiment.spec import RobotSpec, builtin_names, load_spec
 

@@ -8,11 +8,11 @@ left. A gripper value is in ``[0, 1]``: 0 closed, 1 open. Everything here is num
 
 from __future__ import annotations
 
+import copy
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from functools import cached_property
 from pathlib import Path
-from typing import Literal
 
 import mujoco
 import numpy as np
@@ -20,46 +20,9 @@ import numpy as np
 from bisail.core.errors import EmbodimentError, ShapeError
 from bisail.embodiment.build import SIDES, build_model, ee_site_name, joint_id, prefix
 from bisail.embodiment.chain import ArmChain, manipulability
+from bisail.embodiment.collisions import CollisionChecker, Collisions
 from bisail.embodiment.ik import IKResult, IKSettings, solve_arm
 from bisail.embodiment.spec import RobotSpec, load_spec
-
-CollisionKind = Literal["self", "inter_arm", "environment"]
-
-
-@dataclass(frozen=True)
-class Contact:
-    """One penetrating contact: its class, the two bodies, and the penetration depth (m, > 0)."""
-
-    kind: CollisionKind
-    body1: str
-    body2: str
-    depth: float
-
-
-@dataclass(frozen=True)
-class Collisions:
-    """The contacts of one state, by class."""
-
-    contacts: list[Contact] = field(default_factory=list)
-
-    def of(self, kind: CollisionKind) -> list[Contact]:
-        return [c for c in self.contacts if c.kind == kind]
-
-    @property
-    def self_collision(self) -> bool:
-        return bool(self.of("self"))
-
-    @property
-    def inter_arm(self) -> bool:
-        return bool(self.of("inter_arm"))
-
-    @property
-    def environment(self) -> bool:
-        return bool(self.of("environment"))
-
-    @property
-    def any(self) -> bool:
-        return bool(self.contacts)
 
 
 @dataclass(frozen=True)
@@ -92,7 +55,7 @@ class DualArm:
         self._check_home()
         self.nq = sum(len(a.joint_names) for a in self.arms)
         self._split = len(self.arms[0].joint_names)
-        self._side_of_root = {a.root_body: i for i, a in enumerate(self.arms)}
+        self.collider = CollisionChecker(self.model, self.data, (self.arms[0].root_body, self.arms[1].root_body))
         self.data.qpos[:] = self._default_qpos(self.model)[0]
 
     @classmethod
@@ -100,6 +63,17 @@ class DualArm:
         """A built-in embodiment by name (``aloha``, ``dual_panda``) or a robot description file,
         optionally with a scene added by ``extend``."""
         return cls(load_spec(name_or_path), extend)
+
+    def fork(self) -> DualArm:
+        """This robot on the same compiled model with its own ``MjData`` (joint state, mocap poses,
+        contacts), so a user of a shared robot changes its state without touching anyone else's."""
+        twin = copy.copy(self)
+        twin.data = mujoco.MjData(self.model)
+        twin.data.qpos[:] = self.data.qpos
+        twin.data.mocap_pos[:] = self.data.mocap_pos
+        twin.data.mocap_quat[:] = self.data.mocap_quat
+        twin.collider = CollisionChecker(self.model, twin.data, self.collider.roots)
+        return twin
 
     # -- construction -------------------------------------------------------------------------
 
@@ -314,62 +288,7 @@ class DualArm:
             for a in self.arms
         )
 
-    # -- collisions ---------------------------------------------------------------------------
-
-    def _classify(self, body1: int, body2: int) -> CollisionKind:
-        s1 = self._side_of_root.get(int(self.model.body_rootid[body1]))
-        s2 = self._side_of_root.get(int(self.model.body_rootid[body2]))
-        if s1 is not None and s1 == s2:
-            return "self"
-        if s1 is not None and s2 is not None:
-            return "inter_arm"
-        return "environment"
-
-    @cached_property
-    def _counts(self) -> np.ndarray:
-        """``(nbody, nbody)`` bool: a contact between these bodies is the robot's collision (not two
-        scene objects touching)."""
-        on_robot = np.isin(self.model.body_rootid, [a.root_body for a in self.arms])
-        return on_robot[:, None] | on_robot[None, :]
-
-    @cached_property
-    def _counts_single_arm(self) -> np.ndarray:
-        """``_counts`` without inter-arm pairs: self and environment collisions only."""
-        roots = self.model.body_rootid
-        sides = np.full(self.model.nbody, -1)
-        for i, arm in enumerate(self.arms):
-            sides[roots == arm.root_body] = i
-        inter = (sides[:, None] >= 0) & (sides[None, :] >= 0) & (sides[:, None] != sides[None, :])
-        return self._counts & ~inter
-
-    def _contacts_now(self) -> list[Contact]:
-        mujoco.mj_collision(self.model, self.data)
-        found = []
-        for contact in self.data.contact[: self.data.ncon]:
-            if contact.dist >= 0:
-                continue
-            b1, b2 = int(self.model.geom_bodyid[contact.geom1]), int(self.model.geom_bodyid[contact.geom2])
-            if not self._counts[b1, b2]:
-                continue
-            found.append(
-                Contact(
-                    self._classify(b1, b2), self.model.body(b1).name, self.model.body(b2).name, -float(contact.dist)
-                )
-            )
-        return found
-
-    def _colliding_now(self, counts: np.ndarray) -> bool:
-        """Fast path of ``_contacts_now``: is there a penetrating contact between bodies ``counts`` marks?"""
-        mujoco.mj_collision(self.model, self.data)
-        ncon = self.data.ncon
-        if ncon == 0:
-            return False
-        contact = self.data.contact
-        hits = contact.dist[:ncon] < 0
-        if not hits.any():
-            return False
-        bodies = self.model.geom_bodyid[contact.geom[:ncon][hits]]
-        return bool(counts[bodies[:, 0], bodies[:, 1]].any())
+    # -- collisions (bisail.embodiment.collisions) ---------------------------------------------
 
     def collisions(self, q: np.ndarray, grip: np.ndarray | None = None) -> list[Collisions]:
         """Classified penetrating contacts per state, ``q (B, nq)``, ``grip (B, 2)`` (default open)."""
@@ -378,7 +297,7 @@ class DualArm:
         out = []
         for qb, gb in zip(q, grips, strict=True):
             self.set_state(qb, gb)
-            out.append(Collisions(self._contacts_now()))
+            out.append(self.collider.contacts())
         return out
 
     def in_collision(self, q: np.ndarray, grip: np.ndarray | None = None, inter_arm: bool = True) -> np.ndarray:
@@ -401,16 +320,7 @@ class DualArm:
     def in_collision_qpos(self, qpos: np.ndarray, inter_arm: bool = True, first: bool = False) -> np.ndarray:
         """Full MuJoCo ``qpos (B, model.nq)`` -> ``(B,)`` bool; the hot loop of data generation.
         With ``first``, stop at the first colliding state (later states are reported False)."""
-        m, d = self.model, self.data
-        counts = self._counts if inter_arm else self._counts_single_arm
-        hits = np.zeros(len(qpos), dtype=bool)
-        for b in range(len(qpos)):
-            d.qpos[:] = qpos[b]
-            mujoco.mj_kinematics(m, d)
-            hits[b] = self._colliding_now(counts)
-            if first and hits[b]:
-                break
-        return hits
+        return self.collider.in_collision_qpos(qpos, inter_arm, first)
 
     def with_arm(self, side: int, q_arm: np.ndarray, other: np.ndarray | None = None) -> np.ndarray:
         """Full joint vectors ``(B, nq)``: arm ``side`` at ``q_arm (B, n)``, the other arm at ``other``
@@ -425,47 +335,6 @@ class DualArm:
     @cached_property
     def _arm_qpos_idx(self) -> np.ndarray:
         return np.concatenate([a.qpos_idx for a in self.arms])
-
-    # -- description --------------------------------------------------------------------------
-
-    def base_poses(self) -> np.ndarray:
-        """World poses of the two arm bases (the bodies their chains hang from), ``(2, 4, 4)``."""
-        mujoco.mj_kinematics(self.model, self.data)
-        poses = np.tile(np.eye(4), (2, 1, 1))
-        for i, arm in enumerate(self.arms):
-            poses[i, :3, :3] = self.data.xmat[arm.root_body].reshape(3, 3)
-            poses[i, :3, 3] = self.data.xpos[arm.root_body]
-        return poses
-
-    def table_box(self) -> np.ndarray | None:
-        """World-frame bounding box ``(2, 3)`` [min, max] of the geoms named ``table``, or None."""
-        m, d = self.model, self.data
-        mujoco.mj_kinematics(m, d)
-        boxes = []
-        for i in range(m.ngeom):
-            if m.geom(i).name != "table":
-                continue
-            rot = d.geom_xmat[i].reshape(3, 3)
-            if m.geom_type[i] == mujoco.mjtGeom.mjGEOM_MESH:
-                mesh = m.geom_dataid[i]
-                local = m.mesh_vert[m.mesh_vertadr[mesh] : m.mesh_vertadr[mesh] + m.mesh_vertnum[mesh]]
-            else:  # boxes (and, conservatively, other primitives) by their size as half-extents
-                local = np.array(np.meshgrid(*[[-s, s] for s in m.geom_size[i]])).reshape(3, -1).T
-            world = d.geom_xpos[i] + local @ rot.T
-            boxes.append(np.stack([world.min(axis=0), world.max(axis=0)]))
-        if not boxes:
-            return None
-        stacked = np.stack(boxes)
-        return np.stack([stacked[:, 0].min(axis=0), stacked[:, 1].max(axis=0)])
-
-    def workspace(self, samples: int = 2000, seed: int = 0) -> np.ndarray:
-        """Bounding box ``(2, 2, 3)`` [arm, min/max, xyz] of end-effector positions over random
-        collision-free configurations (an estimate; more samples, a tighter one)."""
-        rng = np.random.default_rng(seed)
-        q = self.random_q(samples, rng)
-        free = q[~self.in_collision(q)]
-        pos, _ = self.fk(free if len(free) else q)
-        return np.stack([pos.min(axis=0), pos.max(axis=0)], axis=1)
 
 
 def _range(model: mujoco.MjModel, jid: int) -> tuple[float, float]:

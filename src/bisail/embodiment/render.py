@@ -10,6 +10,7 @@ import numpy as np
 
 from bisail.core.errors import BisailError
 from bisail.core.files import write_atomic
+from bisail.embodiment.describe import base_poses
 from bisail.embodiment.dualarm import DualArm
 
 
@@ -29,7 +30,7 @@ def render(
     mujoco.mj_forward(robot.model, robot.data)
     robot.model.vis.global_.offwidth = max(robot.model.vis.global_.offwidth, width)
     robot.model.vis.global_.offheight = max(robot.model.vis.global_.offheight, height)
-    bases = robot.base_poses()[:, :3, 3]
+    bases = base_poses(robot)[:, :3, 3]
     ee, _ = robot.ee_pose()
     camera = mujoco.MjvCamera()
     camera.type = mujoco.mjtCamera.mjCAMERA_FREE

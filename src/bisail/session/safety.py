@@ -35,6 +35,7 @@ from bisail.core.errors import ConfigError, ShapeError
 from bisail.core.motion import HORIZON, MOTION_DIM, valid_rotations
 from bisail.embodiment import DualArm
 from bisail.embodiment.build import SIDES
+from bisail.embodiment.describe import table_box
 from bisail.tasks.execution import Execution, absolute_poses, densify, track
 from bisail.tasks.scene import Scene
 
@@ -125,7 +126,7 @@ class Limits:
 def _workspace(robot: DualArm) -> np.ndarray:
     if robot.spec.workspace is not None:
         return np.array([robot.spec.workspace.min, robot.spec.workspace.max], dtype=np.float64)
-    table = robot.table_box()
+    table = table_box(robot)
     if table is None:
         raise ConfigError(
             f"robot '{robot.name}': no workspace box and no table to derive one from; add "
