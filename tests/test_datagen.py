@@ -9,9 +9,10 @@ import torch
 from scipy.spatial import cKDTree
 
 from bisail.core import decode
+from bisail.core.motion import min_jerk
 from bisail.datagen import DatagenConfig, DexterityConfig, MotionStore, build_dexterity_map, run_datagen
 from bisail.datagen.dexterity import DexterityMap
-from bisail.datagen.sampling import fibonacci_sphere, quintic, quintic_trajectory
+from bisail.datagen.sampling import fibonacci_sphere, quintic_trajectory
 
 SMALL_MAP = DexterityConfig(voxel=0.1, directions=6, rolls=2, forward_samples=4000)
 SMALL = DatagenConfig(seed=3, chunk_size=40, dexterity=SMALL_MAP)
@@ -27,16 +28,16 @@ def test_quintic_matches_the_polynomial_solved_from_its_boundary_conditions():
         rows.append([k * (k - 1) * t ** (k - 2) if k >= 2 else 0.0 for k in range(6)])
     coeffs = np.linalg.solve(np.array(rows), np.array([0, 0, 0, 1, 0, 0.0]))
     s = np.linspace(0, 1, 101)
-    np.testing.assert_allclose(quintic(s), np.polynomial.polynomial.polyval(s, coeffs), atol=1e-12)
+    np.testing.assert_allclose(min_jerk(s), np.polynomial.polynomial.polyval(s, coeffs), atol=1e-12)
     q0, q1 = np.array([[0.1, -2.0]]), np.array([[1.3, 0.5]])
     traj = quintic_trajectory(q0, q1, np.array([0.0, 1.0]))
     np.testing.assert_array_equal(traj[0, 0], q0[0])
     np.testing.assert_array_equal(traj[0, 1], q1[0])
     h = 1e-4  # one-sided differences at the ends: velocity and acceleration vanish
     for end, sign in ((0.0, 1), (1.0, -1)):
-        v = (quintic(np.array(end + sign * h)) - quintic(np.array(end))) / h
+        v = (min_jerk(np.array(end + sign * h)) - min_jerk(np.array(end))) / h
         a = (
-            quintic(np.array(end + 2 * sign * h)) - 2 * quintic(np.array(end + sign * h)) + quintic(np.array(end))
+            min_jerk(np.array(end + 2 * sign * h)) - 2 * min_jerk(np.array(end + sign * h)) + min_jerk(np.array(end))
         ) / h**2
         assert abs(v) < 1e-6 and abs(a) < 1e-2
 
@@ -134,7 +135,7 @@ def test_via_point_motions_are_two_quintics_at_rest_at_a_via_pose_and_reach_furt
         fits = []
         for tv in np.linspace(0.3, 0.7, 801):
             before = t <= tv
-            a = np.where(before, quintic(np.clip(t / tv, 0, 1)), 1.0 - quintic(np.clip((t - tv) / (1 - tv), 0, 1)))
+            a = np.where(before, min_jerk(np.clip(t / tv, 0, 1)), 1.0 - min_jerk(np.clip((t - tv) / (1 - tv), 0, 1)))
             rest = motion - np.where(before[:, None], q0 * (1 - a[:, None]), q1 * (1 - a[:, None]))
             qv = (a[:, None] * rest).sum(0) / (a * a).sum()
             fits.append((np.abs(rest - a[:, None] * qv).max(), tv))

@@ -97,7 +97,6 @@ def test_a_motion_through_the_table_is_stopped_where_mujoco_first_finds_the_cont
     verdicts, trajs = SafetyGate().check_motions(task, fault, scene)
     env = next(v for v in verdicts[0].violations if v.check == "environment_collision")
     assert "table" in env.bodies
-    task.robot_for(scene)
     hits = robot.in_collision(trajs[0].q, trajs[0].grip)  # MuJoCo's fast path, not the classified contacts
     assert hits[env.state] and not hits[: env.state].any()
     assert "workspace" in verdicts[0].failed  # the hand goes below the table top, z < 0

@@ -54,6 +54,22 @@ def test_held_points_follow_mujoco_bodies():
     assert ex.tracking_error.max() < 1e-3
 
 
+def test_scene_robots_share_the_compiled_model_but_not_the_object_poses():
+    """Two scenes with the same object shapes get one cached MuJoCo model; placing the second
+    scene's objects must leave the first robot's mocap poses (and its collision answers) alone."""
+    task = get_task("bowl_shelve")
+    first, second = task.scene(1), task.scene(2)
+    assert not np.allclose(first.objects["shelf.lower"].pos, second.objects["shelf.lower"].pos)
+    robot = task.robot_for(first)
+    shelf = robot.model.body_mocapid[robot.model.body("shelf.lower").id]
+    other = task.robot_for(second)
+    assert other.model is robot.model and other.data is not robot.data
+    np.testing.assert_allclose(robot.data.mocap_pos[shelf], first.objects["shelf.lower"].pos, atol=1e-12)
+    np.testing.assert_allclose(other.data.mocap_pos[shelf], second.objects["shelf.lower"].pos, atol=1e-12)
+    q = first.start.q[None]
+    assert robot.collisions(q)[0].contacts == task.robot_for(first).collisions(q)[0].contacts
+
+
 def test_hand_made_failures_fail_the_task_predicate():
     task = get_task("bowl_shelve")
     scene = task.scene(2)

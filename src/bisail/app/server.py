@@ -50,7 +50,7 @@ class App:
         self.prior = MotionPrior.load(settings.prior)
         self._policies: dict[str, TaskPolicy | PolicyMixture | None] = {}
         self._models: dict[int, SceneModel] = {}
-        # the task scene models are cached and shared (tasks.base.robot_for): one tab simulates at a time
+        # one tab simulates at a time: the rounds share the two cores (each has its own MuJoCo state, robot_for)
         self.sim = threading.Lock()
         self.tabs: dict[int, object] = {}
         self.server = viser.ViserServer(host=settings.host, port=settings.port, verbose=verbose)

@@ -12,8 +12,9 @@ Absolute poses travel as a ``BimanualPoses``: ``pos (B, N, 2, 3)``, ``rot (B, N,
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, NamedTuple
+from typing import TYPE_CHECKING, NamedTuple, TypeVar
 
+import numpy as np
 import torch
 
 from bisail.core.errors import ShapeError
@@ -39,6 +40,16 @@ class BimanualPoses(NamedTuple):
     pos: torch.Tensor  # (B, N, 2, 3)
     rot: torch.Tensor  # (B, N, 2, 3, 3)
     grip: torch.Tensor  # (B, N, 2)
+
+
+Blend = TypeVar("Blend", np.ndarray, torch.Tensor)
+
+
+def min_jerk(s: Blend) -> Blend:
+    """The minimum-jerk (quintic) blend ``10 s^3 - 15 s^4 + 6 s^5`` on ``s in [0, 1]``: 0 to 1 with zero
+    velocity and acceleration at both ends. The scripted skills' keyframe interpolation and the
+    prior dataset's joint-space motions both use it."""
+    return 10 * s**3 - 15 * s**4 + 6 * s**5
 
 
 def check_motion(motion: torch.Tensor, name: str = "motion") -> torch.Tensor:

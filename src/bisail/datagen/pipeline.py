@@ -14,10 +14,10 @@ import numpy as np
 import torch
 
 from bisail.core.errors import ConfigError, DatasetError
-from bisail.core.motion import BimanualPoses, encode
+from bisail.core.motion import BimanualPoses, encode, min_jerk
 from bisail.datagen.config import DatagenConfig
 from bisail.datagen.dexterity import DexterityMap
-from bisail.datagen.sampling import fibonacci_sphere, quintic, quintic_trajectory, random_rotations
+from bisail.datagen.sampling import fibonacci_sphere, quintic_trajectory, random_rotations
 from bisail.embodiment import DualArm, IKSettings
 from bisail.embodiment.ik import solve_arm
 
@@ -139,8 +139,8 @@ class ChunkGenerator:
         s1, s2 = np.clip(t / tv, 0.0, 1.0), np.clip((t - tv) / (1.0 - tv), 0.0, 1.0)
         two = np.where(
             (t <= tv)[..., None],
-            q0[:, None] + (qv - q0)[:, None] * quintic(s1)[..., None],
-            qv[:, None] + (q1 - qv)[:, None] * quintic(s2)[..., None],
+            q0[:, None] + (qv - q0)[:, None] * min_jerk(s1)[..., None],
+            qv[:, None] + (q1 - qv)[:, None] * min_jerk(s2)[..., None],
         )
         return np.where(via[:, None, None], two, single)
 

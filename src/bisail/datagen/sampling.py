@@ -1,9 +1,11 @@
-"""Point sets and interpolation: Fibonacci spheres, orientation sets and perturbations, quintics."""
+"""Point sets and interpolation: Fibonacci spheres, orientation sets and perturbations, quintic trajectories."""
 
 from __future__ import annotations
 
 import numpy as np
 from scipy.spatial.transform import Rotation
+
+from bisail.core.motion import min_jerk
 
 GOLDEN_ANGLE = np.pi * (3.0 - np.sqrt(5.0))
 
@@ -39,13 +41,7 @@ def random_rotations(n: int, max_angle: float, rng: np.random.Generator) -> np.n
     return Rotation.from_rotvec(axes * rng.uniform(0.0, max_angle, size=(n, 1))).as_matrix()
 
 
-def quintic(s: np.ndarray) -> np.ndarray:
-    """The minimum-jerk blend ``10 s^3 - 15 s^4 + 6 s^5`` on ``s in [0, 1]``: zero velocity and
-    acceleration at both ends."""
-    return s**3 * (10.0 - 15.0 * s + 6.0 * s * s)
-
-
 def quintic_trajectory(q0: np.ndarray, q1: np.ndarray, times: np.ndarray) -> np.ndarray:
     """Joint-space quintic from ``q0 (B, n)`` to ``q1 (B, n)`` at normalised ``times (T,)`` -> ``(B, T, n)``."""
-    blend = quintic(np.asarray(times))[None, :, None]
+    blend = min_jerk(np.asarray(times))[None, :, None]
     return q0[:, None, :] + (q1 - q0)[:, None, :] * blend

@@ -27,10 +27,10 @@ import numpy as np
 import torch
 
 from bisail.core.files import CACHE_BYTES, read_data, write_atomic
-from bisail.core.motion import BimanualPoses, encode
+from bisail.core.motion import BimanualPoses, encode, min_jerk
 from bisail.session.safety import JointTrajectory, Limits, SafetyConfig, SafetyGate, Verdict
 from bisail.tasks import TASKS, get_task
-from bisail.tasks.base import KitchenTask, min_jerk
+from bisail.tasks.base import KitchenTask
 from bisail.tasks.execution import decode_from_start
 from bisail.tasks.scene import Scene
 
@@ -222,7 +222,6 @@ def run_task(name: str, seeds: int, config: SafetyConfig) -> tuple[list[Fault], 
             faults.append(Fault(kind, name, seed, verdict, "table" if kind == "through_table" else None))
         base = trajs[0]
         assert base is not None and verdicts[0].ok
-        robot = task.robot_for(scene)  # the mocap poses of this scene (check_motions may have moved others)
         folded = self_colliding_state(robot, base.q[len(base.q) // 2], base.grip[len(base.q) // 2], limits, rng)
         for kind, traj in joint_faults(base, verdicts[0], limits, rng, folded).items():
             faults.append(Fault(kind, name, seed, gate.check(robot, traj, limits)))

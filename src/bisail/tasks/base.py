@@ -1,30 +1,32 @@
-"""What every kitchen task shares: the ``Task`` contract, scene models, start states, scripted demos,
-execution and the common parts of the success predicate.
+"""What every kitchen task shares: the task contract (``KitchenTask``, an ABC), scene models, start
+states, scripted demos, execution and the common parts of the success predicate.
 
 A task module subclasses ``KitchenTask`` and supplies ``layout`` (the objects, keypoints and regions
-of one seed and variation, and the start end-effector poses) and ``keyframes`` (the scripted skill as
-a few end-effector poses). The base turns those into a MuJoCo scene (fixtures and obstacles as mocap
-bodies, so a new seed moves them without recompiling; held objects as bodies of their gripper), an
-IK-feasible start state, noisy demonstrations, executions and predicates.
+of one seed and variation, and the start end-effector poses), ``keyframes`` (the scripted skill as a
+few end-effector poses) and ``goal_reached``. The base turns those into a MuJoCo scene (fixtures and
+obstacles as mocap bodies, so a new seed moves them without recompiling; held objects as bodies of
+their gripper), an IK-feasible start state, noisy demonstrations, executions and predicates.
 """
 
 from __future__ import annotations
 
+from abc import ABC, abstractmethod
 from dataclasses import dataclass, field
 from functools import lru_cache
-from typing import Any, ClassVar, Literal, Protocol
+from typing import Any, ClassVar, Literal
 
 import mujoco
 import numpy as np
 import torch
 
 from bisail.core.errors import TaskError
-from bisail.core.motion import BimanualPoses, encode
+from bisail.core.motion import BimanualPoses, encode, min_jerk
 from bisail.core.scene import PERSON, HeldPoint, Scene, SceneObject, StartState
 from bisail.embodiment import DualArm
 from bisail.embodiment.build import prefix
 from bisail.embodiment.spec import load_spec
 from bisail.tasks.execution import Execution, track
+from bisail.tasks.predicates import Outcome, grasp_kept, no_collisions
 from bisail.tasks.variations import Variation, load_variations
 
 HORIZON = 16
@@ -57,41 +59,6 @@ class Keyframe:
     grip: np.ndarray
 
 
-@dataclass(frozen=True)
-class Outcome:
-    """A predicate's verdict per motion: ``ok (B,)`` and, per motion, the reasons it failed."""
-
-    ok: np.ndarray
-    reasons: list[list[str]]
-
-    @classmethod
-    def combine(cls, *parts: Outcome) -> Outcome:
-        ok = np.logical_and.reduce([p.ok for p in parts])
-        reasons = [[r for p in parts for r in p.reasons[i]] for i in range(len(ok))]
-        return cls(ok, reasons)
-
-    @classmethod
-    def check(cls, ok: np.ndarray, reason: str) -> Outcome:
-        ok = np.asarray(ok, dtype=bool)
-        return cls(ok, [[] if o else [reason] for o in ok])
-
-
-class Task(Protocol):
-    """The contract every task meets."""
-
-    name: str
-    category: Literal["sym", "asym"]
-    coordination: str
-
-    def scene(self, seed: int, variation: str | None = None) -> Scene: ...
-
-    def demo(self, scene: Scene, rng: np.random.Generator, noise: float = 1.0) -> torch.Tensor: ...
-
-    def execute(self, motion: torch.Tensor, scene: Scene) -> Execution: ...
-
-    def success(self, execution: Execution, scene: Scene) -> Outcome: ...
-
-
 def _quat(rot: np.ndarray) -> list[float]:
     q = np.empty(4)
     mujoco.mju_mat2Quat(q, np.ascontiguousarray(rot, dtype=np.float64).ravel())
@@ -109,13 +76,9 @@ def yaw_rotation(yaw: float) -> np.ndarray:
     return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
 
 
-def min_jerk(s: np.ndarray) -> np.ndarray:
-    """The quintic ``10 s^3 - 15 s^4 + 6 s^5``: 0 to 1 with zero velocity and acceleration at both ends."""
-    return 10 * s**3 - 15 * s**4 + 6 * s**5
-
-
-class KitchenTask:
-    """Base of the six tasks (see the module docstring)."""
+class KitchenTask(ABC):
+    """The contract every task meets and what the six share (see the module docstring): a task
+    supplies ``layout``, ``keyframes`` and ``goal_reached``."""
 
     name: ClassVar[str]
     category: ClassVar[Literal["sym", "asym"]]
@@ -139,16 +102,18 @@ class KitchenTask:
 
     # -- to be supplied by each task ----------------------------------------------------------
 
+    @abstractmethod
     def layout(self, rng: np.random.Generator, changes: dict[str, Any]) -> Layout:
-        raise NotImplementedError
+        """Object poses, keypoints, regions and the start pose of one seed under a variation's changes."""
 
+    @abstractmethod
     def keyframes(self, scene: Scene, rng: np.random.Generator, noise: float, plan: dict[str, Any]) -> list[Keyframe]:
         """The scripted skill (after the start pose, which is implied); ``plan`` holds a variation's
         hand-made adaptation (e.g. another goal), empty for the nominal skill."""
-        raise NotImplementedError
 
+    @abstractmethod
     def goal_reached(self, execution: Execution, scene: Scene) -> Outcome:
-        raise NotImplementedError
+        """The task's own goal on executed motions (``success`` adds contacts, coordination, tracking)."""
 
     # -- scenes --------------------------------------------------------------------------------
 
@@ -181,9 +146,10 @@ class KitchenTask:
         )
 
     def robot_for(self, layout: Layout | Scene) -> DualArm:
-        """The scene model for this layout's set of objects (cached by shapes; poses set here)."""
+        """The scene model for this layout's set of objects, with the layout's object poses set: the
+        compiled model is cached by shapes and shared; the state is this call's own (``DualArm.fork``)."""
         signature = tuple(_signature(o) for o in layout.objects.values())
-        robot = _scene_robot(self.embodiment, signature, self.allowed_contacts)
+        robot = _scene_robot(self.embodiment, signature, self.allowed_contacts).fork()
         for obj in layout.objects.values():
             if obj.holder is not None:
                 continue
@@ -282,38 +248,6 @@ def interpolate_keyframes(frames: list[Keyframe], steps: int = HORIZON) -> torch
     return encode(poses).float()
 
 
-def no_collisions(execution: Execution) -> Outcome:
-    """No penetrating contact of any class (self, inter-arm, with the scene) at any tracked state."""
-    reasons = []
-    for found in execution.contacts:
-        reasons.append([f"{kind} contact {a} - {b} at state {t}" for t, kind, a, b, _ in found[:1]])
-    return Outcome(np.array([not r for r in reasons]), reasons)
-
-
-def holder_still(execution: Execution, scene: Scene, tol: float = 0.01) -> Outcome:
-    """Asym tasks: the holding (left) hand stays within ``tol`` of its start."""
-    moved = np.linalg.norm(execution.pos[:, :, 0] - scene.start.pos[0], axis=-1).max(axis=1)
-    return Outcome.check(moved < tol, "the holding hand moved")
-
-
-def grasp_kept(execution: Execution, scene: Scene, pos_tol: float = 0.01, rot_tol: float = 0.05) -> Outcome:
-    """Sym tasks: the right gripper's pose seen from the left stays the start's (1 cm, 0.05 rad)."""
-    rel0_rot = scene.start.rot[0].T @ scene.start.rot[1]
-    rel0_pos = scene.start.rot[0].T @ (scene.start.pos[1] - scene.start.pos[0])
-    rot_l, rot_r = execution.rot[:, :, 0], execution.rot[:, :, 1]
-    rel_pos = np.einsum("btji,btj->bti", rot_l, execution.pos[:, :, 1] - execution.pos[:, :, 0])
-    rel_rot = np.swapaxes(rot_l, -1, -2) @ rot_r
-    pos_dev = np.linalg.norm(rel_pos - rel0_pos, axis=-1).max(axis=1)
-    cos = (np.trace(rel0_rot.T @ rel_rot, axis1=-2, axis2=-1) - 1) / 2
-    rot_dev = np.arccos(np.clip(cos, -1, 1)).max(axis=1)
-    ok = (pos_dev <= pos_tol) & (rot_dev <= rot_tol)
-    reasons = [
-        [] if o else [f"dropped: grippers moved {p * 100:.1f} cm / {r:.2f} rad apart"]
-        for o, p, r in zip(ok, pos_dev, rot_dev, strict=True)
-    ]
-    return Outcome(ok, reasons)
-
-
 def _signature(o: SceneObject) -> tuple:
     grasp = None if o.grasp is None else np.asarray(o.grasp, dtype=np.float64).round(6).tobytes()
     return (o.name, o.shape, tuple(np.round(o.size, 6)), o.role, o.holder, grasp, tuple(o.rgba))
@@ -325,7 +259,8 @@ def _grasp(raw: bytes | None) -> np.ndarray | None:
 
 @lru_cache(maxsize=32)
 def _scene_robot(embodiment: str, signature: tuple, allowed: tuple[tuple[str, str], ...]) -> DualArm:
-    """A ``DualArm`` with the scene's objects added (one per embodiment and set of object shapes)."""
+    """A ``DualArm`` with the scene's objects added (one per embodiment and set of object shapes): a
+    shared template that nobody changes (``robot_for`` hands out forks of it)."""
     spec = load_spec(embodiment)
     objects = [
         SceneObject(name, shape, size, np.zeros(3), 0.0, rgba, role, holder, _grasp(g))

@@ -13,8 +13,9 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from bisail.tasks.base import Keyframe, KitchenTask, Outcome
+from bisail.tasks.base import Keyframe, KitchenTask
 from bisail.tasks.execution import Execution
+from bisail.tasks.predicates import Outcome
 from bisail.tasks.scene import Scene
 
 RELEASE = 0.005  # the object is set down this far above its goal surface

@@ -14,11 +14,11 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from bisail.tasks.base import Keyframe, KitchenTask, Layout, Outcome, holder_still
+from bisail.tasks.base import Keyframe, KitchenTask, Layout
 from bisail.tasks.carry import object_in_hand
 from bisail.tasks.execution import Execution
 from bisail.tasks.layout import DOWN, add_obstacles, held_point
-from bisail.tasks.predicates import intent_holds
+from bisail.tasks.predicates import Outcome, holder_still, intent_holds
 from bisail.tasks.scene import Scene, SceneObject
 
 CERAMIC, SPONGE = (0.93, 0.93, 0.88, 1.0), (0.95, 0.8, 0.2, 1.0)

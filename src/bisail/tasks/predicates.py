@@ -1,4 +1,6 @@
-"""Ground-truth intent predicates on an executed trajectory (for Intent Alignment).
+"""Ground-truth predicates on an executed trajectory: the parts of a task's success every task shares
+(``Outcome``, no collisions, the holding hand still, the grasp kept), and the intent predicates (for
+Intent Alignment).
 
 Written independently of the reward primitives (``bisail.reasoning.rewards``): they read the
 *executed* trajectory (tracked joints, achieved poses, MuJoCo contacts), in numpy, and say yes or no.
@@ -8,6 +10,7 @@ A predicate is data: ``{"kind": ..., args}``; ``all`` combines several.
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -15,6 +18,58 @@ import numpy as np
 from bisail.core.errors import TaskError
 from bisail.tasks.execution import Execution
 from bisail.tasks.scene import Scene
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """A predicate's verdict per motion: ``ok (B,)`` and, per motion, the reasons it failed."""
+
+    ok: np.ndarray
+    reasons: list[list[str]]
+
+    @classmethod
+    def combine(cls, *parts: Outcome) -> Outcome:
+        ok = np.logical_and.reduce([p.ok for p in parts])
+        reasons = [[r for p in parts for r in p.reasons[i]] for i in range(len(ok))]
+        return cls(ok, reasons)
+
+    @classmethod
+    def check(cls, ok: np.ndarray, reason: str) -> Outcome:
+        ok = np.asarray(ok, dtype=bool)
+        return cls(ok, [[] if o else [reason] for o in ok])
+
+
+def no_collisions(execution: Execution) -> Outcome:
+    """No penetrating contact of any class (self, inter-arm, with the scene) at any tracked state."""
+    reasons = []
+    for found in execution.contacts:
+        reasons.append([f"{kind} contact {a} - {b} at state {t}" for t, kind, a, b, _ in found[:1]])
+    return Outcome(np.array([not r for r in reasons]), reasons)
+
+
+def holder_still(execution: Execution, scene: Scene, tol: float = 0.01) -> Outcome:
+    """Asym tasks: the holding (left) hand stays within ``tol`` of its start."""
+    moved = np.linalg.norm(execution.pos[:, :, 0] - scene.start.pos[0], axis=-1).max(axis=1)
+    return Outcome.check(moved < tol, "the holding hand moved")
+
+
+def grasp_kept(execution: Execution, scene: Scene, pos_tol: float = 0.01, rot_tol: float = 0.05) -> Outcome:
+    """Sym tasks: the right gripper's pose seen from the left stays the start's (1 cm, 0.05 rad)."""
+    rel0_rot = scene.start.rot[0].T @ scene.start.rot[1]
+    rel0_pos = scene.start.rot[0].T @ (scene.start.pos[1] - scene.start.pos[0])
+    rot_l, rot_r = execution.rot[:, :, 0], execution.rot[:, :, 1]
+    rel_pos = np.einsum("btji,btj->bti", rot_l, execution.pos[:, :, 1] - execution.pos[:, :, 0])
+    rel_rot = np.swapaxes(rot_l, -1, -2) @ rot_r
+    pos_dev = np.linalg.norm(rel_pos - rel0_pos, axis=-1).max(axis=1)
+    cos = (np.trace(rel0_rot.T @ rel_rot, axis1=-2, axis2=-1) - 1) / 2
+    rot_dev = np.arccos(np.clip(cos, -1, 1)).max(axis=1)
+    ok = (pos_dev <= pos_tol) & (rot_dev <= rot_tol)
+    reasons = [
+        [] if o else [f"dropped: grippers moved {p * 100:.1f} cm / {r:.2f} rad apart"]
+        for o, p, r in zip(ok, pos_dev, rot_dev, strict=True)
+    ]
+    return Outcome(ok, reasons)
+
 
 _Check = Callable[[Execution, Scene, dict[str, Any], Execution | None], np.ndarray]
 _CHECKS: dict[str, _Check] = {}

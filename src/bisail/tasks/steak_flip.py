@@ -19,11 +19,11 @@ import numpy as np
 import torch
 
 from bisail.core.rotations import so3_exp
-from bisail.tasks.base import Keyframe, KitchenTask, Layout, Outcome, holder_still
+from bisail.tasks.base import Keyframe, KitchenTask, Layout
 from bisail.tasks.execution import Execution
 from bisail.tasks.layout import SIDE_APPROACH, add_obstacles, held_point, holding
 from bisail.tasks.physics import FreeObject, simulate
-from bisail.tasks.predicates import intent_holds
+from bisail.tasks.predicates import Outcome, holder_still, intent_holds
 from bisail.tasks.scene import Scene
 
 IRON, WOOD, STEEL, MEAT = (0.2, 0.2, 0.22, 1.0), (0.6, 0.45, 0.3, 1.0), (0.75, 0.75, 0.78, 1.0), (0.55, 0.22, 0.18, 1.0)

@@ -14,10 +14,10 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from bisail.tasks.base import Keyframe, KitchenTask, Layout, Outcome, holder_still
+from bisail.tasks.base import Keyframe, KitchenTask, Layout
 from bisail.tasks.execution import Execution
 from bisail.tasks.layout import DOWN, SIDE_APPROACH, add_obstacles, held_point, holding
-from bisail.tasks.predicates import intent_holds
+from bisail.tasks.predicates import Outcome, holder_still, intent_holds
 from bisail.tasks.scene import Scene
 
 IRON, FOOD, WOOD = (0.2, 0.2, 0.22, 1.0), (0.85, 0.65, 0.3, 1.0), (0.6, 0.45, 0.3, 1.0)

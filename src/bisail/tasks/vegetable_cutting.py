@@ -14,11 +14,11 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from bisail.tasks.base import Keyframe, KitchenTask, Layout, Outcome, holder_still
+from bisail.tasks.base import Keyframe, KitchenTask, Layout
 from bisail.tasks.carry import object_in_hand
 from bisail.tasks.execution import Execution
 from bisail.tasks.layout import DOWN, add_obstacles, held_point
-from bisail.tasks.predicates import intent_holds
+from bisail.tasks.predicates import Outcome, holder_still, intent_holds
 from bisail.tasks.scene import Scene, SceneObject
 
 WOOD, CARROT, STEEL = (0.75, 0.6, 0.4, 1.0), (0.95, 0.5, 0.1, 1.0), (0.8, 0.8, 0.85, 1.0)
