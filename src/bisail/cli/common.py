@@ -36,6 +36,17 @@ console = Console(soft_wrap=True)
 RobotArg = Annotated[str, typer.Argument(help="A built-in embodiment (aloha, dual_panda) or a robot YAML/JSON file.")]
 
 
+# Where the shipped models live (relative to the working directory, as every --prior / --policy default is).
+PRIOR = Path("models/aloha-prior")
+ENCODER = Path("models/aloha-motion-encoder")
+POLICIES = Path("models/policies")  # a task's policy is POLICIES / <task> (and its broad expert below it)
+
+
+def policy_dir(task: str) -> Path:
+    """The folder of ``task``'s shipped policy."""
+    return POLICIES / task
+
+
 # Seeds go to numpy (any size) and torch (64 bits); a seed plus a round number must stay in range.
 MAX_SEED = 2**63 - 1
 

@@ -9,7 +9,7 @@ from typing import Annotated
 import typer
 from rich.table import Table
 
-from bisail.cli.common import JsonOpt, bench_app, console, progress_bar, write_json
+from bisail.cli.common import PRIOR, JsonOpt, bench_app, console, progress_bar, write_json
 from bisail.cli.modulate import PolicyOpt, PriorOpt, SetOpt, TaskOpt, _advance, _config, _models
 from bisail.core.files import check_output
 
@@ -25,7 +25,7 @@ def bench_e2e_cmd(
     methods: Annotated[str | None, typer.Option(help="Comma-separated rows of bisail,dp,idmp,dsrl,lang.")] = None,
     variations: Annotated[str | None, typer.Option(help="Comma-separated variations of one task.")] = None,
     retries: Annotated[int, typer.Option(min=0, max=10, help="Reflection rounds after the first.")] = 2,
-    prior: PriorOpt = Path("models/aloha-prior"),
+    prior: PriorOpt = PRIOR,
     policy: PolicyOpt = "auto",
     lang_policy: Annotated[
         str,

@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from bisail.cli.common import MAX_SEED, console, finite, progress_bar, train_app
+from bisail.cli.common import MAX_SEED, PRIOR, console, finite, progress_bar, train_app
 from bisail.cli.tasks import TaskArg, fit_policy, policy_prior, policy_split, policy_train_config
 from bisail.core.files import check_output
 
@@ -15,9 +15,7 @@ from bisail.core.files import check_output
 @train_app.command("lang-policy")
 def train_lang_policy_cmd(
     task: TaskArg,
-    prior: Annotated[Path, typer.Option(help="The motion prior whose normaliser and schedule to share.")] = Path(
-        "models/aloha-prior"
-    ),
+    prior: Annotated[Path, typer.Option(help="The motion prior whose normaliser and schedule to share.")] = PRIOR,
     demos: Annotated[
         Path | None, typer.Option(help="Language demo dataset (default data/lang-demos/TASK.zarr; made if missing).")
     ] = None,

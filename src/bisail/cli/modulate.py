@@ -11,7 +11,7 @@ import typer
 from rich.markup import escape
 from rich.table import Table
 
-from bisail.cli.common import MAX_SEED, JsonOpt, app, bench_app, console, progress_bar, write_json
+from bisail.cli.common import MAX_SEED, PRIOR, JsonOpt, app, bench_app, console, policy_dir, progress_bar, write_json
 from bisail.cli.safety import DurationOpt
 from bisail.core.files import check_output
 
@@ -33,7 +33,7 @@ def _models(task: str, prior: Path, policy: str):
 
     base = MotionPrior.load(prior)
     default = policy in ("auto", "nominal")
-    path = Path("models/policies") / task if default else None if policy == "none" else Path(policy)
+    path = policy_dir(task) if default else None if policy == "none" else Path(policy)
     if path is None or (default and not (path / "config.json").is_file()):
         if default:
             console.print(f"[yellow]no task policy for {task} in {path}: composing the prior and the coordination "
@@ -82,7 +82,7 @@ def adapt_cmd(
     base_url: Annotated[str | None, typer.Option(help="LLM endpoint (or BISAIL_LLM_BASE_URL).")] = None,
     retries: Annotated[int, typer.Option(min=0, help="Reflection rounds after the first, with --feedback.")] = 3,
     fallback: Annotated[bool, typer.Option(help="Unusable LLM replies: answer offline (else fail).")] = True,
-    prior: PriorOpt = Path("models/aloha-prior"),
+    prior: PriorOpt = PRIOR,
     policy: PolicyOpt = "auto",
     out: Annotated[Path, typer.Option(help="Folder for the video, the plot and report.json.")] = Path("out/adapt"),
     video: Annotated[bool, typer.Option(help="Render original vs adapted (headless MuJoCo).")] = True,
@@ -241,7 +241,7 @@ def bench_modulation_cmd(
     trials: Annotated[int | None, typer.Option(min=1, help="Override the trials per objective.")] = None,
     methods: Annotated[str | None, typer.Option(help="Comma-separated rows (default: all).")] = None,
     variations: Annotated[str | None, typer.Option(help="Comma-separated objectives (default: all).")] = None,
-    prior: PriorOpt = Path("models/aloha-prior"),
+    prior: PriorOpt = PRIOR,
     policy: PolicyOpt = "auto",
     work: Annotated[Path, typer.Option(help="Per-unit results (resumable).")] = Path("runs/bench-modulation"),
     overrides: SetOpt = None,

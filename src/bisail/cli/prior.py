@@ -10,7 +10,9 @@ import typer
 from rich.table import Table
 
 from bisail.cli.common import (
+    ENCODER,
     MAX_SEED,
+    PRIOR,
     JsonOpt,
     bench_app,
     console,
@@ -27,8 +29,8 @@ from bisail.core.files import check_output, write_atomic
 @bench_app.command("prior")
 def bench_prior_cmd(
     data: Annotated[Path, typer.Option(help="Dataset: training data and held-out motions.")] = Path("data/aloha.zarr"),
-    encoder: Annotated[Path, typer.Option(help="Motion encoder for FID.")] = Path("models/aloha-motion-encoder"),
-    checkpoint: Annotated[Path | None, typer.Option(help="Also score this prior.")] = Path("models/aloha-prior"),
+    encoder: Annotated[Path, typer.Option(help="Motion encoder for FID.")] = ENCODER,
+    checkpoint: Annotated[Path | None, typer.Option(help="Also score this prior.")] = PRIOR,
     quick: Annotated[bool, typer.Option(help="200 steps, 100k motions, 2 sizes x 2 depths (minutes here).")] = False,
     variants: Annotated[bool, typer.Option(help="Train the Table II rows and the size trade-off.")] = True,
     steps: Annotated[int | None, typer.Option(min=1, help="Override the mode's training steps.")] = None,
@@ -107,7 +109,7 @@ def bench_prior_cmd(
 
 @prior_app.command("sample")
 def prior_sample_cmd(
-    checkpoint: Annotated[Path, typer.Option(help="A prior trained by 'train prior'.")] = Path("models/aloha-prior"),
+    checkpoint: Annotated[Path, typer.Option(help="A prior trained by 'train prior'.")] = PRIOR,
     n: Annotated[int, typer.Option("--n", min=1, max=100_000, help="Motions to sample.")] = 32,
     seed: Annotated[int, typer.Option(min=0, max=MAX_SEED, help="Seed of the initial noise.")] = 0,
     out: Annotated[Path | None, typer.Option(help="Also write the motions (N, 16, 20) as .npy.")] = None,
@@ -149,7 +151,7 @@ def prior_sample_cmd(
 
 @prior_app.command("plot")
 def prior_plot_cmd(
-    checkpoint: Annotated[Path, typer.Option(help="A prior trained by 'train prior'.")] = Path("models/aloha-prior"),
+    checkpoint: Annotated[Path, typer.Option(help="A prior trained by 'train prior'.")] = PRIOR,
     data: Annotated[Path, typer.Option(help="Its dataset (held-out motions, start poses).")] = Path("data/aloha.zarr"),
     out: Annotated[Path, typer.Option(help="PNG to write.")] = Path("docs/aloha-prior.png"),
     n: Annotated[int, typer.Option("--n", min=10, help="Motions per side of the PCA.")] = 2000,
@@ -173,7 +175,7 @@ def prior_plot_cmd(
 @train_app.command("prior")
 def train_prior_cmd(
     data: Annotated[Path, typer.Option("--data", help="A dataset from 'datagen run'.")] = Path("data/aloha.zarr"),
-    out: Annotated[Path, typer.Option("--out", help="Checkpoint folder.")] = Path("models/aloha-prior"),
+    out: Annotated[Path, typer.Option("--out", help="Checkpoint folder.")] = PRIOR,
     steps: Annotated[int, typer.Option(min=1, help="Optimizer steps.")] = 100_000,
     batch: Annotated[int, typer.Option(min=2, help="Batch size.")] = 256,
     lr: Annotated[
@@ -239,7 +241,7 @@ def train_prior_cmd(
 @train_app.command("encoder")
 def train_encoder_cmd(
     data: Annotated[Path, typer.Option("--data", help="A dataset from 'datagen run'.")] = Path("data/aloha.zarr"),
-    out: Annotated[Path, typer.Option("--out", help="Checkpoint folder.")] = Path("models/aloha-motion-encoder"),
+    out: Annotated[Path, typer.Option("--out", help="Checkpoint folder.")] = ENCODER,
     steps: Annotated[int, typer.Option(min=1, help="Optimizer steps.")] = 3000,
     batch: Annotated[int, typer.Option(min=2, help="Batch size.")] = 512,
     limit: Annotated[int | None, typer.Option(min=1, help="Train on at most this many motions.")] = None,

@@ -10,7 +10,18 @@ import typer
 from rich.markup import escape
 from rich.table import Table
 
-from bisail.cli.common import MAX_SEED, JsonOpt, app, bench_app, console, finite, progress_bar, write_json
+from bisail.cli.common import (
+    MAX_SEED,
+    POLICIES,
+    PRIOR,
+    JsonOpt,
+    app,
+    bench_app,
+    console,
+    finite,
+    progress_bar,
+    write_json,
+)
 from bisail.core.files import CACHE_BYTES, check_output
 
 DurationOpt = Annotated[
@@ -30,12 +41,10 @@ def bench_safety_cmd(
         bool,
         typer.Option(help="Instead: the gate on BMM's adapted motions of every annotated objective (seeds 0..N-1)."),
     ] = False,
-    prior: Annotated[Path, typer.Option(help="With --adapted: the motion prior checkpoint.")] = Path(
-        "models/aloha-prior"
-    ),
-    policies: Annotated[Path, typer.Option(help="With --adapted: a folder of task policies (one per task).")] = Path(
-        "models/policies"
-    ),
+    prior: Annotated[Path, typer.Option(help="With --adapted: the motion prior checkpoint.")] = PRIOR,
+    policies: Annotated[
+        Path, typer.Option(help="With --adapted: a folder of task policies (one per task).")
+    ] = POLICIES,
     work: Annotated[
         Path | None, typer.Option(help="With --adapted: cache the adaptations here (they do not depend on the gate).")
     ] = None,

@@ -9,7 +9,18 @@ import numpy as np
 import typer
 from rich.table import Table
 
-from bisail.cli.common import MAX_SEED, JsonOpt, console, finite, progress_bar, task_app, train_app, write_json
+from bisail.cli.common import (
+    MAX_SEED,
+    PRIOR,
+    JsonOpt,
+    console,
+    finite,
+    policy_dir,
+    progress_bar,
+    task_app,
+    train_app,
+    write_json,
+)
 from bisail.core.files import check_output
 
 TaskArg = Annotated[str, typer.Argument(help="A task name (see 'bisail task list').")]
@@ -127,9 +138,9 @@ def task_eval(
     if policy not in ("auto", "none") and len(names) != 1:
         raise TaskError("--policy PATH scores one task's policy: name the task too")
     policies = {
-        n: (Path(policy) if policy not in ("auto", "none") else Path("models/policies") / n)
+        n: (Path(policy) if policy not in ("auto", "none") else policy_dir(n))
         for n in names
-        if policy != "none" and (policy != "auto" or (Path("models/policies") / n / "config.json").is_file())
+        if policy != "none" and (policy != "auto" or (policy_dir(n) / "config.json").is_file())
     }
     loaded = {n: TaskPolicy.load(path) for n, path in policies.items()}  # a bad checkpoint fails before any work
     skills = {n: _policy_skill(loaded[n], path) for n, path in policies.items()}
@@ -236,9 +247,7 @@ def fit_policy(trainer, steps: int, resume: bool, start: str) -> tuple[int, floa
 @train_app.command("policy")
 def train_policy_cmd(
     task: TaskArg,
-    prior: Annotated[Path, typer.Option(help="The motion prior whose normaliser and schedule to share.")] = Path(
-        "models/aloha-prior"
-    ),
+    prior: Annotated[Path, typer.Option(help="The motion prior whose normaliser and schedule to share.")] = PRIOR,
     demos: Annotated[
         Path | None, typer.Option(help="Demo dataset (default data/demos/TASK.zarr; made if missing).")
     ] = None,
@@ -279,7 +288,7 @@ def train_policy_cmd(
     from bisail.tasks.demos import generate_demos, load_demos, save_demos
 
     t = get_task(task)
-    out = check_output(out or Path("models/policies") / task, "--out", "folder")
+    out = check_output(out or policy_dir(task), "--out", "folder")
     if mixture_share is not None and (out.name != "broad" or not (out.parent / "config.json").is_file()):
         raise CheckpointError(f"--out {out}: a broad expert goes in the nominal policy's folder/broad "
                               "(e.g. models/policies/TASK/broad, beside a trained models/policies/TASK)")  # fmt: skip

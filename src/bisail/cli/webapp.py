@@ -8,7 +8,7 @@ from typing import Annotated
 
 import typer
 
-from bisail.cli.common import MAX_SEED, app, console
+from bisail.cli.common import MAX_SEED, POLICIES, PRIOR, app, console
 from bisail.cli.modulate import PriorOpt, SetOpt, _config
 from bisail.cli.reasoning import BackendOpt, BaseUrlOpt, ModelOpt, make_backend
 
@@ -23,10 +23,8 @@ def app_cmd(
     base_url: BaseUrlOpt = None,
     host: Annotated[str, typer.Option(help="Address to listen on (0.0.0.0: every interface).")] = "127.0.0.1",
     port: Annotated[int, typer.Option(min=1, max=65535, help="Port (the next free one if taken).")] = 8080,
-    prior: PriorOpt = Path("models/aloha-prior"),
-    policies: Annotated[Path, typer.Option(help="Folder of task policies (<folder>/<task>).")] = Path(
-        "models/policies"
-    ),
+    prior: PriorOpt = PRIOR,
+    policies: Annotated[Path, typer.Option(help="Folder of task policies (<folder>/<task>).")] = POLICIES,
     overrides: SetOpt = None,
 ) -> None:
     """Start the web app and print its URL: the scene in 3D, a feedback box, each round's reasoning,
