@@ -71,6 +71,8 @@ class ArmChain:
             names = ", ".join(model.joint(j).name for j in sorted(missing))
             raise EmbodimentError(f"arm joints {names} do not move the end-effector site")
         self._links = tuple(links)
+        # per joint, the axis' cross-product matrix K and K^2 (Rodrigues), computed once
+        self._skew = {k: _skew(axis) for link in links for k, _, axis, _, _ in link.joints}
         self._site_pos = model.site_pos[site_id].copy()
         self._site_rot = _quat_to_mat(model.site_quat[site_id])
 
@@ -87,7 +89,7 @@ class ArmChain:
                 world_axis = rot @ axis  # (B, 3)
                 if jtype == mujoco.mjtJoint.mjJNT_HINGE:
                     world_anchor = pos + rot @ anchor
-                    rot = rot @ _axis_angle(axis, angle)
+                    rot = rot @ _axis_angle(self._skew[k], angle)
                     pos = world_anchor - rot @ anchor
                 else:
                     world_anchor = pos
@@ -100,7 +102,7 @@ class ArmChain:
         jac = np.zeros((batch, 6, self.n))
         for k in range(self.n):
             if kinds[k] == mujoco.mjtJoint.mjJNT_HINGE:
-                jac[:, :3, k] = np.cross(axes[k], site_pos - anchors[k])
+                jac[:, :3, k] = _cross(axes[k], site_pos - anchors[k])
                 jac[:, 3:, k] = axes[k]
             else:
                 jac[:, :3, k] = axes[k]
@@ -118,11 +120,29 @@ class ArmChain:
         return pos, rot, jac
 
 
-def _axis_angle(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
-    """Rotations ``(B, 3, 3)`` about a fixed unit ``axis (3,)`` by ``angle (B,)`` (Rodrigues)."""
+def _skew(axis: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The cross-product matrix ``K`` of a unit ``axis (3,)`` and ``K @ K``."""
     k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    return k, k @ k
+
+
+_EYE3 = np.eye(3)
+
+
+def _axis_angle(skew: tuple[np.ndarray, np.ndarray], angle: np.ndarray) -> np.ndarray:
+    """Rotations ``(B, 3, 3)`` about a fixed unit axis (its ``_skew``) by ``angle (B,)`` (Rodrigues)."""
+    k, kk = skew
     s, c = np.sin(angle)[:, None, None], np.cos(angle)[:, None, None]
-    return np.eye(3) + s * k + (1 - c) * (k @ k)
+    return _EYE3 + s * k + (1 - c) * kk
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise ``a x b`` of ``(B, 3)`` arrays, the products ``np.cross`` forms (without its axis handling)."""
+    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
+    out[:, 0] = a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1]
+    out[:, 1] = a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2]
+    out[:, 2] = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
+    return out
 
 
 def manipulability(jac: np.ndarray) -> np.ndarray:
