@@ -17,7 +17,7 @@ from bisail.diffusion.policy import TaskPolicy
 from bisail.diffusion.schedule import ScheduleConfig
 from bisail.modulation import METHODS, LevelSampler, ModulationConfig, adapt, coordination_energy, method_config
 from bisail.modulation.energies import coordination_residual
-from bisail.modulation.search import INVALID, diffusion_mutation, search
+from bisail.modulation.search import INVALID, DiffusionMutation, search
 from bisail.reasoning.objective import Objective
 from bisail.reasoning.rewards import objective_reward
 from tinymodels import MODELS, tiny_normalizer, tiny_policy, tiny_prior
@@ -63,8 +63,8 @@ def test_the_search_climbs_a_known_reward_monotonically_in_expectation():
     config = ModulationConfig(population=32, iterations=4, mu=2, mu_final=None, zeta=3.0)
     gen = torch.Generator().manual_seed(0)
     sampler = LevelSampler(schedule, _gaussian_score(schedule, torch.zeros(1), torch.full((1,), 4.0)), 10, 4, 0.3, gen)
-    mutate = lambda x, r, k: diffusion_mutation(x, r, sampler, config, k, gen)  # noqa: E731
-    runs = [search(2 * torch.randn(32, 1, 1, generator=gen), lambda x: -((x[:, 0, 0] - 1.5) ** 2), mutate, 4)[2]
+    mutation = DiffusionMutation(sampler, config, gen)
+    runs = [search(2 * torch.randn(32, 1, 1, generator=gen), lambda x: -((x[:, 0, 0] - 1.5) ** 2), mutation, 4)[2]
             for _ in range(200)]  # fmt: skip
     mean = np.array([[h["mean"] for h in run] for run in runs]).mean(0)
     best = np.array([[h["best"] for h in run] for run in runs]).mean(0)

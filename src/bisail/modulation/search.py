@@ -435,49 +435,118 @@ def elite_rows(
     return torch.cat(picks)
 
 
-def diffusion_mutation(
-    x: torch.Tensor,
-    r: torch.Tensor,
-    sampler: LevelSampler,
-    config: ModulationConfig,
-    k: int,
-    gen: torch.Generator,
-    groups: tuple[tuple[int, int], ...] | None = None,
-) -> torch.Tensor:
-    """Alg. 1 lines 4-16: resample ``M`` elites from ``softmax(zeta R)``, forward-diffuse them to level
-    ``steps - mu``, denoise with ``sampler``. ``x (M, ...)``, ``r (M,)`` -> the next population."""
-    elites = x[elite_rows(r, config.zeta, gen, groups)]
-    start = config.sample_steps - config.mu_at(k)
-    with torch.no_grad():
-        noised = sampler.schedule.noise_to_level(elites, start, gen, config.sample_steps)
-    return sampler.denoise(noised, start)
+class Mutation(Protocol):
+    """One round of a search: the population ``x (M, 16, 20)`` (normalised) with its scores ``r (M,)``
+    at round ``k`` -> the next population."""
+
+    def mutate(self, x: torch.Tensor, r: torch.Tensor, k: int) -> torch.Tensor: ...
 
 
-def gaussian_mutation(x: torch.Tensor, r: torch.Tensor, config: ModulationConfig, gen: torch.Generator) -> torch.Tensor:
-    """CEM (a diagonal Gaussian refitted to the top ``cem_elites``) or MPPI (the reward-weighted mean
-    plus ``mppi_sigma`` noise): the baselines' mutations, in the normalised space."""
-    noise = torch.randn(x.shape, generator=gen, dtype=x.dtype)
-    if config.search == "cem":
-        top = x[torch.topk(r, max(2, round(config.cem_elites * len(x)))).indices]
-        return top.mean(0) + top.std(0).clamp_min(config.mppi_sigma * 0.1) * noise
-    w = torch.softmax(config.zeta * _standardised(r), dim=0).reshape(-1, *([1] * (x.ndim - 1)))
-    return (w * x).sum(0) + config.mppi_sigma * noise
+@dataclass
+class DiffusionMutation:
+    """Alg. 1 lines 4-16: resample ``M`` elites from ``softmax(zeta R)`` (per expert's rows with
+    ``groups``), forward-diffuse them to level ``steps - mu_k``, denoise with ``sampler``."""
+
+    sampler: LevelSampler
+    config: ModulationConfig
+    gen: torch.Generator
+    groups: tuple[tuple[int, int], ...] | None = None
+
+    def mutate(self, x: torch.Tensor, r: torch.Tensor, k: int) -> torch.Tensor:
+        elites = x[elite_rows(r, self.config.zeta, self.gen, self.groups)]
+        start = self.config.sample_steps - self.config.mu_at(k)
+        with torch.no_grad():
+            noised = self.sampler.schedule.noise_to_level(elites, start, self.gen, self.config.sample_steps)
+        return self.sampler.denoise(noised, start)
+
+
+@dataclass
+class CEMMutation:
+    """The CEM baseline: a diagonal Gaussian refitted to the top ``cem_elites`` share, sampled anew."""
+
+    config: ModulationConfig
+    gen: torch.Generator
+
+    def mutate(self, x: torch.Tensor, r: torch.Tensor, k: int) -> torch.Tensor:
+        noise = torch.randn(x.shape, generator=self.gen, dtype=x.dtype)
+        top = x[torch.topk(r, max(2, round(self.config.cem_elites * len(x)))).indices]
+        return top.mean(0) + top.std(0).clamp_min(self.config.mppi_sigma * 0.1) * noise
+
+
+@dataclass
+class MPPIMutation:
+    """The MPPI baseline: the ``softmax(zeta R)``-weighted mean plus ``mppi_sigma`` noise."""
+
+    config: ModulationConfig
+    gen: torch.Generator
+
+    def mutate(self, x: torch.Tensor, r: torch.Tensor, k: int) -> torch.Tensor:
+        noise = torch.randn(x.shape, generator=self.gen, dtype=x.dtype)
+        w = torch.softmax(self.config.zeta * _standardised(r), dim=0).reshape(-1, *([1] * (x.ndim - 1)))
+        return (w * x).sum(0) + self.config.mppi_sigma * noise
+
+
+@dataclass
+class Held:
+    """A mutation whose populations keep the arm a ``uni_*`` category does not adapt (``Modulator.hold``)."""
+
+    inner: Mutation
+    hold: Callable[[torch.Tensor], torch.Tensor]
+
+    def mutate(self, x: torch.Tensor, r: torch.Tensor, k: int) -> torch.Tensor:
+        return self.hold(self.inner.mutate(x, r, k))
+
+
+def mutation_for(mod: Modulator, sampler: LevelSampler) -> Mutation:
+    """The mutation of ``mod.config.search`` (``diffusion``, ``cem`` or ``mppi``; ``posthoc`` has none)."""
+    cfg = mod.config
+    if cfg.search == "diffusion":
+        inner: Mutation = DiffusionMutation(sampler, cfg, mod.gen, mod.expert_rows if mod.experts else None)
+    elif cfg.search == "cem":
+        inner = CEMMutation(cfg, mod.gen)
+    elif cfg.search == "mppi":
+        inner = MPPIMutation(cfg, mod.gen)
+    else:
+        raise ConfigError(f"modulation: search {cfg.search!r} has no mutation")
+    return Held(inner, mod.hold)
+
+
+def first_population(mod: Modulator, sampler: LevelSampler) -> torch.Tensor:
+    """The search's first ``M`` motions (normalised), as ``config.first`` says: prior samples, the
+    composition from noise, the original motion re-noised and denoised, or half of it and half prior."""
+    cfg = mod.config
+    if cfg.first == "composed" and cfg.sampler != "prior":
+        noise = torch.randn((cfg.population, HORIZON, MOTION_DIM), generator=mod.gen)
+        initial = LevelSampler(mod.schedule, sampler.score, cfg.sample_steps, cfg.first_moves, cfg.step_scale,
+                               mod.gen).denoise(noise, 0)  # fmt: skip
+        diverged = ~torch.isfinite(initial).flatten(1).all(dim=1)  # a too-stiff guidance (CG at g = 300)
+        if diverged.any():
+            initial[diverged] = _prior_samples(mod, int(diverged.sum()))
+    elif cfg.first in ("original", "mixed"):
+        n = cfg.population if cfg.first == "original" else cfg.population // 2
+        initial = _from_original(mod, sampler, n)
+        if n < cfg.population:
+            initial = torch.cat([initial, _prior_samples(mod, cfg.population - n)])
+    else:
+        initial = _prior_samples(mod, cfg.population)
+    return mod.hold(initial)
+
+
+def _record(r: torch.Tensor) -> dict[str, float]:
+    return {"best": float(r.max()), "mean": float(r.mean())}
 
 
 def search(
-    x: torch.Tensor,
-    rewards: Callable[[torch.Tensor], torch.Tensor],
-    mutate: Callable[[torch.Tensor, torch.Tensor, int], torch.Tensor],
-    iterations: int,
+    x: torch.Tensor, rewards: Callable[[torch.Tensor], torch.Tensor], mutation: Mutation, iterations: int
 ) -> tuple[torch.Tensor, torch.Tensor, list[dict[str, float]]]:
     """``iterations`` rounds of score-and-mutate from the population ``x``; returns the last population,
     its rewards and the best and mean reward of every population (``iterations + 1`` entries)."""
     r = rewards(x)
-    history = [{"best": float(r.max()), "mean": float(r.mean())}]
+    history = [_record(r)]
     for k in range(iterations):
-        x = mutate(x, r, k)
+        x = mutation.mutate(x, r, k)
         r = rewards(x)
-        history.append({"best": float(r.max()), "mean": float(r.mean())})
+        history.append(_record(r))
     return x, r, history
 
 
@@ -524,35 +593,14 @@ def adapt(
     t_start = time.perf_counter()
     mod = Modulator(prior, policy, reward, scene, start, config, observation, original,
                     torch.Generator().manual_seed(seed))  # fmt: skip
-    if config.search == "posthoc":  # as many prior samples as the search scores in all its rounds
-        first = mod.hold(_prior_samples(mod, config.population * (config.iterations + 1)))
-        x, r, history = search(first, mod.rewards, None, 0)
-        initial = x
+    if config.search == "posthoc":  # one population, as many prior samples as the search scores in all its rounds
+        x = initial = mod.hold(_prior_samples(mod, config.population * (config.iterations + 1)))
+        r = mod.rewards(x)
+        history = [_record(r)]
     else:
         sampler = level_sampler(mod)
-
-        def mutate(x: torch.Tensor, r: torch.Tensor, k: int) -> torch.Tensor:
-            if config.search == "diffusion":
-                groups = mod.expert_rows if mod.experts else None
-                return mod.hold(diffusion_mutation(x, r, sampler, config, k, mod.gen, groups))
-            return mod.hold(gaussian_mutation(x, r, config, mod.gen))
-
-        if config.first == "composed" and config.sampler != "prior":  # the first population from the composition
-            noise = torch.randn((config.population, HORIZON, MOTION_DIM), generator=mod.gen)
-            initial = LevelSampler(mod.schedule, sampler.score, config.sample_steps, config.first_moves,
-                                   config.step_scale, mod.gen).denoise(noise, 0)  # fmt: skip
-            diverged = ~torch.isfinite(initial).flatten(1).all(dim=1)  # a too-stiff guidance (CG at g = 300)
-            if diverged.any():
-                initial[diverged] = _prior_samples(mod, int(diverged.sum()))
-        elif config.first in ("original", "mixed"):
-            n = config.population if config.first == "original" else config.population // 2
-            initial = _from_original(mod, sampler, n)
-            if n < config.population:
-                initial = torch.cat([initial, _prior_samples(mod, config.population - n)])
-        else:
-            initial = _prior_samples(mod, config.population)
-        initial = mod.hold(initial)
-        x, r, history = search(initial, mod.rewards, mutate, config.iterations)
+        initial = first_population(mod, sampler)
+        x, r, history = search(initial, mod.rewards, mutation_for(mod, sampler), config.iterations)
     best = mod.choose(x, r)
     residual = float(mod.residuals(x[best : best + 1])[0])
     motions = prior.normalizer.inverse(x).detach()
