@@ -273,16 +273,23 @@ def test_esa_cot_messages_and_the_llm_rows_of_table_one(monkeypatch):
     assert Unreachable.calls == 1
 
 
-def test_review_regressions_truncated_replies_units_schema_and_markup(tmp_path):
-    import time as clock
-
+def test_review_regressions_truncated_replies_units_schema_and_markup(tmp_path, monkeypatch):
+    import bisail.reasoning.reply as reply
     from bisail.reasoning.esa_cot import answer_schema
     from bisail.reasoning.offline import _amount
 
-    start = clock.perf_counter()
+    attempts = []
+
+    class Counting(json.JSONDecoder):
+        def raw_decode(self, s, idx=0):
+            attempts.append(idx)
+            return super().raw_decode(s, idx)
+
+    monkeypatch.setattr(reply.json, "JSONDecoder", Counting)
     with pytest.raises(ObjectiveError, match="no complete JSON object"):
         parse_reply('{"a": "' + "{" * 200_000)  # truncated inside a string full of braces: not quadratic
-    assert clock.perf_counter() - start < 5
+    assert 2 <= len(attempts) <= 1 + 64  # the whole text, then at most 64 starts: not one scan per brace
+    monkeypatch.undo()
     assert _amount(" move it 5 mm left ") == pytest.approx(0.005)
     assert _amount(" 3 cm ") == pytest.approx(0.03) and _amount(" 0.1 m ") == pytest.approx(0.1)
     schema = answer_schema("esa_cot")  # the steps are allowed beside the objective in structured output
@@ -344,7 +351,12 @@ class Scripted:
 
         self.server = ThreadingHTTPServer(("127.0.0.1", 0), Handler)
         self.server.daemon_threads = True
+        self.server.sent = 0  # body bytes a dripping handler has written
         self.thread = threading.Thread(target=self.server.serve_forever, daemon=True)
+
+    @property
+    def sent(self) -> int:
+        return self.server.sent
 
     def __enter__(self) -> "Scripted":
         self.thread.start()
@@ -359,16 +371,20 @@ class Scripted:
         return f"http://127.0.0.1:{self.server.server_address[1]}/v1"
 
 
+DRIPPED = json.dumps(_completion(json.dumps(GOOD))).encode()
+
+
 def _drip(handler, _n, interval=0.2):
-    """A valid reply, one byte every ``interval`` seconds: each read is quick, the whole is not."""
-    body = json.dumps(_completion(json.dumps(GOOD))).encode()
+    """A valid reply, one byte every ``interval`` seconds: each read is quick, the whole is not. The
+    bytes sent so far are counted on the server (``Scripted.sent``)."""
     handler.send_response(200)
     handler.send_header("Content-Type", "application/json")
-    handler.send_header("Content-Length", str(len(body)))
+    handler.send_header("Content-Length", str(len(DRIPPED)))
     handler.end_headers()
-    for byte in body:
+    for byte in DRIPPED:
         handler.wfile.write(bytes([byte]))
         handler.wfile.flush()
+        handler.server.sent += 1
         time.sleep(interval)
 
 
@@ -389,37 +405,41 @@ def _status(code: int, retry_after: str | None):
 def test_a_slowly_streaming_server_is_cut_off_at_the_whole_request_timeout():
     with Scripted(_drip) as server:
         backend = OpenAIBackend(model="m", base_url=server.url, api_key=KEY, timeout=1.0, retries=0)
-        start = time.monotonic()
         with pytest.raises(BackendError, match="timed out after 1 s; gave up after 1 attempts"):
             backend.complete(MESSAGES)
-        assert time.monotonic() - start < 1.8  # not the ~100 s the dripped body would take
+        # cut off mid-body (about 5 of its bytes at 5 a second), not after the ~100 s the whole would take
+        assert server.requests == 1 and server.sent < len(DRIPPED) // 4
 
 
 def test_retries_stop_at_the_deadline_of_the_whole_call():
     with Scripted(_drip) as server:
         backend = OpenAIBackend(model="m", base_url=server.url, api_key=KEY, timeout=1.0, retries=10,
                                 backoff=0.01, deadline=2.5)  # fmt: skip
-        start = time.monotonic()
         with pytest.raises(BackendError, match=r"2\.5 s deadline"):
             backend.complete(MESSAGES)
-        assert time.monotonic() - start < 3.3 and server.requests <= 3
+        # ten retries allowed, but the 1 s attempts stop at the 2.5 s deadline: at most three, all cut off
+        assert 2 <= server.requests <= 3 and server.sent < len(DRIPPED) // 4
 
 
-def test_retry_after_is_honoured_within_its_cap_and_a_longer_one_ends_the_retries():
+def test_retry_after_is_honoured_within_its_cap_and_a_longer_one_ends_the_retries(monkeypatch):
+    import bisail.reasoning.backends as backends
+
+    waits = []
+    monkeypatch.setattr(backends.time, "sleep", waits.append)  # the backend's waits, recorded, not slept
     with Scripted(_status(429, "100000")) as server:
         backend = OpenAIBackend(model="m", base_url=server.url, api_key=KEY, timeout=1.0, backoff=0.01)
-        start = time.monotonic()
         with pytest.raises(BackendError, match="asks to retry after 100000 s, more than the 30 s"):
             backend.complete(MESSAGES)
-        assert server.requests == 1 and time.monotonic() - start < 1.0
+        assert server.requests == 1 and waits == []
     with Scripted(_status(429, "0.6")) as server:
         backend = OpenAIBackend(model="m", base_url=server.url, api_key=KEY, timeout=1.0, backoff=0.01)
-        start = time.monotonic()
         assert json.loads(backend.complete(MESSAGES))["objective"]["coordination"] == "sym"
-        assert server.requests == 2 and time.monotonic() - start >= 0.6  # waited as asked, not 0.01 s
+        assert server.requests == 2 and waits == [pytest.approx(0.6)]  # waited as asked, not the 0.01 s backoff
+    waits.clear()
     with Scripted(_status(503, "Wed, 21 Oct 2015 07:28:00 GMT")) as server:  # a date in the past: no wait
         backend = OpenAIBackend(model="m", base_url=server.url, api_key=KEY, timeout=1.0, backoff=0.01)
         assert json.loads(backend.complete(MESSAGES))["objective"]["coordination"] == "sym"
+        assert server.requests == 2 and all(w <= 0.05 for w in waits)  # the backoff only
 
 
 def test_retry_after_values_are_read_safely():
