@@ -4,7 +4,7 @@ import pytest
 import torch
 
 from bisail.core import MotionNormalizer
-from bisail.diffusion import BMPConfig, Denoiser, MotionPrior, NoiseSchedule
+from bisail.diffusion import BMPConfig, MotionPrior, NoiseSchedule
 from bisail.diffusion.configuration_bmp import ARCHITECTURES
 from bisail.diffusion.networks import build_network
 
@@ -13,7 +13,6 @@ from bisail.diffusion.networks import build_network
 def test_contract_gradients_and_round_trip(architecture, tmp_path):
     cfg = BMPConfig(architecture=architecture, width=16, layers=1, heads=2, dropout=0.0)
     net = build_network(cfg)
-    assert isinstance(net, Denoiser)
     x = torch.randn(3, 16, 20)
     t = torch.tensor([0, 50, 99])
     out = net.eps(x, t)

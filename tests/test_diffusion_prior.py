@@ -6,7 +6,7 @@ import pytest
 import torch
 
 from bisail.core import CheckpointError
-from bisail.diffusion import BMPConfig, Denoiser, MotionPrior
+from bisail.diffusion import BMPConfig, MotionPrior
 from bisail.diffusion.losses import diversity_loss, prior_loss, smoothness_loss
 from bisail.diffusion.train import PriorTrainer, TrainConfig
 from tinymodels import MODELS
@@ -70,7 +70,6 @@ def test_training_lowers_the_loss_and_recovers_both_modes(trained):
     assert sum(losses[-50:]) / 50 < 0.5 * sum(losses[:50]) / 50
     assert trainer.history[-1]["val"] < trainer.history[0]["val"]
     prior = MotionPrior.load(out)
-    assert isinstance(prior, Denoiser)
     motion = prior.sample(400, generator=torch.Generator().manual_seed(5)).motion
     end_x = motion[:, -1, 0]
     up = (end_x > 0.1).float().mean().item()

@@ -231,7 +231,9 @@ def test_the_prior_left_out_below_prior_min_t_only_where_a_policy_denoises(bowl)
 
 
 @pytest.mark.parametrize("method", list(METHODS))
-def test_every_baseline_runs_and_returns_a_finite_motion(bowl, method):
+def test_every_baseline_returns_a_candidate_near_its_best_with_the_reward_it_reports(bowl, method):
+    from bisail.core.motion import decode_from_start
+
     task, scene, prior, objective = bowl
     config = method_config(method, ModulationConfig(population=8))
     if method == "no_prior_noise":  # the policy alone: refused without one, run with one
@@ -241,6 +243,20 @@ def test_every_baseline_runs_and_returns_a_finite_motion(bowl, method):
     else:
         result = adapt(prior, None, objective, scene, config=config)
     assert torch.isfinite(result.motion).all() and math.isfinite(result.reward)
+    # the returned motion is one of the last population, scored at least as well as its median (the
+    # likelihood tie-break only looks within reward_tie = 0.1 of best - median)
+    row = int(((result.candidates - result.motion) ** 2).flatten(1).sum(1).argmin())
+    torch.testing.assert_close(result.candidates[row : row + 1], result.motion, rtol=0, atol=1e-6)
+    r = result.candidate_rewards
+    assert len(r) in (config.population, config.population * (config.iterations + 1))  # post-hoc: all its samples
+    assert r[row] >= r.median() and r[row] >= r.max() - 0.1 * (r.max() - r.median()) - 1e-6
+    # and its reported reward is the Objective's on the decoded motion, or INVALID when no candidate can be
+    # executed (a guidance so stiff that every chain diverges: CG at g = 300 or 500)
+    if result.reward == INVALID:
+        assert (r <= INVALID / 2).all() and method.startswith("cg")
+        return
+    poses, original = decode_from_start(result.motion, scene.start), decode_from_start(result.original, scene.start)
+    assert result.reward == pytest.approx(float(objective(poses, original)[0]), abs=1e-4)
 
 
 def test_adapt_refuses_bad_inputs_with_a_named_reason(bowl):

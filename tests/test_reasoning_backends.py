@@ -3,12 +3,15 @@ against a local HTTP server that replays recorded replies and faults (timeouts, 
 bodies, a server without structured output)."""
 
 import json
+import sys
 import threading
 import time
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from pathlib import Path
 
+import numpy as np
 import pytest
+import torch
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -80,13 +83,40 @@ def test_the_reply_limits_are_stated():
         parse_reply(RAW_HOSTILE["deeply nested"])
 
 
-def test_no_reasoning_module_evaluates_text():
-    import bisail.reasoning
+def test_nothing_in_a_reply_is_executed_on_the_way_to_a_reward(monkeypatch):
+    """Parse every hostile reply, and a good one through to its reward on a real scene, with Python's
+    ways of running text (eval, exec, compile, __import__ of anything new) recording their calls:
+    none is called, and no file appears."""
+    import builtins
 
-    for path in Path(bisail.reasoning.__file__).parent.glob("*.py"):
-        source = path.read_text()
-        for banned in ("eval(", "exec(", "compile(", "__import__"):
-            assert banned not in source, (path.name, banned)
+    from bisail.core.motion import decode_from_start
+    from bisail.reasoning.rewards import objective_reward
+    from bisail.tasks import get_task
+
+    scene = get_task("bowl_shelve").scene(0)
+    motion = get_task("bowl_shelve").demo(scene, np.random.default_rng(0), noise=0.0)
+    poses = decode_from_start(motion, scene.start)
+    called = []
+    real_import = builtins.__import__
+
+    def recording(name):
+        return lambda *args, **kwargs: called.append(name)
+
+    def importing(name, *args, **kwargs):
+        if name not in sys.modules:
+            called.append(f"__import__ {name}")
+        return real_import(name, *args, **kwargs)
+
+    for name in ("eval", "exec", "compile"):
+        monkeypatch.setattr(builtins, name, recording(name))
+    monkeypatch.setattr(builtins, "__import__", importing)
+    for case in list(HOSTILE) + list(RAW_HOSTILE):
+        with pytest.raises(ObjectiveError):
+            parse_reply(json.dumps(HOSTILE[case]) if case in HOSTILE else RAW_HOSTILE[case], scene)
+    value = objective_reward(parse_reply(json.dumps(GOOD), scene).objective, scene)(poses, poses)
+    monkeypatch.undo()
+    assert called == [] and not CANARY.exists()
+    assert value.shape == (1,) and torch.isfinite(value).all()
 
 
 json_values = st.recursive(
