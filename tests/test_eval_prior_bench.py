@@ -13,7 +13,7 @@ from bisail.eval.motion_encoder import (
     EncoderTrainConfig,
     MotionEncoder,
     MotionEncoderConfig,
-    encode,
+    fid_features,
     frechet_distance,
     train_encoder,
 )
@@ -77,8 +77,8 @@ def test_fid_on_encoder_features_separates_distributions(encoder):
     shifted[..., 11] = -shifted[..., 11]  # every copy becomes a mirror and vice versa... and more
     shifted[..., 10:13] += torch.linspace(0, 0.3, 16)[None, :, None]
     same, other = (
-        frechet_distance(encode(enc, a), encode(enc, b)),
-        frechet_distance(encode(enc, a), encode(enc, shifted)),
+        frechet_distance(fid_features(enc, a), fid_features(enc, b)),
+        frechet_distance(fid_features(enc, a), fid_features(enc, shifted)),
     )
     assert other > 10 * same
 

@@ -164,8 +164,9 @@ def train_encoder(
 
 
 @torch.no_grad()
-def encode(encoder: MotionEncoder, motion: torch.Tensor, batch: int = 4096) -> np.ndarray:
-    """Features ``(B, feature)`` as float64 numpy, in batches."""
+def fid_features(encoder: MotionEncoder, motion: torch.Tensor, batch: int = 4096) -> np.ndarray:
+    """The features FID compares, ``(B, feature)`` as float64 numpy, in batches (not ``core.encode``,
+    which turns poses into motions)."""
     return np.concatenate(
         [encoder.features(motion[k : k + batch]).double().numpy() for k in range(0, len(motion), batch)]
     )

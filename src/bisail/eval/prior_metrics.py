@@ -20,7 +20,7 @@ import torch
 from bisail.core.motion import arms
 from bisail.diffusion import MotionPrior, NoiseSchedule
 from bisail.diffusion.data import MotionData
-from bisail.eval.motion_encoder import MotionEncoder, encode, frechet_distance
+from bisail.eval.motion_encoder import MotionEncoder, fid_features, frechet_distance
 
 
 def sample_time_ms(
@@ -91,7 +91,7 @@ def score_prior(
         }
     return {
         **figures,
-        "fid": frechet_distance(encode(encoder, samples), encode(encoder, ref)),
+        "fid": frechet_distance(fid_features(encoder, samples), fid_features(encoder, ref)),
         "diversity_ratio": mean_pairwise_distance(samples) / mean_pairwise_distance(ref),
         "coverage": coverage(samples, ref),
         "smoothness": smoothness(samples),
@@ -104,7 +104,7 @@ def dataset_row(data: MotionData, encoder: MotionEncoder, n: int) -> dict[str, f
         n = len(data.val) // 2
     a, b = data.val[:n].float(), data.val[n : 2 * n].float()
     return {
-        "fid": frechet_distance(encode(encoder, b), encode(encoder, a)),
+        "fid": frechet_distance(fid_features(encoder, b), fid_features(encoder, a)),
         "diversity_ratio": mean_pairwise_distance(b) / mean_pairwise_distance(a),
         "coverage": coverage(b, a),
         "smoothness": smoothness(b),
