@@ -187,16 +187,16 @@ def task_eval(
 
 
 def _policy_skill(policy, path: Path):
-    """A loaded task policy (from ``path``) as a skill: one DDIM sample from the scene's observation."""
-    import torch
+    """A loaded task policy (from ``path``) as a skill: the unadapted motion ``bisail.session`` starts
+    from (one seeded DDIM sample from the scene's observation)."""
 
-    def skill(task, scene, seed: int) -> torch.Tensor:
+    def skill(task, scene, seed: int):
         from bisail.core.errors import CheckpointError
+        from bisail.session.loop import unadapted_motion
 
         if policy.task != task.name:
             raise CheckpointError(f"{path}: a policy for {policy.task!r}, not {task.name!r}")
-        gen = torch.Generator().manual_seed(seed)
-        return policy.sample(task.observation(scene), generator=gen).motion.float()
+        return unadapted_motion(task, scene, policy, seed)
 
     return skill
 
