@@ -8,7 +8,7 @@ from bisail.core.normalizer import MotionNormalizer
 from bisail.diffusion import BMPConfig, MotionPrior, NoiseSchedule
 from bisail.diffusion.configuration_policy import PolicyConfig
 from bisail.diffusion.policy import TaskPolicy
-from bisail.diffusion.train import PriorTrainer, TrainConfig
+from bisail.diffusion.train import Conditioning, DenoiserTrainer, TrainConfig
 from tinymodels import MODELS
 
 
@@ -35,7 +35,9 @@ def policy(tmp_path_factory):
                       lambda_diversity=0.0, lambda_smooth=0.0)  # fmt: skip
     net = PolicyConfig(obs_dim=2, width=32, layers=2, heads=2)
     out = tmp_path_factory.mktemp("policy")
-    trainer = PriorTrainer(x, xv, "aloha", out, net, cfg, None, normalizer, (obs, obs_v), "toy")
+    trainer = DenoiserTrainer(
+        x, xv, "aloha", out, net, cfg, normalizer=normalizer, conditioning=Conditioning(obs, obs_v, "toy")
+    )
     trainer.fit()
     trainer.save()
     return TaskPolicy.load(out), trainer

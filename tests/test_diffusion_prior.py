@@ -8,7 +8,7 @@ import torch
 from bisail.core import CheckpointError
 from bisail.diffusion import BMPConfig, MotionPrior
 from bisail.diffusion.losses import diversity_loss, prior_loss, smoothness_loss
-from bisail.diffusion.train import PriorTrainer, TrainConfig
+from bisail.diffusion.train import DenoiserTrainer, TrainConfig
 from tinymodels import MODELS
 
 
@@ -59,7 +59,7 @@ def trained(tmp_path_factory):
         lambda_smooth=1e-3,
     )
     net = BMPConfig(width=64, layers=2, heads=2, dropout=0.0)
-    trainer = PriorTrainer(_two_modes(2000, 0), _two_modes(200, 1), "synthetic", out, net, cfg)
+    trainer = DenoiserTrainer(_two_modes(2000, 0), _two_modes(200, 1), "synthetic", out, net, cfg)
     losses = []
     trainer.fit(on_step=lambda step, info: losses.append(info["diff"]))
     return trainer, out, losses
@@ -95,12 +95,12 @@ def test_checkpoint_round_trip_gives_identical_samples(trained, tmp_path):
 def test_resume_continues_bit_for_bit(tmp_path):
     data, val = _two_modes(500, 2), _two_modes(64, 3)
     cfg = TrainConfig(steps=30, batch=32, lr=1e-3, warmup=5, val_every=10, checkpoint_every=1000, seed=4)
-    straight = PriorTrainer(data, val, "synthetic", tmp_path / "a", BMPConfig(width=32, layers=2, heads=2), cfg)
+    straight = DenoiserTrainer(data, val, "synthetic", tmp_path / "a", BMPConfig(width=32, layers=2, heads=2), cfg)
     straight.fit()
-    first = PriorTrainer(data, val, "synthetic", tmp_path / "b", BMPConfig(width=32, layers=2, heads=2), cfg)
+    first = DenoiserTrainer(data, val, "synthetic", tmp_path / "b", BMPConfig(width=32, layers=2, heads=2), cfg)
     first.fit(until=13)
     first.save()
-    resumed = PriorTrainer(data, val, "synthetic", tmp_path / "b", BMPConfig(width=32, layers=2, heads=2), cfg)
+    resumed = DenoiserTrainer(data, val, "synthetic", tmp_path / "b", BMPConfig(width=32, layers=2, heads=2), cfg)
     resumed.load_state()
     assert resumed.step == 13
     resumed.fit()
@@ -147,14 +147,14 @@ def test_resume_refuses_another_config(tmp_path):
     data, val = _two_modes(200, 2), _two_modes(32, 3)
     net = BMPConfig(width=16, layers=1, heads=2)
     cfg = TrainConfig(steps=6, batch=16, warmup=2, val_every=3, checkpoint_every=3)
-    PriorTrainer(data, val, "synthetic", tmp_path, net, cfg).fit()
-    other = PriorTrainer(
+    DenoiserTrainer(data, val, "synthetic", tmp_path, net, cfg).fit()
+    other = DenoiserTrainer(
         data, val, "synthetic", tmp_path, net, TrainConfig(steps=9, batch=16, warmup=2, val_every=3, checkpoint_every=3)
     )
     with pytest.raises(CheckpointError, match="another train"):
         other.load_state()
     with pytest.raises(CheckpointError, match="another normalizer"):
-        PriorTrainer(data * 2, val, "synthetic", tmp_path, net, cfg).load_state()
+        DenoiserTrainer(data * 2, val, "synthetic", tmp_path, net, cfg).load_state()
 
 
 def test_the_shipped_default_prior_loads_and_samples():

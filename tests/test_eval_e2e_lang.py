@@ -16,7 +16,7 @@ from bisail.diffusion.configuration_lang_policy import TEXT_DIM, LangPolicyConfi
 from bisail.diffusion.lang_policy import LangPolicy
 from bisail.diffusion.modeling_lang_policy import LangPolicyTransformer
 from bisail.diffusion.policy import TaskPolicy
-from bisail.diffusion.train import PriorTrainer, TrainConfig
+from bisail.diffusion.train import Conditioning, DenoiserTrainer, TrainConfig
 from bisail.eval import bench_e2e
 from bisail.eval.e2e_lang import embed_feedback, lang_conditions
 from bisail.tasks import TASKS, get_task
@@ -129,8 +129,8 @@ def test_a_tiny_run_lowers_the_loss_and_its_checkpoint_round_trips(tmp_path):
     cfg = TrainConfig(steps=300, batch=32, lr=3e-3, warmup=20, lambda_diversity=0.0, lambda_smooth=0.0,
                       val_every=50, checkpoint_every=300, ema_decay=0.99)  # fmt: skip
     split = {"split": {"train": ["a"], "heldout": ["b"]}}
-    trainer = PriorTrainer(motion, motion, "aloha", tmp_path / "run", tiny_config(), cfg, None, normalizer,
-                           (cond, cond), "toy", split)  # fmt: skip
+    trainer = DenoiserTrainer(motion, motion, "aloha", tmp_path / "run", tiny_config(), cfg, normalizer=normalizer,
+                              conditioning=Conditioning(cond, cond, "toy"), meta=split)  # fmt: skip
     before = trainer.validate()
     trainer.fit()
     after = trainer.history[-1]["val"]
@@ -151,8 +151,9 @@ def test_a_tiny_run_lowers_the_loss_and_its_checkpoint_round_trips(tmp_path):
     with pytest.raises(CheckpointError, match=r"expected 'bisail\.task_policy'"):
         TaskPolicy.load(tmp_path / "run")  # a language policy is not read as a plain task policy
     # resuming needs the same split (meta)
-    other = PriorTrainer(motion, motion, "aloha", tmp_path / "run", tiny_config(), cfg, None, normalizer,
-                         (cond, cond), "toy", {"split": {"train": ["b"], "heldout": ["a"]}})  # fmt: skip
+    other = DenoiserTrainer(motion, motion, "aloha", tmp_path / "run", tiny_config(), cfg, normalizer=normalizer,
+                            conditioning=Conditioning(cond, cond, "toy"),
+                            meta={"split": {"train": ["b"], "heldout": ["a"]}})  # fmt: skip
     with pytest.raises(CheckpointError, match="another meta"):
         other.load_state()
 

@@ -8,7 +8,7 @@ from typing import Annotated
 import typer
 
 from bisail.cli.common import MAX_SEED, PRIOR, console, finite, progress_bar, train_app
-from bisail.cli.tasks import TaskArg, fit_policy, policy_prior, policy_split, policy_train_config
+from bisail.cli.tasks import TaskArg, fit_policy, policy_prior
 from bisail.core.files import check_output
 
 
@@ -40,9 +40,10 @@ def train_lang_policy_cmd(
     Shares the prior's normaliser and noise schedule, like the task policy."""
     from bisail.core.errors import CheckpointError
     from bisail.diffusion.configuration_lang_policy import LangPolicyConfig
-    from bisail.diffusion.train import PriorTrainer
+    from bisail.diffusion.train import Conditioning, DenoiserTrainer, TrainConfig
     from bisail.eval.e2e_lang import LANG_POLICIES, lang_conditions
     from bisail.tasks import get_task
+    from bisail.tasks.demos import split_rows
     from bisail.tasks.lang_demos import generate_lang_demos, language_split, load_lang_demos, save_lang_demos
 
     t = get_task(task)
@@ -63,13 +64,13 @@ def train_lang_policy_cmd(
     data = load_lang_demos(demos)
     if data.task != task:
         raise CheckpointError(f"{demos}: demos of {data.task!r}, not {task!r}")
-    train_rows, val_rows = policy_split(data.seeds)
+    train_rows, val_rows = split_rows(data.seeds)
     net = LangPolicyConfig(obs_dim=data.obs.shape[1], width=width, layers=layers)
     cond = lang_conditions(data)
-    trainer = PriorTrainer(
+    trainer = DenoiserTrainer(
         data.motion[train_rows], data.motion[val_rows], t.embodiment, out, net,
-        policy_train_config(steps, batch, lr, seed), base.schedule, base.normalizer,
-        (cond[train_rows], cond[val_rows]), task, {"split": data.split.to_dict()},
+        TrainConfig.for_policy(steps, batch, lr, seed), schedule=base.schedule, normalizer=base.normalizer,
+        conditioning=Conditioning(cond[train_rows], cond[val_rows], task), meta={"split": data.split.to_dict()},
     )  # fmt: skip
     step, val = fit_policy(trainer, steps, resume,
                            f"training the {task} language policy on {len(train_rows)} rows ({len(val_rows)} "

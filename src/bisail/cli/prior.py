@@ -200,7 +200,7 @@ def train_prior_cmd(
     """Train the Bimanual Motion Prior (L_diff + lambda1 L_diversity + lambda2 L_smooth) with EMA weights."""
     from bisail.diffusion import BMPConfig
     from bisail.diffusion.data import load_motions
-    from bisail.diffusion.train import PriorTrainer, TrainConfig
+    from bisail.diffusion.train import DenoiserTrainer, TrainConfig
 
     check_output(out, "--out", "folder")
     if out.exists() and not resume and any(out.iterdir()):
@@ -217,7 +217,7 @@ def train_prior_cmd(
         val_every=val_every,
         seed=seed,
     )
-    trainer = PriorTrainer(motions.train, motions.val, motions.embodiment, out, net, cfg)
+    trainer = DenoiserTrainer(motions.train, motions.val, motions.embodiment, out, net, cfg)
     if resume and not trainer.load_state(missing_ok=True):
         console.print(f"{out}: no checkpoint saved yet (stopped before the first), starting at step 0")
     console.print(

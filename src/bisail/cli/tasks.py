@@ -215,22 +215,6 @@ def policy_prior(prior: Path, task, out: Path, resume: bool):
     return base
 
 
-def policy_split(seeds: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Train and validation rows of a demo set: the last tenth of the scenes validates."""
-    cut = np.quantile(seeds, 0.9)
-    train_rows, val_rows = np.flatnonzero(seeds <= cut), np.flatnonzero(seeds > cut)
-    return train_rows, val_rows if len(val_rows) else train_rows[:64]
-
-
-def policy_train_config(steps: int, batch: int, lr: float, seed: int):
-    """A task policy's training schedule (no diversity or smoothness terms; ten validations, four checkpoints)."""
-    from bisail.diffusion.train import TrainConfig
-
-    return TrainConfig(steps=steps, batch=batch, lr=lr, warmup=max(1, min(500, steps // 10)),
-                       lambda_diversity=0.0, lambda_smooth=0.0, val_every=max(1, steps // 10),
-                       checkpoint_every=max(1, steps // 4), seed=seed)  # fmt: skip
-
-
 def fit_policy(trainer, steps: int, resume: bool, start: str) -> tuple[int, float]:
     """Resume ``trainer`` if asked, print ``start``, train with a progress bar and save; returns the last
     step and validation loss."""
@@ -283,9 +267,9 @@ def train_policy_cmd(
     normaliser and noise schedule (so their scores compose)."""
     from bisail.core.errors import CheckpointError
     from bisail.diffusion.configuration_policy import PolicyConfig
-    from bisail.diffusion.train import PriorTrainer
+    from bisail.diffusion.train import Conditioning, DenoiserTrainer, TrainConfig
     from bisail.tasks import get_task
-    from bisail.tasks.demos import generate_demos, load_demos, save_demos
+    from bisail.tasks.demos import generate_demos, load_demos, save_demos, split_rows
 
     t = get_task(task)
     out = check_output(out or policy_dir(task), "--out", "folder")
@@ -305,12 +289,12 @@ def train_policy_cmd(
     data = load_demos(demos)
     if data.task != task:
         raise CheckpointError(f"{demos}: demos of {data.task!r}, not {task!r}")
-    train_rows, val_rows = policy_split(data.seeds)
+    train_rows, val_rows = split_rows(data.seeds)
     net = PolicyConfig(obs_dim=data.obs.shape[1], width=width, layers=layers)
-    trainer = PriorTrainer(
+    trainer = DenoiserTrainer(
         data.motion[train_rows], data.motion[val_rows], t.embodiment, out, net,
-        policy_train_config(steps, batch, lr, seed), base.schedule, base.normalizer,
-        (data.obs[train_rows], data.obs[val_rows]), task,
+        TrainConfig.for_policy(steps, batch, lr, seed), schedule=base.schedule, normalizer=base.normalizer,
+        conditioning=Conditioning(data.obs[train_rows], data.obs[val_rows], task),
     )  # fmt: skip
     start = f"training the {task} policy on {len(train_rows)} demos ({len(val_rows)} validate)"
     step, val = fit_policy(trainer, steps, resume, start)

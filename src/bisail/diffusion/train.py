@@ -52,6 +52,13 @@ class TrainConfig:
     checkpoint_every: int = 2000
     seed: int = 0
 
+    @classmethod
+    def for_policy(cls, steps: int, batch: int, lr: float, seed: int = 0) -> TrainConfig:
+        """A task policy's schedule: no diversity or smoothness terms, ten validations, four checkpoints."""
+        return cls(steps=steps, batch=batch, lr=lr, warmup=max(1, min(500, steps // 10)), lambda_diversity=0.0,
+                   lambda_smooth=0.0, val_every=max(1, steps // 10), checkpoint_every=max(1, steps // 4),
+                   seed=seed)  # fmt: skip
+
     def validate(self) -> TrainConfig:
         if self.steps < 1 or self.batch < 2 or self.lr <= 0:
             raise ConfigError("training: expected steps >= 1, batch >= 2 and lr > 0")
@@ -72,8 +79,21 @@ def _lr_lambda(cfg: TrainConfig) -> Callable[[int], float]:
     return factor
 
 
-class PriorTrainer:
-    """One training run in ``out``: ``out/last`` holds the resumable state, ``out`` the EMA prior."""
+@dataclass(frozen=True)
+class Conditioning:
+    """What a task policy observes beside its motions: the raw conditions of the training and the
+    validation rows, ``(M, C)`` each, and the task's name. For a ``PolicyConfig`` a condition is the
+    observation; for a ``LangPolicyConfig`` the observation followed by the sentence embedding."""
+
+    train: torch.Tensor
+    val: torch.Tensor
+    task: str
+
+
+class DenoiserTrainer:
+    """One training run of a denoiser in ``out`` (``out/last`` holds the resumable state, ``out`` the
+    EMA model): the motion prior for a ``BMPConfig``, a task policy for a ``PolicyConfig`` (or its
+    language-conditioned kind for a ``LangPolicyConfig``) with its ``conditioning``."""
 
     def __init__(
         self,
@@ -83,19 +103,19 @@ class PriorTrainer:
         out: str | Path,
         network: BMPConfig | PolicyConfig,
         cfg: TrainConfig,
+        *,
         schedule: ScheduleConfig | NoiseSchedule | None = None,
         normalizer: MotionNormalizer | None = None,
-        cond: tuple[torch.Tensor, torch.Tensor] | None = None,
-        task: str | None = None,
+        conditioning: Conditioning | None = None,
         meta: dict[str, Any] | None = None,
     ) -> None:
-        """``network`` a ``BMPConfig`` trains a prior; a ``PolicyConfig`` with ``cond`` (raw train and
-        validation observations ``(M, O)``) and ``task`` trains a task policy, usually with the prior's
-        ``schedule`` and ``normalizer`` (without one, it is fitted on ``train``). A ``LangPolicyConfig``
-        trains a language-conditioned policy: ``cond`` is then ``(M, O + text_dim)``, observations
-        followed by sentence embeddings, and only the observations are standardised. ``meta`` is saved
-        with the model (and must match on resume)."""
+        """A policy usually shares the prior's ``schedule`` and ``normalizer`` (without one, it is fitted
+        on ``train``); of a language policy's conditions only the observations are standardised.
+        ``meta`` is saved with the model (and must match on resume)."""
         from accelerate import Accelerator
+
+        cond = None if conditioning is None else (conditioning.train, conditioning.val)
+        task = None if conditioning is None else conditioning.task
 
         self.cfg, self.out = cfg.validate(), Path(out)
         self.accelerator = Accelerator(cpu=not torch.cuda.is_available())

@@ -20,7 +20,7 @@ import numpy as np
 from bisail.core.files import CACHE_BYTES, read_data, write_atomic
 from bisail.diffusion import BMPConfig
 from bisail.diffusion.data import MotionData
-from bisail.diffusion.train import PriorTrainer, TrainConfig
+from bisail.diffusion.train import DenoiserTrainer, TrainConfig
 from bisail.eval.motion_encoder import MotionEncoder
 from bisail.eval.prior_metrics import dataset_row, score_prior
 
@@ -91,7 +91,7 @@ def run_variant(
         lambda_smooth=variant.lambda_smooth,
         seed=seed,
     )
-    trainer = PriorTrainer(data.train, data.val, data.embodiment, out, variant.network, cfg)
+    trainer = DenoiserTrainer(data.train, data.val, data.embodiment, out, variant.network, cfg)
     if (out / "last").is_dir():
         trainer.load_state()
     run = f"{name} seed {seed}"

@@ -70,6 +70,14 @@ def generate_demos(
     )
 
 
+def split_rows(seeds: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Training and validation rows of a demo set by its ``seeds (M,)``: the scenes of the last tenth of
+    the seeds validate (a scene's demos never on both sides)."""
+    cut = np.quantile(seeds, 0.9)
+    train_rows, val_rows = np.flatnonzero(seeds <= cut), np.flatnonzero(seeds > cut)
+    return train_rows, val_rows if len(val_rows) else train_rows[:64]
+
+
 def write_demo_group(path: str | Path, arrays: dict[str, np.ndarray], attrs: dict[str, Any]) -> Path:
     """A demo store: ``arrays`` under ``data/`` and ``attrs``, written beside ``path`` and moved over it."""
     path = Path(path)
