@@ -184,7 +184,8 @@ def test_ray_executor_gives_the_same_dataset(aloha_map, small_dataset, tmp_path)
 
 
 def test_stats_of_a_dataset(small_dataset, tmp_path):
-    from bisail.datagen.stats import dataset_stats, plot_dataset
+    from bisail.datagen.plots import plot_dataset
+    from bisail.datagen.stats import dataset_stats
 
     stats, samples = dataset_stats(MotionStore.open(small_dataset))
     assert stats["valid_written"] == 120 and sum(stats["pairing"].values()) == 120

@@ -99,7 +99,7 @@ def datagen_map(
 ) -> None:
     """Compute (or, if OUT exists, read) the dexterity map; optionally plot it."""
     from bisail.datagen import DexterityConfig, DexterityMap, build_dexterity_map
-    from bisail.datagen.stats import plot_dexterity
+    from bisail.datagen.plots import plot_dexterity
     from bisail.embodiment import DualArm
 
     if not out.is_file():  # an existing map is only read
@@ -202,7 +202,8 @@ def datagen_stats(
     json_path: JsonOpt = None,
 ) -> None:
     """Counts, rejection reasons, coverage and motion lengths of a dataset."""
-    from bisail.datagen.stats import dataset_stats, plot_dataset
+    from bisail.datagen.plots import plot_dataset
+    from bisail.datagen.stats import dataset_stats
     from bisail.datagen.store import MotionStore
 
     for path, option in ((plot, "--plot"), (json_path, "--json")):
