@@ -50,7 +50,11 @@ class SceneObject:
         return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
 
     def distance(self, points: np.ndarray) -> np.ndarray:
-        """Distance from points ``(..., 3)`` to the solid at its start pose (0 inside), ``(...)``."""
+        """Distance from points ``(..., 3)`` to the solid at its start pose (0 inside), ``(...)``.
+
+        Numpy and unsigned on purpose: it is the intent predicates' ground truth on executed paths,
+        written apart from the rewards' signed torch distance (``core.distance.object_distance``) so that
+        a mistake in one does not hide in the other (``tests/test_reasoning_objective.py`` compares them)."""
         local = (np.asarray(points) - self.pos) @ self.rotation  # world -> object frame
         if self.shape == "box":
             outside = np.maximum(np.abs(local) - np.asarray(self.size), 0.0)

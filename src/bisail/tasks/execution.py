@@ -57,7 +57,9 @@ class Execution:
         return BimanualPoses(*(torch.as_tensor(a[i : i + 1]) for a in (self.pos, self.rot, self.grip)))
 
     def point(self, name: str) -> np.ndarray:
-        """``(B, T, 3)`` path of ``left``, ``right`` or a held point."""
+        """``(B, T, 3)`` executed path of ``left``, ``right`` or a held point (from the tracked joints'
+        forward kinematics): what the ground-truth predicates read, apart from the planned torch path of
+        the same point that the rewards use (``reasoning.rewards.point_path``)."""
         if name in ("left", "right"):
             return self.pos[:, :, ("left", "right").index(name)]
         return self.held[name]
