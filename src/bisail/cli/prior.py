@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Any
 
 import numpy as np
 import typer
@@ -51,7 +51,7 @@ def bench_prior_cmd(
         check_output(json_path, "--json")
     check_output(work, "--work", "folder")
     mode = QUICK if quick else FULL
-    overrides = {"steps": steps, "batch": batch, "seeds": seeds, "motions": motions}
+    overrides: dict[str, Any] = {"steps": steps, "batch": batch, "seeds": seeds, "motions": motions}
     mode = replace(mode, **{k: v for k, v in overrides.items() if v is not None})
     if checkpoint is not None and not checkpoint.exists():
         checkpoint = None

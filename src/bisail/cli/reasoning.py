@@ -109,8 +109,10 @@ def bench_reasoning_cmd(
     unknown = [v for v in rows if v not in VARIANTS]
     if unknown:
         raise ConfigError(f"--variants: unknown {', '.join(unknown)} (expected some of {', '.join(VARIANTS)})")
+    from rich.progress import TaskID
+
     with progress_bar() as bar:
-        jobs: dict[str, int] = {}
+        jobs: dict[str, TaskID] = {}  # rich's task ids
 
         def progress(row: str, k: int, n: int) -> None:
             if row not in jobs:

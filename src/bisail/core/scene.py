@@ -121,7 +121,7 @@ class Scene:
     def describe(self) -> dict[str, Any]:
         """A JSON-able summary for prompts and reports (positions rounded to mm)."""
 
-        def r(v: np.ndarray) -> list[float]:
+        def r(v: np.ndarray | tuple[float, ...]) -> list[float]:
             return [round(float(x), 3) for x in np.asarray(v).ravel()]
 
         return {

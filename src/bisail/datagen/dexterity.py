@@ -14,6 +14,7 @@ import json
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from scipy.spatial import cKDTree
@@ -126,7 +127,8 @@ class DexterityMap:
 
         def write(tmp: Path) -> None:
             with tmp.open("wb") as handle:  # a handle: np.savez given a name would append '.npz' to it
-                np.savez_compressed(handle, meta=np.array(json.dumps(meta)), **arrays)
+                payload: dict[str, Any] = {"meta": np.array(json.dumps(meta)), **arrays}
+                np.savez_compressed(handle, **payload)
 
         return write_atomic(path, write, "--out")
 
@@ -143,7 +145,7 @@ class DexterityMap:
                     ArmDexterity(
                         origin=data[f"{s}_origin"],
                         voxel=float(data[f"{s}_voxel"]),
-                        shape=tuple(int(v) for v in data[f"{s}_shape"]),
+                        shape=_shape3(data[f"{s}_shape"]),
                         orientations=data[f"{s}_orientations"],
                         reach=data[f"{s}_reach"],
                         omega=data[f"{s}_omega"],
@@ -181,7 +183,7 @@ def build_arm_dexterity(
     if table is not None:
         lo[:2] = np.maximum(lo[:2], np.floor((table[0, :2] - cfg.table_margin) / cfg.voxel) * cfg.voxel)
         hi[:2] = np.minimum(hi[:2], np.ceil((table[1, :2] + cfg.table_margin) / cfg.voxel) * cfg.voxel)
-    shape = tuple(int(v) for v in np.floor((hi - lo) / cfg.voxel + 1e-9).astype(int) + 1)
+    shape = _shape3(np.floor((hi - lo) / cfg.voxel + 1e-9).astype(int) + 1)
     centers = grid_centers(lo, cfg.voxel, shape)
     orientations = frames_from_directions(fibonacci_sphere(cfg.directions), cfg.rolls)
     n_vox, n_ori = len(centers), len(orientations)
@@ -213,13 +215,20 @@ def build_arm_dexterity(
     return ArmDexterity(lo, cfg.voxel, shape, orientations, reach, omega, q_out)
 
 
+def _shape3(values: np.ndarray) -> tuple[int, int, int]:
+    """A voxel grid's shape as three ints."""
+    nx, ny, nz = (int(v) for v in values)
+    return nx, ny, nz
+
+
 def build_dexterity_map(
     robot: DualArm, cfg: DexterityConfig | None = None, progress: Callable[[str, int, int], None] | None = None
 ) -> DexterityMap:
     """Compute both arms' maps. ``progress(side, done, total)`` is called after each IK batch."""
     cfg = (cfg or DexterityConfig()).validate()
-    arms = tuple(
-        build_arm_dexterity(robot, side, cfg, (lambda d, t, s=name: progress(s, d, t)) if progress else None)
-        for side, name in enumerate(("left", "right"))
-    )
-    return DexterityMap(robot.name, cfg, arms)  # type: ignore[arg-type]
+
+    def report(name: str) -> Callable[[int, int], None] | None:
+        return None if progress is None else lambda done, total: progress(name, done, total)
+
+    left, right = (build_arm_dexterity(robot, side, cfg, report(name)) for side, name in enumerate(("left", "right")))
+    return DexterityMap(robot.name, cfg, (left, right))

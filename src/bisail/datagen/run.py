@@ -10,7 +10,7 @@ import os
 import shutil
 import time
 from collections.abc import Callable, Iterator
-from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from dataclasses import dataclass, field
 from multiprocessing import get_context
 from pathlib import Path
@@ -106,7 +106,8 @@ def _local(robot: str, map_path: str, cfg: dict, todo: list[tuple[int, int]], wo
             yield chunk_task(robot, map_path, cfg, index, size)
         return
     with ProcessPoolExecutor(workers, mp_context=get_context("spawn")) as pool:
-        pending, queue = set(), list(todo)
+        pending: set[Future[ChunkResult]] = set()
+        queue = list(todo)
         while queue or pending:
             while queue and len(pending) < 2 * workers:  # bounded: results are held in memory until written
                 index, size = queue.pop(0)
@@ -134,7 +135,7 @@ def _ray(
         )
     try:
         remote = ray.remote(chunk_task)
-        queue, pending = list(todo), []
+        queue, pending = list(todo), list[Any]()  # pending: ray object references
         limit = 2 * max(workers, 1)
         while queue or pending:
             while queue and len(pending) < limit:
@@ -190,7 +191,7 @@ def run_datagen(
         store = MotionStore.create(out, robot.name, str(robot_arg), cfg, n_motions, robot.nq)
     dex_path = ensure_dexterity_map(store.dexterity_path, robot, robot_arg, cfg, workers, map_path, log)
     done = store.done()
-    todo = [(i, store.chunk_rows(i).stop - store.chunk_rows(i).start) for i in np.flatnonzero(~done)]
+    todo = [(int(i), store.chunk_rows(int(i)).stop - store.chunk_rows(int(i)).start) for i in np.flatnonzero(~done)]
     before = store.summary()  # a resumed run counts what is already written
     progress = Progress(valid=before["valid_written"], attempts=before["attempts"], target=n_motions)
     already = progress.valid

@@ -24,7 +24,7 @@ import math
 import os
 import shutil
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 import zarr
@@ -43,7 +43,7 @@ class MotionStore:
 
     def __init__(self, path: Path, group: zarr.Group) -> None:
         self.path, self.group = path, group
-        self.attrs = dict(group.attrs)
+        self.attrs: dict[str, Any] = dict(group.attrs)
 
     @property
     def n_motions(self) -> int:
@@ -130,7 +130,7 @@ class MotionStore:
         )
 
     @classmethod
-    def open(cls, path: str | Path, mode: str = "r") -> MotionStore:
+    def open(cls, path: str | Path, mode: Literal["r", "r+"] = "r") -> MotionStore:
         path = Path(path)
         if not (path / "zarr.json").is_file():
             raise DatasetError(f"{path}: not a bisail motion dataset (no zarr group there)")
@@ -159,7 +159,7 @@ class MotionStore:
 
     def done(self) -> np.ndarray:
         """``(n_chunks,)`` bool: chunks completely written."""
-        return np.asarray(self.group["meta/chunk_done"][:])
+        return np.asarray(self.array("meta/chunk_done")[:])
 
     def write_chunk(self, result: ChunkResult, mark_done: bool = True) -> None:
         """Write one chunk's rows, then (unless told not to, for failure tests) mark it done."""
@@ -168,25 +168,29 @@ class MotionStore:
             raise DatasetError(
                 f"chunk {result.index}: expected {rows.stop - rows.start} motions, got {len(result.motion)}"
             )
-        data = self.group
-        data["data/motion"][rows] = result.motion
-        data["data/start_pose"][rows] = result.start_pose
-        data["data/q"][rows] = result.q
-        data["data/pairing"][rows] = result.pairing
-        data["data/gripper"][rows] = result.gripper
-        data["meta/rejections"][result.index] = result.rejections
-        data["meta/attempts"][result.index] = result.attempts
+        data = self.array
+        data("data/motion")[rows] = result.motion
+        data("data/start_pose")[rows] = result.start_pose
+        data("data/q")[rows] = result.q
+        data("data/pairing")[rows] = result.pairing
+        data("data/gripper")[rows] = result.gripper
+        data("meta/rejections")[result.index] = result.rejections
+        data("meta/attempts")[result.index] = result.attempts
         if mark_done:
-            data["meta/chunk_done"][result.index] = True
+            data("meta/chunk_done")[result.index] = True
 
     def array(self, name: str) -> zarr.Array:
-        return self.group[name]
+        """The array at ``name`` (``data/motion``, ``meta/chunk_done`` ...)."""
+        found = self.group[name]
+        if not isinstance(found, zarr.Array):
+            raise DatasetError(f"{self.path}: {name} is a group, expected an array")
+        return found
 
     def summary(self) -> dict[str, Any]:
         done = self.done()
-        rejections = np.asarray(self.group["meta/rejections"][:])[done].sum(axis=0)
-        attempts = int(np.asarray(self.group["meta/attempts"][:])[done].sum())
-        valid = sum(self.chunk_rows(i).stop - self.chunk_rows(i).start for i in np.flatnonzero(done))
+        rejections = np.asarray(self.array("meta/rejections")[:])[done].sum(axis=0)
+        attempts = int(np.asarray(self.array("meta/attempts")[:])[done].sum())
+        valid = sum(self.chunk_rows(int(i)).stop - self.chunk_rows(int(i)).start for i in np.flatnonzero(done))
         return {
             "embodiment": self.embodiment,
             "n_motions": self.n_motions,

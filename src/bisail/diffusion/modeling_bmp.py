@@ -13,6 +13,7 @@ import torch
 from torch import nn
 
 from bisail.diffusion.configuration_bmp import BMPConfig
+from bisail.diffusion.denoiser import DenoisingNetwork
 
 
 def timestep_embedding(t: torch.Tensor, width: int, max_period: float = 10_000.0) -> torch.Tensor:
@@ -42,7 +43,7 @@ class TimestepMLP(nn.Module):
         return self.net(timestep_embedding(t, self.width))
 
 
-class BMPTransformer(nn.Module):
+class BMPTransformer(DenoisingNetwork):
     """Transformer-encoder denoiser (the paper's BMP)."""
 
     def __init__(self, config: BMPConfig) -> None:

@@ -11,10 +11,11 @@ from torch import nn
 
 from bisail.core.errors import ShapeError
 from bisail.diffusion.configuration_policy import PolicyConfig
+from bisail.diffusion.denoiser import DenoisingNetwork
 from bisail.diffusion.modeling_bmp import TimestepMLP, encoder_stack
 
 
-class PolicyTransformer(nn.Module):
+class PolicyTransformer(DenoisingNetwork):
     HEAD = 2  # condition tokens before the motion: time, observation
 
     def __init__(self, config: PolicyConfig) -> None:

@@ -8,10 +8,13 @@ per level.
 
 from __future__ import annotations
 
+from typing import cast
+
 import torch
 from torch import nn
 
 from bisail.diffusion.configuration_bmp import BMPConfig
+from bisail.diffusion.denoiser import DenoisingNetwork
 from bisail.diffusion.modeling_bmp import TimestepMLP
 
 
@@ -35,7 +38,7 @@ class FiLMResBlock(nn.Module):
         return self.conv2(h) + self.skip(x)
 
 
-class TemporalUNet1D(nn.Module):
+class TemporalUNet1D(DenoisingNetwork):
     def __init__(self, config: BMPConfig) -> None:
         super().__init__()
         self.config = config.validate()
@@ -62,13 +65,13 @@ class TemporalUNet1D(nn.Module):
         time = self.time(t)
         h = self.stem(x_t.transpose(1, 2))  # (B, C, N)
         skips = []
-        for blocks, pool in self.down:
+        for blocks, pool in cast("list[tuple[nn.ModuleList, nn.Module]]", self.down):
             for block in blocks:
                 h = block(h, time)
             skips.append(h)
             h = pool(h)
         skips.pop()  # the bottom level feeds the up path directly
-        for upsample, blocks in self.up:
+        for upsample, blocks in cast("list[tuple[nn.Module, nn.ModuleList]]", self.up):
             h = torch.cat([upsample(h), skips.pop()], dim=1)
             for block in blocks:
                 h = block(h, time)

@@ -13,17 +13,23 @@ import torch
 from torch import nn
 
 from bisail.diffusion.configuration_bmp import BMPConfig
+from bisail.diffusion.denoiser import DenoisingNetwork
 from bisail.diffusion.modeling_bmp import TimestepMLP
 
 
-def _layer(cfg: BMPConfig, decoder: bool) -> nn.Module:
-    kind = nn.TransformerDecoderLayer if decoder else nn.TransformerEncoderLayer
-    return kind(
+def _encoder_layer(cfg: BMPConfig) -> nn.TransformerEncoderLayer:
+    return nn.TransformerEncoderLayer(
         cfg.width, cfg.heads, cfg.ff_mult * cfg.width, cfg.dropout, activation="gelu", batch_first=True, norm_first=True
     )
 
 
-class _TokenDenoiser(nn.Module):
+def _decoder_layer(cfg: BMPConfig) -> nn.TransformerDecoderLayer:
+    return nn.TransformerDecoderLayer(
+        cfg.width, cfg.heads, cfg.ff_mult * cfg.width, cfg.dropout, activation="gelu", batch_first=True, norm_first=True
+    )
+
+
+class _TokenDenoiser(DenoisingNetwork):
     """What both variants share: motion and step embeddings, learned positions, the output head."""
 
     def __init__(self, config: BMPConfig) -> None:
@@ -41,9 +47,11 @@ class _TokenDenoiser(nn.Module):
 class DecoderOnlyTransformer(_TokenDenoiser):
     """Causal self-attention over [time token | motion tokens]: step n sees only steps <= n."""
 
+    causal: torch.Tensor  # (N + 1, N + 1) additive mask, a buffer
+
     def __init__(self, config: BMPConfig) -> None:
         super().__init__(config)
-        self.blocks = nn.TransformerEncoder(_layer(config, decoder=False), config.layers, enable_nested_tensor=False)
+        self.blocks = nn.TransformerEncoder(_encoder_layer(config), config.layers, enable_nested_tensor=False)
         mask = torch.triu(torch.full((config.horizon + 1, config.horizon + 1), float("-inf")), diagonal=1)
         self.register_buffer("causal", mask, persistent=False)
 
@@ -59,8 +67,8 @@ class EncoderDecoderTransformer(_TokenDenoiser):
     def __init__(self, config: BMPConfig) -> None:
         super().__init__(config)
         self.queries = nn.Parameter(torch.randn(1, config.horizon, config.width) * 0.02)
-        self.encoder = nn.TransformerEncoder(_layer(config, decoder=False), config.layers, enable_nested_tensor=False)
-        self.decoder = nn.TransformerDecoder(_layer(config, decoder=True), config.layers)
+        self.encoder = nn.TransformerEncoder(_encoder_layer(config), config.layers, enable_nested_tensor=False)
+        self.decoder = nn.TransformerDecoder(_decoder_layer(config), config.layers)
 
     def eps(self, x_t: torch.Tensor, t: torch.Tensor, cond: torch.Tensor | None = None) -> torch.Tensor:
         n = x_t.shape[1]

@@ -2,18 +2,17 @@
 
 from __future__ import annotations
 
-from torch import nn
-
 from bisail.core.errors import ConfigError
 from bisail.diffusion.configuration_bmp import BMPConfig
+from bisail.diffusion.denoiser import DenoisingNetwork
 from bisail.diffusion.modeling_bmp import BMPTransformer
 from bisail.diffusion.modeling_unet1d import TemporalUNet1D
 from bisail.diffusion.modeling_variants import DecoderOnlyTransformer, EncoderDecoderTransformer
 
 
-def build_network(config: BMPConfig) -> nn.Module:
+def build_network(config: BMPConfig) -> DenoisingNetwork:
     config.validate()
-    builders = {
+    builders: dict[str, type[DenoisingNetwork]] = {
         "transformer_encoder": BMPTransformer,
         "transformer_decoder": DecoderOnlyTransformer,
         "transformer_encoder_decoder": EncoderDecoderTransformer,

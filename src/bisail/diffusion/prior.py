@@ -19,6 +19,7 @@ from bisail.diffusion.checkpoint import (
     write_shared,
 )
 from bisail.diffusion.configuration_bmp import BMPConfig
+from bisail.diffusion.denoiser import DenoisingNetwork
 from bisail.diffusion.networks import build_network
 from bisail.diffusion.schedule import NoiseSchedule
 
@@ -39,7 +40,7 @@ class MotionPrior:
 
     def __init__(
         self,
-        network: torch.nn.Module,
+        network: DenoisingNetwork,
         config: BMPConfig,
         schedule: NoiseSchedule,
         normalizer: MotionNormalizer,

@@ -25,6 +25,7 @@ from bisail.diffusion.configuration_lang_policy import LangPolicyConfig
 from bisail.diffusion.configuration_policy import PolicyConfig
 from bisail.diffusion.lang_policy import LangPolicy
 from bisail.diffusion.losses import prior_loss
+from bisail.diffusion.modeling_policy import PolicyTransformer
 from bisail.diffusion.networks import build_network
 from bisail.diffusion.policy import TaskPolicy
 from bisail.diffusion.prior import MotionPrior
@@ -196,7 +197,7 @@ class DenoiserTrainer:
         with torch.no_grad():
             for e, p in zip(self.ema.parameters(), self.accelerator.unwrap_model(self.model).parameters(), strict=True):
                 e.lerp_(p.detach().to(e.device), 1 - decay)
-        info["lr"] = self.scheduler.get_last_lr()[0]
+        info["lr"] = float(self.scheduler.get_last_lr()[0])
         return info
 
     @torch.no_grad()
@@ -221,6 +222,7 @@ class DenoiserTrainer:
         meta = {**self.extra_meta, "train": asdict(self.cfg), "step": self.step}
         net = copy.deepcopy(self.ema).cpu()
         if isinstance(self.net_cfg, PolicyConfig):
+            assert isinstance(net, PolicyTransformer)
             assert self.obs_mean is not None and self.obs_std is not None and self.task is not None
             return self.policy_class(
                 net, self.net_cfg, self.schedule, self.normalizer, self.obs_mean, self.obs_std, self.task,

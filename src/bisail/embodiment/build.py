@@ -16,9 +16,9 @@ import numpy as np
 
 from bisail.core import files
 from bisail.core.errors import EmbodimentError
-from bisail.embodiment.spec import RobotSpec
+from bisail.embodiment.spec import RobotSpec, Side
 
-SIDES = ("left", "right")
+SIDES: tuple[Side, Side] = ("left", "right")
 # MuJoCo's URDF importer fuses fixed-joint links unless told otherwise; we need the named links
 # (e.g. panda_grasptarget). Visuals are added separately (see ``_load_urdf``).
 _URDF_COMPILER = {"discardvisual": "true", "fusestatic": "false", "strippath": "false", "balanceinertia": "true"}
@@ -279,7 +279,7 @@ def assemble(spec: RobotSpec) -> mujoco.MjSpec:
     return world
 
 
-def arm_roots(model: mujoco.MjModel, joint_ids: dict[str, list[int]]) -> dict[str, int]:
+def arm_roots(model: mujoco.MjModel, joint_ids: dict[Side, list[int]]) -> dict[Side, int]:
     """The child-of-world body that carries each arm (every body of an arm shares it as root)."""
     roots = {side: int(model.body_rootid[model.jnt_bodyid[ids[0]]]) for side, ids in joint_ids.items()}
     if roots["left"] == roots["right"]:

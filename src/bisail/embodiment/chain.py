@@ -80,7 +80,10 @@ class ArmChain:
         batch = len(q)
         pos = np.zeros((batch, 3))
         rot = np.broadcast_to(np.eye(3), (batch, 3, 3)).copy()
-        axes, anchors, kinds = [None] * self.n, [None] * self.n, [0] * self.n
+        # every arm joint is on the chain (checked in __init__), so each entry is set below
+        axes: list[np.ndarray] = [np.zeros(3)] * self.n
+        anchors: list[np.ndarray] = [np.zeros(3)] * self.n
+        kinds = [0] * self.n
         for link in self._links:
             pos = pos + rot @ link.pos
             rot = rot @ link.rot

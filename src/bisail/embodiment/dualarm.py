@@ -22,14 +22,14 @@ from bisail.embodiment.build import SIDES, build_model, ee_site_name, joint_id, 
 from bisail.embodiment.chain import ArmChain, manipulability
 from bisail.embodiment.collisions import CollisionChecker, Collisions
 from bisail.embodiment.ik import IKResult, IKSettings, solve_arm
-from bisail.embodiment.spec import RobotSpec, load_spec
+from bisail.embodiment.spec import RobotSpec, Side, load_spec
 
 
 @dataclass(frozen=True)
 class Arm:
     """Indices of one arm in the assembled model."""
 
-    side: str
+    side: Side
     joint_names: list[str]
     qpos_idx: np.ndarray  # (n,) into data.qpos
     dof_idx: np.ndarray  # (n,) into Jacobian columns
@@ -96,7 +96,7 @@ class DualArm:
             poses.append(qpos)
         return poses
 
-    def _arm(self, side: str) -> Arm:
+    def _arm(self, side: Side) -> Arm:
         m, arm = self.model, self.spec.arms[side]
         ids = [self._joint(m, side, j) for j in arm.joints]
         ranges = np.array([_range(m, j) for j in ids])
@@ -163,7 +163,7 @@ class DualArm:
     def within_limits(self, q: np.ndarray, tol: float = 1e-9) -> np.ndarray:
         """``(B, nq)`` -> ``(B,)`` bool."""
         q = self._batch(q)
-        return ((q >= self.lower - tol) & (q <= self.upper + tol)).all(axis=-1)
+        return np.asarray(((q >= self.lower - tol) & (q <= self.upper + tol)).all(axis=-1))
 
     def _batch(self, q: np.ndarray) -> np.ndarray:
         q = np.asarray(q, dtype=np.float64)
@@ -279,7 +279,7 @@ class DualArm:
     @cached_property
     def chains(self) -> tuple[ArmChain, ArmChain]:
         """Batched numpy kinematics of each arm (``ArmChain``), for many states at once."""
-        return tuple(
+        left, right = (
             ArmChain(
                 self.model,
                 [mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_JOINT, n) for n in a.joint_names],
@@ -287,6 +287,7 @@ class DualArm:
             )
             for a in self.arms
         )
+        return left, right
 
     # -- collisions (bisail.embodiment.collisions) ---------------------------------------------
 

@@ -58,7 +58,7 @@ class IKResult:
     @property
     def solved(self) -> np.ndarray:
         """``(B,)``: both arms reached their targets."""
-        return self.success.all(axis=1)
+        return np.asarray(self.success.all(axis=1))
 
 
 @dataclass(frozen=True)

@@ -17,6 +17,8 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_valida
 from bisail.core.errors import EmbodimentError, MissingDependencyError
 from bisail.core.files import read_data
 
+Side = Literal["left", "right"]  # an arm of a dual-arm robot
+
 BUILTIN_DIR = Path(__file__).parent / "robots"
 MAX_DESCRIPTION_BYTES = 1 << 20  # a description is a few hundred bytes; 1 MiB bounds a hostile one
 # Which pip extra provides a module that a built-in description reads from.
@@ -146,7 +148,7 @@ class RobotSpec(_Strict):
     model: str | None = None
     transform: Pose = Pose()
     remove_bodies: list[str] = []
-    arms: dict[Literal["left", "right"], ArmSpec]
+    arms: dict[Side, ArmSpec]
     table: Table | None = None
     # Where the end effectors may go (the safety gate's workspace box); default: over the table.
     workspace: Box | None = None

@@ -196,6 +196,7 @@ def run_unit(setup: E2ESetup, phrasing: Phrasing, seed: int, cached: dict[str, A
         if m == "lang":
             from bisail.eval.e2e_lang import held_out_variations, lang_motion
 
+            assert setup.lang is not None  # BenchSetup refuses the lang row without a language policy
             motion = lang_motion(setup.lang, task.observation(scene), phrasing.text, seed)
             info.update(heldout_variation=float(phrasing.variation in held_out_variations(setup.lang)),
                         policy=setup.lang_digest)  # fmt: skip

@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 import torch
 
-from bisail.core.errors import BisailError
+from bisail.core.errors import BisailError, ConfigError
 from bisail.core.files import read_data
 from bisail.core.motion import decode_from_start
 from bisail.reasoning.backends import EndpointError
@@ -109,7 +109,10 @@ def evaluate(
 
     scorer = rouge_scorer.RougeScorer(["rougeL"], use_stemmer=True)
     seconds: list[float] = []
-    ra, er, rouge, precision = [], [], [], []
+    ra: list[float] = []
+    er: list[float] = []
+    rouge: list[float] = []
+    precision: list[float] = []
     by_pattern: dict[str, list[float]] = {}
     scenes: dict[tuple[str, str], Any] = {}
     for k, item in enumerate(items, 1):
@@ -128,7 +131,8 @@ def evaluate(
                 message = str(exc)
                 ra.append(float("\n" not in message and LANGUAGE_NAMES.get(item.refuse, item.refuse) in message))
             else:
-                ra.append(0.0), er.append(0.0), rouge.append(0.0), precision.append(0.0)
+                for figures in (ra, er, rouge, precision):
+                    figures.append(0.0)
         else:
             if item.refuse is not None:
                 ra.append(0.0)
@@ -179,10 +183,12 @@ def bench_reasoning(
         "offline (held-out paraphrases)": evaluate(heldout_items(), offline.reason, progress("held-out")),
         "offline (held-out, people)": evaluate(people_items(), offline.reason, progress("held-out, people")),
     }
+    if variants and backend is None:
+        raise ConfigError("bench reasoning: prompt variants need an LLM backend")
     for variant in variants:
 
         def answer(text, scene, v=variant):
             return reason(text, scene, backend, v, image_png=scene_png(scene), fallback=False)[0]
 
-        rows[f"{backend.name}: {variant}"] = evaluate(test, answer, progress(variant))
+        rows[f"{getattr(backend, 'name', 'llm')}: {variant}"] = evaluate(test, answer, progress(variant))
     return {"rows": rows, "test_items": len(test), "demonstrations": len(split(reasoning_items())[0])}

@@ -212,6 +212,7 @@ def dmp_targets(objective: Objective, poses: BimanualPoses, scene: Scene) -> DMP
                 k = int(np.argmax(path[:, 2]))
                 add(k, arm, np.array([0.0, 0.0, max(term.height - path[k, 2], 0.0)]))
             else:
+                assert term.obstacle is not None  # a pass_above term names a height or an obstacle
                 shifts = [_clearance_shift(term.obstacle, p, term.margin, scene) for p in path]
                 rise = [s[2] if s[0] == 0 and s[1] == 0 else 0.0 for s in shifts]
                 k = int(np.argmax(rise))

@@ -52,6 +52,9 @@ class MotionEncoder(nn.Module):
     """Relative motions ``(B, N, 20)`` (metres) -> features ``(B, feature)``; standardises its input
     with the mean and std of its training data (buffers, saved with the weights)."""
 
+    mean: torch.Tensor  # (D,) buffers: the training data's per-channel statistics
+    std: torch.Tensor
+
     def __init__(self, config: MotionEncoderConfig) -> None:
         super().__init__()
         self.config = config.validate()

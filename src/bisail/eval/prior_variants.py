@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 
 from bisail.core.files import CACHE_BYTES, read_data, write_atomic
-from bisail.diffusion import BMPConfig
+from bisail.diffusion import BMPConfig, MotionPrior
 from bisail.diffusion.data import MotionData
 from bisail.diffusion.train import DenoiserTrainer, TrainConfig
 from bisail.eval.motion_encoder import MotionEncoder
@@ -97,7 +97,9 @@ def run_variant(
     run = f"{name} seed {seed}"
     trainer.fit(on_step=None if on_progress is None else lambda step, _: on_progress(run, step, budget.steps))
     trainer.save()
-    figures = score_prior(trainer.prior(), data.val, encoder, budget.eval_samples, seed)
+    prior = trainer.prior()
+    assert isinstance(prior, MotionPrior)  # a variant is a prior (trained without observations)
+    figures = score_prior(prior, data.val, encoder, budget.eval_samples, seed)
     figures["val_diffusion_loss"] = float(trainer.history[-1]["val"]) if trainer.history else float("nan")
     figures["parameters"] = float(sum(p.numel() for p in trainer.ema.parameters()))
     _write_json(done, {"row": name, "seed": seed, "figures": figures})

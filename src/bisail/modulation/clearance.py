@@ -136,6 +136,9 @@ class Clearance:
             qr, qh = (x * x + y * y).sqrt() - size[:, 0], z.abs() - size[:, 1]
             cr, ch = qr.clamp(min=0), qh.clamp(min=0)
             sd_cyl = (cr * cr + ch * ch).sqrt() + torch.maximum(qr, qh).clamp(max=0)
-        if sd_box is None or sd_cyl is None:
-            return sd_box if sd_cyl is None else sd_cyl
+        if sd_cyl is None:
+            assert sd_box is not None  # some solid is a box or a cylinder
+            return sd_box
+        if sd_box is None:
+            return sd_cyl
         return torch.where(box, sd_box, sd_cyl)

@@ -141,6 +141,7 @@ class Modulator:
         # its broad expert, the others with the nominal one; rows keep their expert over the rounds.
         self.experts: tuple[Any, ...] = tuple(getattr(policy, "experts", ()))
         if self.experts:
+            assert policy is not None
             n_broad = min(m - 1, max(1, round(policy.broad_share * m)))
             self.expert_rows = ((0, m - n_broad), (m - n_broad, m))
             self.expert_conds = tuple(e.condition(observation).expand(m, -1) for e in self.experts)
@@ -167,6 +168,7 @@ class Modulator:
         return decode_from_start(self.prior.normalizer.inverse(x), self.start)
 
     def _policy_motion(self) -> torch.Tensor:
+        assert self.policy is not None
         return self.policy.sample(self.observation, n=1, generator=self.gen).motion.float()
 
     # -- scores -----------------------------------------------------------------------------------
@@ -195,6 +197,7 @@ class Modulator:
         """The task policy's noise prediction for a population (its first ``len(x)`` rows), each row from
         its own expert when the policy is a mixture."""
         if not self.experts:
+            assert self.policy is not None and self.cond is not None
             return self.policy.eps(x, tt, self.cond[: len(x)])
         parts = []
         for expert, cond, (a, b) in zip(self.experts, self.expert_conds, self.expert_rows, strict=True):
@@ -249,6 +252,7 @@ class Modulator:
         its ``mcmc_steps`` moves (a new level: another timestep, or as many calls as a level makes)."""
         held = self._clearance_held
         if held is None or held[0] != t or held[1] >= self.config.mcmc_steps or held[2].shape != x0.shape:
+            assert self.clearance is not None
             c = self.config.clearance * self.clearance(poses)
             (g,) = torch.autograd.grad(c.sum(), x0, retain_graph=True)
             held = (t, 0, torch.nan_to_num(g))
@@ -318,6 +322,7 @@ class Modulator:
                 if self.policy is not None:
                     net = self.policy if expert is None else self.experts[expert]
                     cond = self.cond if expert is None else self.expert_conds[expert]
+                    assert cond is not None
                     cond = cond[: len(x)] if len(x) <= len(cond) else cond[:1].expand(len(x), -1)
                     eps = self.clock.run("policy", net.eps, x_t, tt, cond)
                 else:
@@ -340,7 +345,8 @@ class Modulator:
         if self.experts and len(r) == self.config.population:  # a mixture: the nominal expert's unless clearly worse
             (a, b), (c, d) = self.expert_rows
             nominal, broad = r[a:b].max(), r[c:d].max()
-            expert = 0 if nominal > INVALID / 2 and broad - nominal <= self.policy.nominal_margin else 1
+            margin = self.policy.nominal_margin if self.policy is not None else 0.0
+            expert = 0 if nominal > INVALID / 2 and broad - nominal <= margin else 1
             # the chosen expert's chains only, and their likelihood under that expert (the tie-break below)
             keep = torch.zeros_like(r, dtype=torch.bool)
             keep[slice(a, b) if expert == 0 else slice(c, d)] = True

@@ -48,13 +48,15 @@ def reflect(
             continue
         unmet.append(f"{term.kind} {getattr(term, 'target', None) or getattr(term, 'obstacle', None) or ''}".strip())
         if isinstance(term, KeepAway):
-            terms[k] = term.model_copy(update={"margin": min(1.0, term.margin * 1.5)})
+            wider = term.model_copy(update={"margin": min(1.0, term.margin * 1.5)})
+            terms[k] = wider
             fired.append(
-                f"missed margin -> widen: keep_away {term.obstacle} margin {term.margin:.3f} -> {terms[k].margin:.3f}"
+                f"missed margin -> widen: keep_away {term.obstacle} margin {term.margin:.3f} -> {wider.margin:.3f}"
             )
         elif isinstance(term, Reach):
-            terms[k] = term.model_copy(update={"weight": min(100.0, term.weight * 2), "tolerance": term.tolerance / 2})
-            fired.append(f"unmet target -> tighten: reach {term.target} weight {term.weight:g} -> {terms[k].weight:g}")
+            tighter = term.model_copy(update={"weight": min(100.0, term.weight * 2), "tolerance": term.tolerance / 2})
+            terms[k] = tighter
+            fired.append(f"unmet target -> tighten: reach {term.target} weight {term.weight:g} -> {tighter.weight:g}")
     hit = set()
     kept_away = {t.obstacle for t in terms if isinstance(t, KeepAway)}
     for reason in reasons:
@@ -71,9 +73,10 @@ def reflect(
                             and term.obstacle == name
                             and not any(f"keep_away {name} margin" in rule for rule in fired)
                         ):
-                            terms[k] = term.model_copy(update={"margin": min(1.0, term.margin * 1.5)})
+                            wider = term.model_copy(update={"margin": min(1.0, term.margin * 1.5)})
+                            terms[k] = wider
                             fired.append(f"missed margin -> widen: keep_away {name} margin {term.margin:.3f} -> "
-                                         f"{terms[k].margin:.3f} (collided)")  # fmt: skip
+                                         f"{wider.margin:.3f} (collided)")  # fmt: skip
                     continue
                 point = next((p for p in scene.held_points), "right")
                 terms.append(KeepAway(point=point, obstacle=name, margin=0.05, weight=2.0))

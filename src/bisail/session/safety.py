@@ -110,7 +110,8 @@ class Limits:
             parts["upper"].append(hi)
             parts["velocity"].append(np.asarray(spec.max_velocity, dtype=np.float64))
             parts["acceleration"].append(np.asarray(spec.max_acceleration, dtype=np.float64))
-        return cls(tuple(robot.joint_names), *(np.concatenate(parts[k]) for k in parts), workspace=_workspace(robot))
+        lower, upper, velocity, acceleration = (np.concatenate(parts[k]) for k in parts)
+        return cls(tuple(robot.joint_names), lower, upper, velocity, acceleration, workspace=_workspace(robot))
 
     def to_dict(self) -> dict[str, Any]:
         return {
@@ -332,7 +333,7 @@ class SafetyGate:
         box = limits.workspace
         out = np.maximum(box[0] - tol - pos, pos - box[1] - tol).max(axis=-1)  # (T, 2) metres outside
         if (out > 0).any():
-            state, arm = np.unravel_index(int(np.argmax(out > 0)), out.shape)
+            state, arm = (int(v) for v in np.unravel_index(int(np.argmax(out > 0)), out.shape))
             n_out = int((out > 0).any(axis=1).sum())
             found.append(place.at("workspace", int(state), float(out[state, arm]), 0.0, "m outside the box",
                                   joint=f"{SIDES[arm]} end effector", count=n_out))  # fmt: skip
@@ -342,7 +343,7 @@ class SafetyGate:
             rot_err = np.arccos(np.clip((np.trace(rel, axis1=-2, axis2=-1) - 1) / 2, -1.0, 1.0))  # (T, 2)
             bad = (pos_err > cfg.max_position_error) | (rot_err > cfg.max_rotation_error)
             if bad.any():
-                state, arm = np.unravel_index(int(np.argmax(bad)), bad.shape)
+                state, arm = (int(v) for v in np.unravel_index(int(np.argmax(bad)), bad.shape))
                 in_pos = pos_err[state, arm] > cfg.max_position_error
                 value, limit = (pos_err, cfg.max_position_error) if in_pos else (rot_err, cfg.max_rotation_error)
                 unit, n_bad = "m from the target" if in_pos else "rad from the target", int(bad.any(axis=1).sum())

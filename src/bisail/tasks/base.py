@@ -23,13 +23,16 @@ from bisail.core.errors import TaskError
 from bisail.core.motion import BimanualPoses, encode, min_jerk
 from bisail.core.scene import PERSON, HeldPoint, Scene, SceneObject, StartState
 from bisail.embodiment import DualArm
-from bisail.embodiment.build import prefix
+from bisail.embodiment.build import SIDES, prefix
 from bisail.embodiment.spec import load_spec
 from bisail.tasks.execution import Execution, track
 from bisail.tasks.predicates import Outcome, grasp_kept, no_collisions
 from bisail.tasks.variations import Variation, load_variations
 
 HORIZON = 16
+
+
+TaskKind = Literal["sym", "asym"]  # both hands carry one object, or one holds and the other works
 
 
 @dataclass
@@ -81,7 +84,7 @@ class KitchenTask(ABC):
     supplies ``layout``, ``keyframes`` and ``goal_reached``."""
 
     name: ClassVar[str]
-    category: ClassVar[Literal["sym", "asym"]]
+    category: ClassVar[TaskKind]
     coordination: ClassVar[str]
     description: ClassVar[str]
     # where the person who talks to the robot stands (world frame, head height): the operator's place at
@@ -273,7 +276,7 @@ def _scene_robot(embodiment: str, signature: tuple, allowed: tuple[tuple[str, st
                 body = world.worldbody.add_body(name=obj.name, mocap=True)
                 body.add_geom(name=obj.name, **_geom_kwargs(obj))
                 continue
-            side = ("left", "right")[obj.holder]
+            side = SIDES[obj.holder]
             ee = spec.arms[side].ee
             parent = world.body(prefix(spec, side) + ee.body)
             site = np.eye(4)
@@ -281,6 +284,7 @@ def _scene_robot(embodiment: str, signature: tuple, allowed: tuple[tuple[str, st
             rot = np.empty(9)
             mujoco.mju_quat2Mat(rot, np.asarray(ee.quat, dtype=np.float64))
             site[:3, :3] = rot.reshape(3, 3)
+            assert obj.grasp is not None  # a held object has its grasp (SceneObject)
             pose = site @ obj.grasp
             body = parent.add_body(name=obj.name, pos=pose[:3, 3].tolist(), quat=_quat(pose[:3, :3]))
             body.add_geom(name=obj.name, **_geom_kwargs(obj))
@@ -288,7 +292,7 @@ def _scene_robot(embodiment: str, signature: tuple, allowed: tuple[tuple[str, st
         def bodies(name: str) -> list[str]:
             if name not in ("left_hand", "right_hand"):
                 return [name]
-            side = name.split("_")[0]
+            side = SIDES[("left_hand", "right_hand").index(name)]
             root = world.body(prefix(spec, side) + spec.arms[side].ee.body)
             return [root.name, *(b.name for b in root.find_all(mujoco.mjtObj.mjOBJ_BODY))]
 

@@ -13,7 +13,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from bisail.tasks.base import Keyframe, KitchenTask
+from bisail.tasks.base import Keyframe, KitchenTask, TaskKind
 from bisail.tasks.execution import Execution
 from bisail.tasks.predicates import Outcome
 from bisail.tasks.scene import Scene
@@ -30,7 +30,7 @@ def object_in_hand(pos: np.ndarray, rot: np.ndarray, centre: np.ndarray) -> np.n
 
 
 class CarryTask(KitchenTask):
-    category: ClassVar[str] = "sym"
+    category: ClassVar[TaskKind] = "sym"
     coordination: ClassVar[str] = "sym"
     carried: ClassVar[str]  # the held object's name; held points <carried>.center / .bottom
     goal_keypoint: ClassVar[str]  # the nominal goal surface's keypoint

@@ -99,15 +99,23 @@ def save_demos(demos: Demos, path: str | Path, obs_names: list[str]) -> Path:
                                            "obs_names": obs_names, "attempts": demos.attempts})  # fmt: skip
 
 
+def read_array(group: zarr.Group, name: str) -> np.ndarray:
+    """The whole array at ``name`` in a demo group, as numpy (a group there is not a demo set)."""
+    found = group[name]
+    if not isinstance(found, zarr.Array):
+        raise KeyError(f"{name} is not an array")
+    return np.asarray(found[:])
+
+
 def load_demos(path: str | Path) -> Demos:
     path = Path(path)
     try:
         group = zarr.open_group(str(path), mode="r")
-        attrs = dict(group.attrs)
+        attrs: dict[str, Any] = dict(group.attrs)
         return Demos(
-            torch.as_tensor(np.asarray(group["data/motion"][:])),
-            torch.as_tensor(np.asarray(group["data/obs"][:])),
-            np.asarray(group["data/seed"][:]),
+            torch.as_tensor(read_array(group, "data/motion")),
+            torch.as_tensor(read_array(group, "data/obs")),
+            read_array(group, "data/seed"),
             str(attrs["task"]),
             str(attrs["embodiment"]),
             int(attrs.get("attempts", 0)),

@@ -23,6 +23,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import torch
@@ -30,7 +31,7 @@ import zarr
 
 from bisail.core.errors import DatasetError, TaskError
 from bisail.tasks.base import KitchenTask
-from bisail.tasks.demos import generate_demos, write_demo_group
+from bisail.tasks.demos import generate_demos, read_array, write_demo_group
 from bisail.tasks.predicates import intent_holds
 from bisail.tasks.variations import KINDS
 
@@ -49,7 +50,8 @@ class LanguageSplit:
 
 def language_split(task: KitchenTask) -> LanguageSplit:
     """The variations the language policy trains on and those held out (see the module docstring)."""
-    train, heldout = [], []
+    train: list[str] = []
+    heldout: list[str] = []
     for kind in KINDS:
         names = sorted(v for v, var in task.variations.items() if var.kind == kind)
         for i, name in enumerate(names):
@@ -146,14 +148,14 @@ def load_lang_demos(path: str | Path) -> LangDemos:
     path = Path(path)
     try:
         group = zarr.open_group(str(path), mode="r")
-        attrs = dict(group.attrs)
+        attrs: dict[str, Any] = dict(group.attrs)
         split = LanguageSplit(tuple(attrs["split"]["train"]), tuple(attrs["split"]["heldout"]))
         return LangDemos(
-            torch.as_tensor(np.asarray(group["data/motion"][:])),
-            torch.as_tensor(np.asarray(group["data/obs"][:])),
-            np.asarray(group["data/seed"][:]),
-            np.asarray(group["data/text"][:]),
-            np.asarray(group["data/variation"][:]),
+            torch.as_tensor(read_array(group, "data/motion")),
+            torch.as_tensor(read_array(group, "data/obs")),
+            read_array(group, "data/seed"),
+            read_array(group, "data/text"),
+            read_array(group, "data/variation"),
             [str(t) for t in attrs["texts"]],
             [str(v) for v in attrs["variations"]],
             split,

@@ -25,7 +25,7 @@ def _mono_camera(scene: mujoco.MjvScene) -> Any:
     """The camera a mono image is rendered from: MuJoCo's two eye cameras sit ``ipd / 2`` either side of
     it (3.4 cm by default), so its position is their mean."""
     left, right = scene.camera[0], scene.camera[1]
-    fields = {k: float(getattr(left, k)) for k in ("frustum_center", "frustum_width", "frustum_bottom",
+    fields: dict[str, Any] = {k: float(getattr(left, k)) for k in ("frustum_center", "frustum_width", "frustum_bottom",
                                                    "frustum_top", "frustum_near")}  # fmt: skip
     fields.update(pos=(np.array(left.pos) + np.array(right.pos)) / 2, forward=np.array(left.forward),
                   up=np.array(left.up))  # fmt: skip

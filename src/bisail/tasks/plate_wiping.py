@@ -14,7 +14,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from bisail.tasks.base import Keyframe, KitchenTask, Layout
+from bisail.tasks.base import Keyframe, KitchenTask, Layout, TaskKind
 from bisail.tasks.carry import object_in_hand
 from bisail.tasks.execution import Execution
 from bisail.tasks.layout import DOWN, add_obstacles, held_point
@@ -33,7 +33,7 @@ HALVES = {"left": (1, 1), "right": (1, -1), "far": (0, 1), "near": (0, -1)}  # (
 
 class PlateWiping(KitchenTask):
     name: ClassVar[str] = "plate_wiping"
-    category: ClassVar[str] = "asym"
+    category: ClassVar[TaskKind] = "asym"
     coordination: ClassVar[str] = "asym_l"  # the left hand holds, the right works relative to it
     description: ClassVar[str] = "the left hand holds a plate, the right wipes it with a sponge"
     allowed_contacts: ClassVar[tuple[tuple[str, str], ...]] = (("sponge", "plate"),)

@@ -19,7 +19,7 @@ import numpy as np
 import torch
 
 from bisail.core.rotations import so3_exp
-from bisail.tasks.base import Keyframe, KitchenTask, Layout
+from bisail.tasks.base import Keyframe, KitchenTask, Layout, TaskKind
 from bisail.tasks.execution import Execution
 from bisail.tasks.layout import SIDE_APPROACH, add_obstacles, held_point, holding
 from bisail.tasks.physics import FreeObject, simulate
@@ -37,7 +37,7 @@ SIDES = {"left": (1, 1.0), "right": (1, -1.0), "near": (0, -1.0), "far": (0, 1.0
 
 class SteakFlip(KitchenTask):
     name: ClassVar[str] = "steak_flip"
-    category: ClassVar[str] = "asym"
+    category: ClassVar[TaskKind] = "asym"
     coordination: ClassVar[str] = "asym_l"
     description: ClassVar[str] = "the left hand holds a pan by its handle, the right flips a steak with a spatula"
     allowed_contacts: ClassVar[tuple[tuple[str, str], ...]] = (

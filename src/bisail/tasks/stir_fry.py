@@ -14,7 +14,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from bisail.tasks.base import Keyframe, KitchenTask, Layout
+from bisail.tasks.base import Keyframe, KitchenTask, Layout, TaskKind
 from bisail.tasks.execution import Execution
 from bisail.tasks.layout import DOWN, SIDE_APPROACH, add_obstacles, held_point, holding
 from bisail.tasks.predicates import Outcome, holder_still, intent_holds
@@ -30,7 +30,7 @@ SIDES = {"left": (0.0, 1.0), "right": (0.0, -1.0), "near": (-1.0, 0.0), "far": (
 
 class StirFry(KitchenTask):
     name: ClassVar[str] = "stir_fry"
-    category: ClassVar[str] = "asym"
+    category: ClassVar[TaskKind] = "asym"
     coordination: ClassVar[str] = "asym_l"
     description: ClassVar[str] = "the left hand holds a pan by its handle, the right stirs with a spatula"
     allowed_contacts: ClassVar[tuple[tuple[str, str], ...]] = (("spatula.blade", "pan"),)

@@ -14,7 +14,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from bisail.tasks.base import Keyframe, KitchenTask, Layout
+from bisail.tasks.base import Keyframe, KitchenTask, Layout, TaskKind
 from bisail.tasks.carry import object_in_hand
 from bisail.tasks.execution import Execution
 from bisail.tasks.layout import DOWN, add_obstacles, held_point
@@ -31,7 +31,7 @@ CUTS = (-0.08, -0.11)  # nominal cut positions along the carrot, from the holdin
 
 class VegetableCutting(KitchenTask):
     name: ClassVar[str] = "vegetable_cutting"
-    category: ClassVar[str] = "asym"
+    category: ClassVar[TaskKind] = "asym"
     coordination: ClassVar[str] = "asym_l"
     description: ClassVar[str] = "the left hand holds a carrot on a board, the right cuts two slices"
     allowed_contacts: ClassVar[tuple[tuple[str, str], ...]] = (("knife.blade", "carrot"),)

@@ -26,6 +26,7 @@ import mujoco
 import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 
+from bisail.core.errors import MissingDependencyError
 from bisail.embodiment import DualArm
 from bisail.tasks.render import VIEWS, fit_offscreen, free_camera, gl_error, render_states
 from bisail.tasks.scene import Scene
@@ -235,8 +236,12 @@ def choose_views(
     return CameraChoice(tuple(ranked[: 2 if stack else 1]), lookat, distance, seen, change)
 
 
-def _font(size: int) -> ImageFont.FreeTypeFont | ImageFont.ImageFont:
-    return ImageFont.load_default(size=size)
+def _font(size: int) -> ImageFont.FreeTypeFont:
+    """Pillow's bundled scalable font at ``size`` px (a FreeType font since Pillow 10.1)."""
+    font = ImageFont.load_default(size=size)
+    if not isinstance(font, ImageFont.FreeTypeFont):  # an old Pillow without FreeType: its bitmap font has no size
+        raise MissingDependencyError("the video's labels need Pillow >= 10.1 built with FreeType")
+    return font
 
 
 def _tag(
@@ -249,7 +254,7 @@ def _tag(
     draw.text(xy, text, font=font, anchor=anchor, fill=(255, 255, 255))
 
 
-def _line_height(font) -> int:
+def _line_height(font: ImageFont.FreeTypeFont) -> int:
     return int(font.size * 1.35)
 
 
@@ -257,7 +262,7 @@ def header_height(height: int) -> int:
     """Pixels of the band above the panels (a title line and two lines of feedback) for panels
     ``height`` pixels high."""
     font = _font(_font_size(height))
-    band = 3 * _line_height(font) + 2 * max(2, font.size // 3)
+    band = 3 * _line_height(font) + 2 * max(2, int(font.size) // 3)
     return band + band % 2  # even, as H.264's 4:2:0 frames must be
 
 
@@ -265,7 +270,7 @@ def _font_size(height: int) -> int:
     return max(10, height // 22)
 
 
-def _wrap(text: str, font, width: int, lines: int) -> list[str]:
+def _wrap(text: str, font: ImageFont.FreeTypeFont, width: int, lines: int) -> list[str]:
     """``text`` in at most ``lines`` lines of ``width`` pixels, the last cut with an ellipsis."""
     per_line = max(8, int(width / max(1.0, font.getlength("abcdefghij klmnopq") / 18)))
     wrapped = textwrap.wrap(text, per_line) or [""]
@@ -278,7 +283,7 @@ def _header(width: int, height: int, title: str, feedback: str | None, step: str
     font = _font(_font_size(height))
     band = Image.new("RGB", (width, header_height(height)), (24, 24, 28))
     draw = ImageDraw.Draw(band)
-    pad, line = max(2, font.size // 3), _line_height(font)
+    pad, line = max(2, int(font.size) // 3), _line_height(font)
     x = pad * 2
     draw.text((x, pad), title, font=font, fill=(255, 255, 255))
     draw.text((width - x, pad), step, font=font, fill=(200, 200, 200), anchor="ra")

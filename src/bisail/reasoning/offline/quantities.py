@@ -51,7 +51,8 @@ def spell_numbers(text: str) -> str:
     """Runs of number words as digits ("twenty five" -> "25"), with word2number."""
     from word2number import w2n
 
-    words, out, run = text.split(" "), [], []
+    words, out = text.split(" "), []
+    run: list[str] = []
     for w in [*words, ""]:
         if w in NUMBER_WORDS or (run and w == "and"):
             run.append(w)

@@ -279,7 +279,8 @@ class OfflineReasoner:
         # a side of the work surface
         side_terms = self._side_terms(task, side_word) if side_word else []
         if (
-            side_terms
+            side_word
+            and side_terms
             and not exclusive
             and (task.get("bare_sides", False) or any(has(text, w) for w in general["side_nouns"]))
         ):
