@@ -1,6 +1,8 @@
 """The kitchen tasks: scripted demos succeed, failing motions fail, variations break the nominal skill
 and their hand-made adaptations meet the intent, annotated Objectives rank them right."""
 
+import json
+
 import mujoco
 import numpy as np
 import pytest
@@ -14,6 +16,7 @@ from bisail.tasks import TASKS, get_task
 from bisail.tasks.execution import absolute_poses
 from bisail.tasks.predicates import intent_holds
 from bisail.tasks.variations import KINDS
+from tinymodels import MODELS
 
 TASK_NAMES = sorted(TASKS)
 
@@ -184,6 +187,28 @@ def test_tasks_whose_geometry_allows_run_on_the_dual_franka(name):
         scene = task.scene(seed)
         outcome = task.success(task.execute(task.demo(scene, np.random.default_rng(seed)), scene), scene)
         assert outcome.ok[0], (name, seed, outcome.reasons[0])
+
+
+def test_the_task_commands_run_on_the_robot_named(tmp_path):
+    """--robot dual_panda evaluates the Panda layout (its scripted skill, the same success predicate as
+    the test above measures in-process); an unknown robot and an ALOHA prior for a Panda task are one
+    line each, before any work."""
+    from clitools import assert_one_line_error, run_cli
+
+    out = tmp_path / "eval.json"
+    proc = run_cli("task", "eval", "plate_wiping", "--robot", "dual_panda", "--policy", "none", "--seeds", "2",
+                   "--variation", "big_plate", "--variation-seeds", "1", "--json", str(out))  # fmt: skip
+    assert proc.returncode == 0, proc.stderr
+    task = get_task("plate_wiping", "dual_panda")
+    expected = [bool(task.success(task.execute(task.demo(task.scene(s), np.random.default_rng(s)), task.scene(s)),
+                                  task.scene(s)).ok[0]) for s in range(2)]  # fmt: skip
+    row = json.loads(out.read_text())["rows"]["plate_wiping"]
+    assert row["success"] == pytest.approx(np.mean(expected))  # a share of the seeds
+    assert_one_line_error(run_cli("task", "eval", "plate_wiping", "--robot", "tripod", "--seeds", "1"), "tripod")
+    aloha_prior = str(MODELS / "aloha-prior")
+    bad = run_cli("bench", "modulation", "--task", "plate_wiping", "--robot", "dual_panda", "--prior", aloha_prior,
+                  "--trials", "1", "--methods", "bmm", "--work", str(tmp_path / "w"))  # fmt: skip
+    assert_one_line_error(bad, "aloha-prior")
 
 
 def test_broad_cutting_plans_cut_where_they_say_within_the_cuttable_part():

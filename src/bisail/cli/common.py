@@ -39,12 +39,29 @@ RobotArg = Annotated[str, typer.Argument(help="A built-in embodiment (aloha, dua
 # Where the shipped models live (relative to the working directory, as every --prior / --policy default is).
 PRIOR = Path("models/aloha-prior")
 ENCODER = Path("models/aloha-motion-encoder")
-POLICIES = Path("models/policies")  # a task's policy is POLICIES / <task> (and its broad expert below it)
+POLICIES = Path("models/policies")  # ALOHA's policy of a task is POLICIES / <task> (its broad expert below it)
+ROBOTS = ("aloha", "dual_panda")  # the embodiments with kitchen-task layouts
+RobotOpt = Annotated[str, typer.Option(help="The embodiment the task runs on (aloha, dual_panda).")]
 
 
-def policy_dir(task: str) -> Path:
-    """The folder of ``task``'s shipped policy."""
-    return POLICIES / task
+def prior_dir(robot: str = "aloha") -> Path:
+    """The folder of ``robot``'s shipped motion prior (``models/<robot>-prior``)."""
+    return PRIOR if robot == "aloha" else Path("models") / f"{robot}-prior"
+
+
+def policy_dir(task: str, robot: str = "aloha") -> Path:
+    """The folder of ``task``'s shipped policy on ``robot`` (ALOHA's in ``POLICIES``, another
+    robot's in ``POLICIES / <robot>``)."""
+    return POLICIES / task if robot == "aloha" else POLICIES / robot / task
+
+
+def check_robot(robot: str) -> str:
+    """``robot`` if kitchen tasks run on it, else a one-line error."""
+    from bisail.core.errors import ConfigError
+
+    if robot not in ROBOTS:
+        raise ConfigError(f"--robot {robot!r}: expected one of {', '.join(ROBOTS)}")
+    return robot
 
 
 # Seeds go to numpy (any size) and torch (64 bits); a seed plus a round number must stay in range.

@@ -11,7 +11,20 @@ import typer
 from rich.markup import escape
 from rich.table import Table
 
-from bisail.cli.common import MAX_SEED, PRIOR, JsonOpt, app, bench_app, console, policy_dir, progress_bar, write_json
+from bisail.cli.common import (
+    MAX_SEED,
+    PRIOR,
+    JsonOpt,
+    RobotOpt,
+    app,
+    bench_app,
+    check_robot,
+    console,
+    policy_dir,
+    prior_dir,
+    progress_bar,
+    write_json,
+)
 from bisail.cli.safety import DurationOpt
 from bisail.core.files import check_output
 
@@ -26,14 +39,16 @@ PolicyOpt = Annotated[
 ]
 
 
-def _models(task: str, prior: Path, policy: str):
+def _models(task: str, prior: Path, policy: str, robot: str = "aloha"):
     from bisail.core.errors import CheckpointError
     from bisail.diffusion import MotionPrior
     from bisail.diffusion.policy import load_task_policy
 
     base = MotionPrior.load(prior)
+    if base.embodiment != robot:
+        raise CheckpointError(f"{prior}: a motion prior for {base.embodiment!r}, the task runs on {robot!r}")
     default = policy in ("auto", "nominal")
-    path = policy_dir(task) if default else None if policy == "none" else Path(policy)
+    path = policy_dir(task, robot) if default else None if policy == "none" else Path(policy)
     if path is None or (default and not (path / "config.json").is_file()):
         if default:
             console.print(f"[yellow]no task policy for {task} in {path}: composing the prior and the coordination "
@@ -241,8 +256,9 @@ def bench_modulation_cmd(
     trials: Annotated[int | None, typer.Option(min=1, help="Override the trials per objective.")] = None,
     methods: Annotated[str | None, typer.Option(help="Comma-separated rows (default: all).")] = None,
     variations: Annotated[str | None, typer.Option(help="Comma-separated objectives (default: all).")] = None,
-    prior: PriorOpt = PRIOR,
+    prior: Annotated[Path | None, typer.Option(help="The motion prior checkpoint (default: ROBOT's).")] = None,
     policy: PolicyOpt = "auto",
+    robot: RobotOpt = "aloha",
     work: Annotated[Path, typer.Option(help="Per-unit results (resumable).")] = Path("runs/bench-modulation"),
     overrides: SetOpt = None,
     diagnose: Annotated[
@@ -272,11 +288,11 @@ def bench_modulation_cmd(
     n_trials = trials or (QUICK_TRIALS if quick else FULL_TRIALS)
     setups = []
     for name in tasks:
-        t = get_task(name)
+        t = get_task(name, check_robot(robot))
         names = tuple(variations.split(",")) if variations else tuple(t.variations)
         for v in names:
             t.variation(v)
-        base, pol = _models(name, prior, policy)
+        base, pol = _models(name, prior or prior_dir(robot), policy, robot)
         setups.append(BenchSetup(t, base, pol, rows, names, n_trials, config))
     if diagnose:
         if len(setups) > 1:

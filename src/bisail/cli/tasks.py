@@ -11,11 +11,13 @@ from rich.table import Table
 
 from bisail.cli.common import (
     MAX_SEED,
-    PRIOR,
     JsonOpt,
+    RobotOpt,
+    check_robot,
     console,
     finite,
     policy_dir,
+    prior_dir,
     progress_bar,
     task_app,
     train_app,
@@ -122,6 +124,7 @@ def task_eval(
     variation: VariationOpt = None,
     seeds: Annotated[int, typer.Option(min=1, help="Seeds for the nominal success rates.")] = 50,
     variation_seeds: Annotated[int, typer.Option(min=1, help="Seeds per variation.")] = 10,
+    robot: RobotOpt = "aloha",
     json_path: JsonOpt = None,
 ) -> None:
     """Nominal success of the scripted skill and of the task's diffusion policy, and how often the
@@ -134,13 +137,13 @@ def task_eval(
     if json_path is not None:
         check_output(json_path, "--json")
     names = [task] if task else list(TASKS)
-    tasks = [get_task(n) for n in names]  # unknown names fail here, before any work
+    tasks = [get_task(n, check_robot(robot)) for n in names]  # unknown names fail here, before any work
     if policy not in ("auto", "none") and len(names) != 1:
         raise TaskError("--policy PATH scores one task's policy: name the task too")
     policies = {
-        n: (Path(policy) if policy not in ("auto", "none") else policy_dir(n))
+        n: (Path(policy) if policy not in ("auto", "none") else policy_dir(n, robot))
         for n in names
-        if policy != "none" and (policy != "auto" or (policy_dir(n) / "config.json").is_file())
+        if policy != "none" and (policy != "auto" or (policy_dir(n, robot) / "config.json").is_file())
     }
     loaded = {n: TaskPolicy.load(path) for n, path in policies.items()}  # a bad checkpoint fails before any work
     skills = {n: _policy_skill(loaded[n], path) for n, path in policies.items()}
@@ -194,8 +197,9 @@ def _policy_skill(policy, path: Path):
         from bisail.core.errors import CheckpointError
         from bisail.session.loop import unadapted_motion
 
-        if policy.task != task.name:
-            raise CheckpointError(f"{path}: a policy for {policy.task!r}, not {task.name!r}")
+        if policy.task != task.name or policy.embodiment != task.embodiment:
+            raise CheckpointError(f"{path}: a policy for {policy.task!r} on {policy.embodiment!r}, not "
+                                  f"{task.name!r} on {task.embodiment!r}")  # fmt: skip
         return unadapted_motion(task, scene, policy, seed)
 
     return skill
@@ -231,7 +235,9 @@ def fit_policy(trainer, steps: int, resume: bool, start: str) -> tuple[int, floa
 @train_app.command("policy")
 def train_policy_cmd(
     task: TaskArg,
-    prior: Annotated[Path, typer.Option(help="The motion prior whose normaliser and schedule to share.")] = PRIOR,
+    prior: Annotated[
+        Path | None, typer.Option(help="The motion prior whose normaliser and schedule to share (default: ROBOT's).")
+    ] = None,
     demos: Annotated[
         Path | None, typer.Option(help="Demo dataset (default data/demos/TASK.zarr; made if missing).")
     ] = None,
@@ -243,7 +249,9 @@ def train_policy_cmd(
             min=0, max=1, help="Share of demos on a random plan within the task (any goal surface, carry height)."
         ),
     ] = 0.0,
-    out: Annotated[Path | None, typer.Option(help="Checkpoint folder (default models/policies/TASK).")] = None,
+    out: Annotated[
+        Path | None, typer.Option(help="Checkpoint folder (default models/policies/TASK, or .../ROBOT/TASK).")
+    ] = None,
     mixture_share: Annotated[
         float | None,
         typer.Option(
@@ -262,6 +270,7 @@ def train_policy_cmd(
     resume: Annotated[
         bool, typer.Option(help="Continue the run in OUT exactly where it stopped (at step 0 if before a checkpoint).")
     ] = False,
+    robot: RobotOpt = "aloha",
 ) -> None:
     """Train a task's diffusion policy p(motion | observation) on its scripted demos, sharing the prior's
     normaliser and noise schedule (so their scores compose)."""
@@ -271,15 +280,15 @@ def train_policy_cmd(
     from bisail.tasks import get_task
     from bisail.tasks.demos import generate_demos, load_demos, save_demos, split_rows
 
-    t = get_task(task)
-    out = check_output(out or policy_dir(task), "--out", "folder")
+    t = get_task(task, check_robot(robot))
+    out = check_output(out or policy_dir(task, robot), "--out", "folder")
     if mixture_share is not None and (out.name != "broad" or not (out.parent / "config.json").is_file()):
         raise CheckpointError(f"--out {out}: a broad expert goes in the nominal policy's folder/broad "
                               "(e.g. models/policies/TASK/broad, beside a trained models/policies/TASK)")  # fmt: skip
-    demos = demos or Path("data/demos") / f"{task}.zarr"
+    demos = demos or (Path("data/demos") if robot == "aloha" else Path("data/demos") / robot) / f"{task}.zarr"
     if not demos.exists():  # made here
         check_output(demos, "--demos", "folder")
-    base = policy_prior(prior, t, out, resume)
+    base = policy_prior(prior or prior_dir(robot), t, out, resume)
     if not demos.exists():
         with progress_bar() as bar:
             job = bar.add_task(f"scripting {task} demos", total=seeds)
