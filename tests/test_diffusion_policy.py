@@ -73,14 +73,19 @@ def test_policy_round_trip_and_composability(policy, tmp_path):
         TaskPolicy.load(tmp_path / "prior")
 
 
-def test_the_shipped_bowl_shelve_policy_composes_with_the_prior_and_does_the_task():
+@pytest.mark.parametrize(
+    ("robot", "name", "folder"),
+    [("aloha", "bowl_shelve", "bowl_shelve"), ("dual_panda", "plate_wiping", "dual_panda/plate_wiping")],
+)
+def test_a_shipped_policy_composes_with_its_robots_prior_and_does_the_task(robot, name, folder):
     import numpy as np
 
     from bisail.tasks import get_task
 
-    policy = TaskPolicy.load(MODELS / "policies" / "bowl_shelve")
-    policy.check_composable(MotionPrior.load(MODELS / "aloha-prior"))
-    task = get_task("bowl_shelve")
+    policy = TaskPolicy.load(MODELS / "policies" / folder)
+    assert policy.embodiment == robot and policy.task == name
+    policy.check_composable(MotionPrior.load(MODELS / f"{robot}-prior"))
+    task = get_task(name, robot)
     ok = []
     for seed in range(200, 206):  # scenes it never saw (its demos come from seeds 0-149)
         scene = task.scene(seed)

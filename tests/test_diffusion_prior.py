@@ -157,9 +157,10 @@ def test_resume_refuses_another_config(tmp_path):
         DenoiserTrainer(data * 2, val, "synthetic", tmp_path, net, cfg).load_state()
 
 
-def test_the_shipped_default_prior_loads_and_samples():
-    prior = MotionPrior.load(MODELS / "aloha-prior")
-    assert prior.embodiment == "aloha" and prior.config.width == 64 and prior.config.layers == 2
+@pytest.mark.parametrize("robot", ["aloha", "dual_panda"])
+def test_the_shipped_priors_load_and_sample(robot):
+    prior = MotionPrior.load(MODELS / f"{robot}-prior")
+    assert prior.embodiment == robot and prior.config.width == 64 and prior.config.layers == 2
     sample = prior.sample(8, generator=torch.Generator().manual_seed(0))
     assert sample.motion.shape == (8, 16, 20) and torch.isfinite(sample.motion).all()
     # Relative layout: step 0 is the start pose (zero displacement, identity rotation) up to model error.

@@ -2,6 +2,11 @@
 
 One per embodiment, fitted on the prior's dataset and saved with every checkpoint trained for it
 (DESIGN.md, "Normaliser"): composed scores of the prior and the task policy must live in one space.
+
+Naming, everywhere a motion is a bare ``(B, 16, 20)`` tensor: ``x`` (``x_t``, ``x0``, ``original_x``,
+``train_x``) is a normalised motion, what networks and samplers see; ``motion`` (``original``,
+``candidates``, ``Adaptation.motion``) is one in the relative Motion layout, in metres, what decodes
+to poses and executes. ``transform`` goes from the second to the first, ``inverse`` back.
 """
 
 from __future__ import annotations
