@@ -149,6 +149,7 @@ def bowl():
     task = get_task("bowl_shelve")
     scene = task.scene(0, "carry_higher")
     objective = objective_reward(Objective.parse(task.variations["carry_higher"].objective), scene)
+    torch.manual_seed(0)  # the tiny prior's weights: the same whichever tests run first
     return task, scene, tiny_prior(), objective
 
 
@@ -235,7 +236,8 @@ def test_every_baseline_returns_a_candidate_near_its_best_with_the_reward_it_rep
     from bisail.core.motion import decode_from_start
 
     task, scene, prior, objective = bowl
-    config = method_config(method, ModulationConfig(population=8))
+    # choosing among all candidates (not the coordinated ones first), so the window below is the whole rule
+    config = method_config(method, ModulationConfig(population=8, choose_coordinated=False))
     if method == "no_prior_noise":  # the policy alone: refused without one, run with one
         with pytest.raises(ConfigError, match="needs a task policy"):
             adapt(prior, None, objective, scene, config=config)
@@ -243,13 +245,17 @@ def test_every_baseline_returns_a_candidate_near_its_best_with_the_reward_it_rep
     else:
         result = adapt(prior, None, objective, scene, config=config)
     assert torch.isfinite(result.motion).all() and math.isfinite(result.reward)
-    # the returned motion is one of the last population, scored at least as well as its median (the
-    # likelihood tie-break only looks within reward_tie = 0.1 of best - median)
+    # the returned motion is one of the last population, within the method's tie window of its best: the
+    # likelihood tie-break looks only there (reward_tie of best - median, or reward_tie itself when absolute)
     row = int(((result.candidates - result.motion) ** 2).flatten(1).sum(1).argmin())
     torch.testing.assert_close(result.candidates[row : row + 1], result.motion, rtol=0, atol=1e-6)
     r = result.candidate_rewards
     assert len(r) in (config.population, config.population * (config.iterations + 1))  # post-hoc: all its samples
-    assert r[row] >= r.median() and r[row] >= r.max() - 0.1 * (r.max() - r.median()) - 1e-6
+    valid = r[r > INVALID / 2]
+    window = config.reward_tie if config.likelihood_levels else 0.0
+    if config.reward_tie_scale == "spread" and len(valid):
+        window *= float(r.max() - valid.median())
+    assert r[row] >= r.max() - window - 1e-6
     # and its reported reward is the Objective's on the decoded motion, or INVALID when no candidate can be
     # executed (a guidance so stiff that every chain diverges: CG at g = 300 or 500)
     if result.reward == INVALID:

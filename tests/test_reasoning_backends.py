@@ -6,6 +6,7 @@ import json
 import sys
 import threading
 import time
+import types
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from pathlib import Path
 
@@ -455,7 +456,8 @@ def test_retry_after_is_honoured_within_its_cap_and_a_longer_one_ends_the_retrie
     import bisail.reasoning.backends as backends
 
     waits = []
-    monkeypatch.setattr(backends.time, "sleep", waits.append)  # the backend's waits, recorded, not slept
+    clock = types.SimpleNamespace(monotonic=time.monotonic, time=time.time, sleep=waits.append)
+    monkeypatch.setattr(backends, "time", clock)  # the backend's own waits, recorded, not slept (no other thread's)
     with Scripted(_status(429, "100000")) as server:
         backend = OpenAIBackend(model="m", base_url=server.url, api_key=KEY, timeout=1.0, backoff=0.01)
         with pytest.raises(BackendError, match="asks to retry after 100000 s, more than the 30 s"):

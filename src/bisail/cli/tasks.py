@@ -296,8 +296,10 @@ def train_policy_cmd(
         save_demos(made, demos, t.observation_names())
         console.print(f"wrote {demos}: {len(made.motion)} of {made.attempts} scripted demos succeeded")
     data = load_demos(demos)
-    if data.task != task:
-        raise CheckpointError(f"{demos}: demos of {data.task!r}, not {task!r}")
+    if data.task != task or data.embodiment != t.embodiment:
+        raise CheckpointError(
+            f"{demos}: demos of {data.task!r} on {data.embodiment!r}, not {task!r} on {t.embodiment!r}"
+        )
     train_rows, val_rows = split_rows(data.seeds)
     net = PolicyConfig(obs_dim=data.obs.shape[1], width=width, layers=layers)
     trainer = DenoiserTrainer(
