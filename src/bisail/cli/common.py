@@ -55,6 +55,11 @@ def policy_dir(task: str, robot: str = "aloha") -> Path:
     return POLICIES / task if robot == "aloha" else POLICIES / robot / task
 
 
+def demos_path(task: str, robot: str = "aloha") -> Path:
+    """Where ``train policy`` keeps ``task``'s scripted demos on ``robot`` (made there when missing)."""
+    return Path("data/demos") / f"{task}.zarr" if robot == "aloha" else Path("data/demos") / robot / f"{task}.zarr"
+
+
 def check_robot(robot: str) -> str:
     """``robot`` if kitchen tasks run on it, else a one-line error."""
     from bisail.core.errors import ConfigError

@@ -15,6 +15,7 @@ from bisail.cli.common import (
     RobotOpt,
     check_robot,
     console,
+    demos_path,
     finite,
     policy_dir,
     prior_dir,
@@ -285,7 +286,7 @@ def train_policy_cmd(
     if mixture_share is not None and (out.name != "broad" or not (out.parent / "config.json").is_file()):
         raise CheckpointError(f"--out {out}: a broad expert goes in the nominal policy's folder/broad "
                               "(e.g. models/policies/TASK/broad, beside a trained models/policies/TASK)")  # fmt: skip
-    demos = demos or (Path("data/demos") if robot == "aloha" else Path("data/demos") / robot) / f"{task}.zarr"
+    demos = demos or demos_path(task, robot)
     if not demos.exists():  # made here
         check_output(demos, "--demos", "folder")
     base = policy_prior(prior or prior_dir(robot), t, out, resume)

@@ -135,7 +135,8 @@ def _ray(
         )
     try:
         remote = ray.remote(chunk_task)
-        queue, pending = list(todo), list[Any]()  # pending: ray object references
+        queue = list(todo)
+        pending: list[Any] = []  # ray object references
         limit = 2 * max(workers, 1)
         while queue or pending:
             while queue and len(pending) < limit:

@@ -7,6 +7,7 @@ fixture, an object). Two scene objects touching each other are not the robot's c
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass, field
 from functools import cached_property
 from typing import Literal
@@ -60,6 +61,12 @@ class CollisionChecker:
     def __init__(self, model: mujoco.MjModel, data: mujoco.MjData, roots: tuple[int, int]) -> None:
         self.model, self.data, self.roots = model, data, roots
         self._side_of_root = {root: i for i, root in enumerate(roots)}
+
+    def on(self, data: mujoco.MjData) -> CollisionChecker:
+        """The same checker (its masks, computed once per model) on another ``MjData`` of the model."""
+        other = copy.copy(self)
+        other.data = data
+        return other
 
     def classify(self, body1: int, body2: int) -> CollisionKind:
         """The class of a contact between two bodies, at least one of them the robot's."""

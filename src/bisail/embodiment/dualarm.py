@@ -72,7 +72,7 @@ class DualArm:
         twin.data.qpos[:] = self.data.qpos
         twin.data.mocap_pos[:] = self.data.mocap_pos
         twin.data.mocap_quat[:] = self.data.mocap_quat
-        twin.collider = CollisionChecker(self.model, twin.data, self.collider.roots)
+        twin.collider = self.collider.on(twin.data)
         return twin
 
     # -- construction -------------------------------------------------------------------------
