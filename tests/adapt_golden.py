@@ -10,6 +10,8 @@ coverage reward with the soft coverage gradient (the sampler's reward-gradient c
 and offset terms measured from a given original. Each case's whole ``ModulationConfig`` is stored with
 the outputs (the file's metadata) and read back by the test, so a later change of a default leaves the
 comparison alone; a field added later is read back at the value that behaves as before (``load``).
+Each case's Objective is stored the same way, as it was annotated at d2ff504 (SteakFlip's ``near_side``
+offset was ``when: end`` then; the annotation was fixed since, which must not move this comparison).
 """
 
 from __future__ import annotations
@@ -23,6 +25,9 @@ import numpy as np
 import torch
 
 GOLDEN = Path(__file__).parent / "data" / "adapt_golden.safetensors"
+# case -> the task and variation whose annotated Objective it adapts to
+CASES = {"carry": ("bowl_shelve", "carry_higher"), "coverage": ("plate_wiping", "left_half"),
+         "coverage_move": ("plate_wiping", "left_half"), "offset": ("steak_flip", "near_side")}  # fmt: skip
 FIELDS = ("motion", "candidates", "candidate_rewards", "initial", "original")
 
 
@@ -43,11 +48,14 @@ def _models():
 
 
 def run_cases(
-    wrap: Callable[[Any, Any], Any], configs: dict[str, dict[str, Any]] | None = None
+    wrap: Callable[[Any, Any], Any],
+    configs: dict[str, dict[str, Any]] | None = None,
+    objectives: dict[str, dict[str, Any]] | None = None,
 ) -> tuple[dict[str, torch.Tensor], dict[str, dict[str, Any]]]:
     """Every case's outputs, flat ``{"<case>.<field>": tensor}``, and its config; ``wrap(objective, scene)``
     is what ``adapt`` takes as its reward (the Objective itself before, ``objective_reward`` now);
-    ``configs`` (case -> ``ModulationConfig`` fields) replaces the configs built here."""
+    ``configs`` (case -> ``ModulationConfig`` fields) and ``objectives`` (case -> Objective JSON) replace
+    the configs built here and the objectives annotated in the tasks today."""
     from bisail.modulation import ModulationConfig, adapt, method_config
     from bisail.reasoning.objective import Objective
     from bisail.tasks import get_task
@@ -72,7 +80,8 @@ def run_cases(
     original = steak.demo(scene, np.random.default_rng(1))
     cases.append(("offset", steak, scene, "near_side", None, {"population": 8}, "bmm", 2, original))
     for name, task, scene, variation, pol, over, method, seed, orig in cases:
-        objective = Objective.parse(task.variations[variation].objective)
+        annotated = task.variations[variation].objective if objectives is None else objectives[name]
+        objective = Objective.parse(annotated)
         config = method_config(method, ModulationConfig().with_(**over))
         if configs is not None:
             config = ModulationConfig(**configs[name])
@@ -89,13 +98,17 @@ def run_cases(
 def record(wrap: Callable[[Any, Any], Any]) -> None:
     from safetensors.torch import save_file
 
+    from bisail.tasks import get_task
+
     out, used = run_cases(wrap)
-    meta = {"torch": torch.__version__, "commit": "d2ff504", "configs": json.dumps(used)}
+    objectives = {case: get_task(task).variations[variation].objective for case, (task, variation) in CASES.items()}
+    meta = {"torch": torch.__version__, "commit": "d2ff504", "configs": json.dumps(used),
+            "objectives": json.dumps(objectives)}  # fmt: skip
     save_file(out, str(GOLDEN), metadata=meta)
 
 
-def load() -> tuple[dict[str, torch.Tensor], str, dict[str, dict[str, Any]]]:
-    """The recorded outputs, the torch version that recorded them and the cases' configs."""
+def load() -> tuple[dict[str, torch.Tensor], str, dict[str, dict[str, Any]], dict[str, dict[str, Any]]]:
+    """The recorded outputs, the torch version that recorded them, and the cases' configs and objectives."""
     from safetensors import safe_open
     from safetensors.torch import load_file
 
@@ -104,4 +117,4 @@ def load() -> tuple[dict[str, torch.Tensor], str, dict[str, dict[str, Any]]]:
     configs = json.loads(meta["configs"])
     for config in configs.values():  # fields added since, at the values that reproduce the recorded behaviour
         config.setdefault("hold_exact", False)
-    return load_file(str(GOLDEN)), meta["torch"], configs
+    return load_file(str(GOLDEN)), meta["torch"], configs, json.loads(meta["objectives"])

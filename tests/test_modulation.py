@@ -469,8 +469,8 @@ def test_adapt_with_the_reward_as_a_callable_is_bit_identical_to_adapt_on_the_ob
     itself (``tests/adapt_golden.py`` says how), to the bit on the torch that recorded them."""
     from adapt_golden import load, run_cases
 
-    golden, recorded_with, configs = load()
-    now, _ = run_cases(objective_reward, configs)
+    golden, recorded_with, configs, objectives = load()
+    now, _ = run_cases(objective_reward, configs, objectives)
     assert set(now) == set(golden)
     # The first populations come before any reward is used: where they are not the recorded ones to the bit, this
     # machine's float kernels sum in another order (another torch, or another CPU's vector unit), and the search,
