@@ -53,7 +53,9 @@ def browser():
 
 
 def _open(browser, app):
-    page = browser.new_page(viewport={"width": 1280, "height": 800}, accept_downloads=True)
+    # a small page: headless Chromium renders the 3D scene in software on the CPU, every frame, and at 1280 x 800
+    # three open pages took most of both cores (a round shown in 18 s against 5 s here; the screenshot enlarges it)
+    page = browser.new_page(viewport={"width": 640, "height": 400}, accept_downloads=True)
     page.goto(app.url)
     page.get_by_text("status: ready").wait_for(timeout=WAIT_MS)
     return page
@@ -107,7 +109,7 @@ def _screenshot(page, path: str) -> None:
     slider.press("Enter")
     page.wait_for_timeout(2000)  # the meshes reach the renderer
     page.screenshot(path=path)
-    page.set_viewport_size({"width": 1280, "height": 800})
+    page.set_viewport_size({"width": 640, "height": 400})
 
 
 def test_a_tab_adapts_plays_accepts_undoes_and_downloads(app, browser, tmp_path):

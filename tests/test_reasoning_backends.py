@@ -284,8 +284,9 @@ def test_esa_cot_messages_and_the_llm_rows_of_table_one(monkeypatch):
 
     # the canned endpoint never looks at the image: a fixed one instead of a MuJoCo render per item
     monkeypatch.setattr("bisail.tasks.render.scene_png", lambda scene: b"\x89PNG fake")
-    rows = bench_reasoning(Canned(), ("few_shot",))["rows"]
-    assert set(rows) == {"offline", "offline (held-out paraphrases)", "offline (held-out, people)", "canned: few_shot"}
+    # the offline rows are the reason command's test's (test_reasoning_offline); here the endpoint's row alone
+    rows = bench_reasoning(Canned(), ("few_shot",), offline=False)["rows"]
+    assert set(rows) == {"canned: few_shot"}
     # the canned answer names BowlShelve's shelf: executable in BowlShelve scenes only (the other tasks
     # refuse its names, twice, and count 0), and never the whole annotated objective of any item
     canned = rows["canned: few_shot"]
@@ -300,7 +301,7 @@ def test_esa_cot_messages_and_the_llm_rows_of_table_one(monkeypatch):
             raise EndpointError("http://127.0.0.1:9: connection refused; gave up after 4 attempts")
 
     with pytest.raises(EndpointError, match="connection refused"):
-        bench_reasoning(Unreachable(), ("few_shot",))
+        bench_reasoning(Unreachable(), ("few_shot",), offline=False)
     assert Unreachable.calls == 1
 
 

@@ -130,6 +130,7 @@ def test_reason_and_bench_commands(tmp_path):
     proc = run_cli("bench", "reasoning", "--json", str(table))
     assert proc.returncode == 0, proc.stderr
     rows = json.loads(table.read_text())["rows"]
+    assert set(rows) == {"offline", "offline (held-out paraphrases)", "offline (held-out, people)"}
     assert rows["offline"]["RA"] >= 90 and rows["offline"]["ER"] == 100
 
 

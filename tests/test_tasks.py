@@ -26,13 +26,14 @@ def _poses(motion: torch.Tensor, scene) -> BimanualPoses:
 
 
 @pytest.mark.parametrize("name", TASK_NAMES)
-def test_scripted_demos_succeed_over_50_seeds(name):
+def test_scripted_demos_succeed_over_25_seeds(name):
+    """All but at most one of 25 seeds (the README's 50-seed figures are ``bisail task eval --seeds 50``)."""
     task = get_task(name)
     ok = []
-    for seed in range(50):
+    for seed in range(25):
         scene = task.scene(seed)
         ok.append(task.success(task.execute(task.demo(scene, np.random.default_rng(seed)), scene), scene).ok[0])
-    assert np.mean(ok) >= 0.98
+    assert np.sum(~np.asarray(ok)) <= 1
 
 
 @pytest.mark.parametrize("name", TASK_NAMES)

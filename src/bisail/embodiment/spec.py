@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import importlib.util
 import math
+from functools import lru_cache
 from pathlib import Path
 from typing import Annotated, Literal
 
@@ -206,6 +207,14 @@ def load_spec(name_or_path: str | Path) -> RobotSpec:
         raise EmbodimentError(
             f"{path}: expected a robot description (.yaml/.json) that names this model and its arms' joints"
         )
+    stat = path.stat()
+    return _read_spec(path, stat.st_mtime_ns, stat.st_size).model_copy(deep=True)
+
+
+@lru_cache(maxsize=16)
+def _read_spec(path: Path, mtime_ns: int, size: int) -> RobotSpec:
+    """One description file read and validated, cached while the file is unchanged (``load_spec`` hands
+    out deep copies: a caller cannot change the cached one); a file that fails is not cached."""
     raw = read_data(path, "robot description", max_bytes=MAX_DESCRIPTION_BYTES, error=EmbodimentError)
     if not isinstance(raw, dict):
         raise EmbodimentError(f"{path}: expected a mapping with 'name' and 'arms' at the top level")

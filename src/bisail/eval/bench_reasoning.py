@@ -168,21 +168,23 @@ def bench_reasoning(
     backend: Any | None = None,
     variants: tuple[str, ...] = (),
     on_progress: Callable[[str, int, int], None] | None = None,
+    offline: bool = True,
 ) -> dict[str, Any]:
-    """Table I rows: the offline reasoner on the test split and on the held-out paraphrases; with a
-    backend, one row per prompt ``variant`` on the test split (no offline fallback)."""
+    """Table I rows: the offline reasoner on the test split and on the held-out paraphrases (unless
+    ``offline`` is false); with a backend, one row per prompt ``variant`` on the test split (no offline
+    fallback)."""
     from bisail.reasoning.esa_cot import reason
     from bisail.reasoning.offline import OfflineReasoner
     from bisail.tasks.render import scene_png
 
     _, test = split(reasoning_items())
-    offline = OfflineReasoner()
     progress = (lambda row: lambda k, n: on_progress(row, k, n)) if on_progress else (lambda row: None)
-    rows = {
-        "offline": evaluate(test, offline.reason, progress("offline")),
-        "offline (held-out paraphrases)": evaluate(heldout_items(), offline.reason, progress("held-out")),
-        "offline (held-out, people)": evaluate(people_items(), offline.reason, progress("held-out, people")),
-    }
+    rows: dict[str, dict[str, float]] = {}
+    if offline:
+        reasoner = OfflineReasoner()
+        rows["offline"] = evaluate(test, reasoner.reason, progress("offline"))
+        rows["offline (held-out paraphrases)"] = evaluate(heldout_items(), reasoner.reason, progress("held-out"))
+        rows["offline (held-out, people)"] = evaluate(people_items(), reasoner.reason, progress("held-out, people"))
     if variants and backend is None:
         raise ConfigError("bench reasoning: prompt variants need an LLM backend")
     for variant in variants:
