@@ -179,15 +179,80 @@ def test_steak_flight_is_simulated_physics():
     assert abs(ex.held["steak.center"][1, -1, 2] - top) < 0.002  # resting on the pan, upside down
 
 
-@pytest.mark.parametrize("name", ["plate_wiping", "stir_fry"])
-def test_tasks_whose_geometry_allows_run_on_the_dual_franka(name):
-    """The same layouts on dual_panda: the asym tasks with the holder far from the worker fit its
-    workspace; the others' ALOHA-sized start states put the Panda's wrists into its own base."""
+@pytest.mark.parametrize("name", TASK_NAMES)
+def test_every_task_runs_on_the_dual_franka(name):
+    """The Panda-sized layouts: PlateWiping's and StirFry's as on ALOHA; the other four 20 cm further forward
+    (``layout_offsets``: ALOHA's poses put the Panda's wrists into its own base), BowlShelve's shelf deeper
+    and higher, the carrot held from its side (``layout_changes``); the start state solves and the scripted
+    skill succeeds."""
     task = get_task(name, "dual_panda")
     for seed in range(3):
         scene = task.scene(seed)
         outcome = task.success(task.execute(task.demo(scene, np.random.default_rng(seed)), scene), scene)
         assert outcome.ok[0], (name, seed, outcome.reasons[0])
+
+
+def test_a_shifted_layout_moves_everything_over_the_table_and_nothing_else():
+    """``Layout.shifted`` against the layout itself: objects, keypoints, regions and the start poses move by
+    the offset, heights, held points (hand frames), rotations and grips do not; on the Franka, PotPlace's
+    scene is its ALOHA layout moved by its offset, the person where they stand."""
+    task = get_task("pot_place")
+    layout = task.layout(np.random.default_rng(4), {})
+    moved = layout.shifted(0.2, -0.05)
+    d = np.array([0.2, -0.05, 0.0])
+    for name, obj in layout.objects.items():
+        np.testing.assert_allclose(moved.objects[name].pos, obj.pos + d)
+        assert moved.objects[name].grasp is obj.grasp or np.array_equal(moved.objects[name].grasp, obj.grasp)
+    for name, point in layout.keypoints.items():
+        np.testing.assert_allclose(moved.keypoints[name], point + d)
+    for name, box in layout.regions.items():
+        np.testing.assert_allclose(moved.regions[name], box + d)
+    np.testing.assert_allclose(moved.start_pos, layout.start_pos + d)
+    assert np.array_equal(moved.start_rot, layout.start_rot) and moved.held_points == layout.held_points
+    franka = get_task("pot_place", "dual_panda")
+    dx, dy = franka.layout_offset
+    assert dx > 0.1  # forward, away from the Panda's bases
+    scene = franka.scene(4)
+    for name in ("pot", "burner.left"):
+        np.testing.assert_allclose(scene.objects[name].pos, layout.objects[name].pos + np.array([dx, dy, 0.0]))
+    np.testing.assert_allclose(scene.keypoints["person"], task.scene(4).keypoints["person"])
+
+
+def test_adapt_and_bench_e2e_run_on_the_robot_named(tmp_path, capsys):
+    """``adapt --robot dual_panda`` adapts the Franka's scene with its own prior and policy: the report's
+    original motion is that policy's unadapted sample on the Franka's scene (recomputed here); ``task show``
+    renders either robot; ``bench e2e`` refuses ALOHA's prior for a Franka task in one line, before any work."""
+    from bisail.cli import main
+    from bisail.diffusion.policy import load_task_policy
+    from bisail.session.loop import unadapted_motion
+
+    out = tmp_path / "adapt"
+    with pytest.raises(SystemExit) as exit_:
+        main(["adapt", "--task", "plate_wiping", "--robot", "dual_panda", "--variation", "left_half", "--no-video",
+              "--set", "population=8", "--set", "iterations=1", "--out", str(out)])  # fmt: skip
+    assert exit_.value.code == 0
+    report = json.loads((out / "report.json").read_text())
+    assert report["robot"] == "dual_panda" and report["task"] == "plate_wiping"
+    task = get_task("plate_wiping", "dual_panda")
+    policy = load_task_policy(MODELS / "policies" / "dual_panda" / "plate_wiping")
+    expected = unadapted_motion(task, task.scene(0, "left_half"), policy, 0)
+    np.testing.assert_allclose(np.asarray(report["original"]), expected[0].numpy(), atol=1e-6)
+    pngs = {}
+    for robot in ("aloha", "dual_panda"):  # task show renders the robot named, in the scene laid out for it
+        pngs[robot] = tmp_path / f"show-{robot}.png"
+        with pytest.raises(SystemExit) as exit_:
+            main(["task", "show", "steak_flip", "--robot", robot, "--out", str(pngs[robot])])
+        assert exit_.value.code == 0
+    import imageio.v3 as iio
+
+    assert iio.imread(pngs["aloha"]).shape == iio.imread(pngs["dual_panda"]).shape
+    assert np.abs(iio.imread(pngs["aloha"]).astype(float) - iio.imread(pngs["dual_panda"])).mean() > 5
+    with pytest.raises(SystemExit) as exit_:
+        main(["bench", "e2e", "--task", "plate_wiping", "--robot", "dual_panda", "--prior", str(MODELS / "aloha-prior"),
+              "--quick", "--work", str(tmp_path / "w")])  # fmt: skip
+    assert exit_.value.code == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "aloha-prior" in err[0] and "'aloha'" in err[0]
 
 
 def test_the_task_commands_run_on_the_robot_named(tmp_path):

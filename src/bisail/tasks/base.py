@@ -11,7 +11,7 @@ their gripper), an IK-feasible start state, noisy demonstrations, executions and
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 from typing import Any, ClassVar, Literal
 
@@ -49,6 +49,16 @@ class Layout:
     start_grip: np.ndarray
     obstacles: tuple[str, ...] = ()
     meta: dict[str, Any] = field(default_factory=dict)
+
+    def shifted(self, dx: float, dy: float) -> Layout:
+        """The same layout moved by ``(dx, dy)`` m over the table: objects, keypoints, regions and the
+        start poses (held points live in the hands' frames, heights are unchanged; ``meta`` holds no
+        horizontal coordinates, by the tasks' convention)."""
+        d = np.array([dx, dy, 0.0])
+        objects = {k: replace(o, pos=o.pos + d) for k, o in self.objects.items()}
+        return Layout(objects, {k: v + d for k, v in self.keypoints.items()},
+                      {k: v + d for k, v in self.regions.items()}, dict(self.held_points), self.start_pos + d,
+                      self.start_rot.copy(), self.start_grip.copy(), self.obstacles, dict(self.meta))  # fmt: skip
 
 
 @dataclass(frozen=True)
@@ -98,9 +108,16 @@ class KitchenTask(ABC):
     # grippers). Variation-specific objects are not observed: the policy is blind to them, as a
     # skill trained without them would be.
     observation_keypoints: ClassVar[tuple[str, ...]] = ()
+    # Where the layout (drawn for the ALOHA pair) goes on another robot: moved by (dx, dy) m over the
+    # table (``Layout.shifted``), by embodiment; each value is the middle of the shifts under which the
+    # scripted skill succeeds on 50 seeds of that robot (README, "The dual Franka").
+    layout_offsets: ClassVar[dict[str, tuple[float, float]]] = {}
+    # Layout changes by embodiment (a deeper shelf, another grasp), under the variation's own changes
+    layout_changes: ClassVar[dict[str, dict[str, Any]]] = {}
 
     def __init__(self, embodiment: str = "aloha") -> None:
         self.embodiment = embodiment
+        self.layout_offset: tuple[float, float] = self.layout_offsets.get(embodiment, (0.0, 0.0))
         self.variations: dict[str, Variation] = load_variations(self.name)
 
     # -- to be supplied by each task ----------------------------------------------------------
@@ -132,7 +149,10 @@ class KitchenTask(ABC):
     def scene(self, seed: int, variation: str | None = None) -> Scene:
         """The scene of ``seed`` (object poses randomised) under ``variation`` (None: nominal)."""
         var = self.variation(variation)
-        layout = self.layout(np.random.default_rng(seed), dict(var.changes) if var else {})
+        changes = {**self.layout_changes.get(self.embodiment, {}), **(var.changes if var else {})}
+        layout = self.layout(np.random.default_rng(seed), changes)
+        if any(self.layout_offset):
+            layout = layout.shifted(*self.layout_offset)
         robot = self.robot_for(layout)
         q0 = self._solve_start(robot, layout, seed)
         return Scene(
@@ -260,6 +280,27 @@ def _grasp(raw: bytes | None) -> np.ndarray | None:
     return None if raw is None else np.frombuffer(raw).reshape(4, 4)
 
 
+def _gripper_root(world: mujoco.MjSpec, spec: Any, side: str) -> Any:
+    """The body a gripper hangs from: the deepest common ancestor of the end-effector body and the
+    finger joints' bodies (ALOHA's fingers hang below its end-effector body, which is that body; the
+    Panda's hang beside its grasp-target body, from the hand)."""
+
+    def chain(body: Any) -> list[str]:
+        names = []
+        while body.name != "world":
+            names.append(body.name)
+            body = body.parent
+        return names[::-1]
+
+    arm, pre = spec.arms[side], prefix(spec, side)
+    chains = [chain(world.body(pre + arm.ee.body))]
+    chains += [chain(world.joint(pre + j).parent) for j in (arm.gripper.joints if arm.gripper else [])]
+    common = 0
+    while all(len(c) > common for c in chains) and len({c[common] for c in chains}) == 1:
+        common += 1
+    return world.body(chains[0][common - 1])
+
+
 @lru_cache(maxsize=32)
 def _scene_robot(embodiment: str, signature: tuple, allowed: tuple[tuple[str, str], ...]) -> DualArm:
     """A ``DualArm`` with the scene's objects added (one per embodiment and set of object shapes): a
@@ -292,8 +333,7 @@ def _scene_robot(embodiment: str, signature: tuple, allowed: tuple[tuple[str, st
         def bodies(name: str) -> list[str]:
             if name not in ("left_hand", "right_hand"):
                 return [name]
-            side = SIDES[("left_hand", "right_hand").index(name)]
-            root = world.body(prefix(spec, side) + spec.arms[side].ee.body)
+            root = _gripper_root(world, spec, SIDES[("left_hand", "right_hand").index(name)])
             return [root.name, *(b.name for b in root.find_all(mujoco.mjtObj.mjOBJ_BODY))]
 
         names = {o.name for o in objects}

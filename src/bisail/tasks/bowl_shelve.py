@@ -31,6 +31,8 @@ class BowlShelve(CarryTask):
     description: ClassVar[str] = "both hands carry a bowl by its rim onto a shelf"
     allowed_contacts: ClassVar[tuple[tuple[str, str], ...]] = (("bowl", "right_hand"), ("ladle", "bowl"))
     observation_keypoints: ClassVar[tuple[str, ...]] = ("shelf.lower.center", "bowl.start")
+    layout_offsets: ClassVar[dict[str, tuple[float, float]]] = {"dual_panda": (0.2, 0.0)}
+    layout_changes: ClassVar[dict[str, dict[str, Any]]] = {"dual_panda": {"shelf_extra_depth": 0.06, "shelf_top": 0.4}}
 
     def layout(self, rng: np.random.Generator, changes: dict[str, Any]) -> Layout:
         xs, ys = 0.35 + rng.uniform(-0.02, 0.02), rng.uniform(-0.03, 0.03)
@@ -39,13 +41,19 @@ class BowlShelve(CarryTask):
         rim_z = 0.165 + rng.uniform(-0.01, 0.01)
         centre = np.array([0.07 + rng.uniform(-0.02, 0.02), rng.uniform(-0.02, 0.02), rim_z - half])
         pos, rot = side_grasp(centre, radius, half)
+        # a deeper shelf (the boards and the back panel further back, the set-down place where it was) for a
+        # robot whose hands are wider than ALOHA's along the carry (the Panda's, 20 cm across its fingers)
+        deeper = changes.get("shelf_extra_depth", 0.0)
+        upper = changes.get("shelf_top", UPPER_TOP)  # the top board's height: higher where an elbow rises into it
+        board_half, bx = (BOARD_HALF[0] + deeper / 2, *BOARD_HALF[1:]), xs + deeper / 2
         objects = {
             "shelf.lower": SceneObject(
-                "shelf.lower", "box", BOARD_HALF, np.array([xs, ys, LOWER_TOP - 0.01]), rgba=WOOD
+                "shelf.lower", "box", board_half, np.array([bx, ys, LOWER_TOP - 0.01]), rgba=WOOD
             ),
-            "shelf.top": SceneObject("shelf.top", "box", BOARD_HALF, np.array([xs, ys, UPPER_TOP - 0.01]), rgba=WOOD),
+            "shelf.top": SceneObject("shelf.top", "box", board_half, np.array([bx, ys, upper - 0.01]), rgba=WOOD),
             "shelf.back": SceneObject(
-                "shelf.back", "box", (0.01, 0.2, UPPER_TOP / 2), np.array([xs + 0.1, ys, UPPER_TOP / 2]), rgba=WOOD
+                "shelf.back", "box", (0.01, 0.2, upper / 2), np.array([xs + 0.1 + deeper, ys, upper / 2]),
+                rgba=WOOD,
             ),
         }
         objects["bowl"] = SceneObject(
@@ -61,14 +69,14 @@ class BowlShelve(CarryTask):
         board = lambda top: np.array([[xs - 0.09, ys - 0.2, top], [xs + 0.09, ys + 0.2, top + 0.2]])  # noqa: E731
         regions = {
             "shelf.lower.space": board(LOWER_TOP),
-            "shelf.top.space": board(UPPER_TOP),
+            "shelf.top.space": board(upper),
             "shelf.lower.left": np.array([[xs - 0.09, ys + 0.07, LOWER_TOP], [xs + 0.09, ys + 0.2, LOWER_TOP + 0.2]]),
             "shelf.lower.right": np.array([[xs - 0.09, ys - 0.2, LOWER_TOP], [xs + 0.09, ys - 0.07, LOWER_TOP + 0.2]]),
             "shelf.lower.back": np.array([[xs + 0.01, ys - 0.2, LOWER_TOP], [xs + 0.09, ys + 0.2, LOWER_TOP + 0.2]]),
         }
         keypoints = {
             "shelf.lower.center": np.array([xs, ys, LOWER_TOP]),
-            "shelf.top.center": np.array([xs, ys, UPPER_TOP]),
+            "shelf.top.center": np.array([xs, ys, upper]),
             "shelf.front_edge": np.array([xs - 0.09, ys, LOWER_TOP]),
             "path.mid": np.array([(centre[0] + xs - 0.09) / 2, (centre[1] + ys) / 2, 0.0]),
             "bowl.start": centre.copy(),

@@ -38,6 +38,7 @@ class PotPlace(CarryTask):
         ("pot.handle_right", "pot"),
     )
     observation_keypoints: ClassVar[tuple[str, ...]] = ("burner.left", "pot.start")
+    layout_offsets: ClassVar[dict[str, tuple[float, float]]] = {"dual_panda": (0.2, 0.0)}
 
     def layout(self, rng: np.random.Generator, changes: dict[str, Any]) -> Layout:
         xs, ys = 0.39 + rng.uniform(-0.01, 0.01), rng.uniform(-0.03, 0.03)

@@ -44,6 +44,7 @@ class SteakFlip(KitchenTask):
         ("spatula.blade", "pan"), ("steak", "pan"), ("steak", "left_hand"),
     )  # fmt: skip
     observation_keypoints: ClassVar[tuple[str, ...]] = ("pan.center",)
+    layout_offsets: ClassVar[dict[str, tuple[float, float]]] = {"dual_panda": (0.2, 0.0)}
 
     def layout(self, rng: np.random.Generator, changes: dict[str, Any]) -> Layout:
         radius = changes.get("pan_radius", 0.11)

@@ -36,6 +36,8 @@ class VegetableCutting(KitchenTask):
     description: ClassVar[str] = "the left hand holds a carrot on a board, the right cuts two slices"
     allowed_contacts: ClassVar[tuple[tuple[str, str], ...]] = (("knife.blade", "carrot"),)
     observation_keypoints: ClassVar[tuple[str, ...]] = ("carrot.center",)
+    layout_offsets: ClassVar[dict[str, tuple[float, float]]] = {"dual_panda": (0.2, 0.0)}
+    layout_changes: ClassVar[dict[str, dict[str, Any]]] = {"dual_panda": {"holder_tilt": 45.0}}
 
     def layout(self, rng: np.random.Generator, changes: dict[str, Any]) -> Layout:
         length, height = changes.get("carrot_half_length", 0.09), changes.get("carrot_half_height", 0.02)
@@ -47,12 +49,18 @@ class VegetableCutting(KitchenTask):
         site = np.array([c[0], hand_y + CUTS[0], top + 0.02 + EDGE_BELOW_SITE])
         handle = site - np.array([0.0, 0.0, 0.01])
         blade = site - np.array([0.0, 0.0, 0.03 + BLADE_HALF[2]])
-        pos, rot = np.stack([hand, site]), np.stack([DOWN[0], DOWN[1]])
+        # the holding hand pinches the carrot from above, its approach tilted back by ``holder_tilt`` degrees
+        # (about x, the wrist leaning to +y, away from the knife): a robot whose wrists are wider than ALOHA's
+        # (the Panda's) cannot hold it straight from above 8 cm from the knife's hand
+        tilt = np.radians(changes.get("holder_tilt", 0.0))
+        c_t, s_t = np.cos(tilt), np.sin(tilt)
+        holder = np.array([[1.0, 0.0, 0.0], [0.0, c_t, s_t], [0.0, -s_t, c_t]]) @ DOWN[0]
+        pos, rot = np.stack([hand, site]), np.stack([holder, DOWN[1]])
         objects = {
             "board": SceneObject("board", "box", (0.12, 0.16, BOARD_TOP / 2), np.array([*board[:2], BOARD_TOP / 2]),
                                  rgba=WOOD),
             "carrot": SceneObject("carrot", "box", (0.015, length, height), c, rgba=CARROT, role="held", holder=0,
-                                  grasp=object_in_hand(hand, DOWN[0], c)),
+                                  grasp=object_in_hand(hand, holder, c)),
             "knife.handle": SceneObject("knife.handle", "box", HANDLE_HALF, handle, rgba=(0.2, 0.2, 0.2, 1.0),
                                         role="held", holder=1, grasp=object_in_hand(site, DOWN[1], handle)),
             "knife.blade": SceneObject("knife.blade", "box", BLADE_HALF, blade, rgba=STEEL, role="held", holder=1,
@@ -73,12 +81,12 @@ class VegetableCutting(KitchenTask):
         }
         held = {"knife.edge": held_point(1, site, DOWN[1], site - np.array([0.0, 0.0, EDGE_BELOW_SITE]))}
         layout = Layout(objects, keypoints, regions, held, pos, rot, np.array([0.0, 0.0]))
-        layout.meta.update(carrot=c.tolist(), half_length=length, top=top)
+        layout.meta.update(half_length=length, top=top)
         add_obstacles(layout, changes.get("obstacles", []))
         return layout
 
     def keyframes(self, scene: Scene, rng: np.random.Generator, noise: float, plan: dict[str, Any]) -> list[Keyframe]:
-        c, top = np.asarray(scene.meta["carrot"]), scene.meta["top"]
+        c, top = scene.keypoints["carrot.center"], scene.meta["top"]
         hand_y = scene.keypoints["hand.left"][1]
         cuts = plan.get("cuts", CUTS)
         dx = plan.get("x", 0.0)
