@@ -25,6 +25,7 @@ demo: $(STAMP)
 	$(BIN)/bisail prior sample --checkpoint models/aloha-prior --n 32
 	$(BIN)/bisail task list
 	$(BIN)/bisail task show bowl_shelve --variation vase_in_path --out out/bowl_shelve.png
+	$(BIN)/bisail task show bowl_shelve --robot dual_panda --variation vase_in_path --out out/bowl_shelve-dual_panda.png
 	$(BIN)/bisail adapt --task bowl_shelve --variation lamp_above --feedback "watch out for the lamp, keep the bowl low" --out out/adapt
 
 # One worker per core, a test file's tests on one worker (its module fixtures built once), one torch

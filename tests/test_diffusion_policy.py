@@ -92,3 +92,36 @@ def test_a_shipped_policy_composes_with_its_robots_prior_and_does_the_task(robot
         motion = policy.sample(task.observation(scene), generator=torch.Generator().manual_seed(seed)).motion
         ok.append(task.success(task.execute(motion.float(), scene), scene).ok[0])
     assert np.mean(ok) >= 5 / 6
+
+
+def test_one_objective_json_adapts_on_both_robots():
+    """Cross-embodiment (paper Table V, "all other components unchanged"): one Objective JSON, parsed once,
+    adapts PlateWiping on ALOHA and on the dual Franka with each robot's own prior and policy, and on both the
+    chosen motion scores above the unadapted one; reasoning and modulation name no robot anywhere."""
+    import json
+    from pathlib import Path
+
+    from bisail.core.motion import decode_from_start
+    from bisail.modulation import ModulationConfig, adapt
+    from bisail.reasoning.objective import Objective
+    from bisail.reasoning.rewards import objective_reward
+    from bisail.session.loop import unadapted_motion
+    from bisail.tasks import get_task
+
+    text = json.dumps(get_task("plate_wiping").variations["left_half"].objective)
+    objective = Objective.parse(text)
+    for robot, folder in (("aloha", "plate_wiping"), ("dual_panda", "dual_panda/plate_wiping")):
+        task = get_task("plate_wiping", robot)
+        scene = task.scene(0, "left_half")
+        prior, policy = MotionPrior.load(MODELS / f"{robot}-prior"), TaskPolicy.load(MODELS / "policies" / folder)
+        original = unadapted_motion(task, scene, policy, 0)
+        goal = objective_reward(objective.check(scene), scene)
+        result = adapt(prior, policy, goal, scene, config=ModulationConfig(population=8, iterations=2),
+                       observation=task.observation(scene), original=original, seed=0)  # fmt: skip
+        base = decode_from_start(original, scene.start)
+        assert result.reward > float(goal(base, base)[0]) + 1e-3, robot
+    package = Path(__file__).resolve().parents[1] / "src" / "bisail"
+    for stage in ("reasoning", "modulation"):
+        for path in (package / stage).rglob("*.py"):
+            text = path.read_text().lower()
+            assert "aloha" not in text and "panda" not in text, path

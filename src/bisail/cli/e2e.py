@@ -9,8 +9,8 @@ from typing import Annotated
 import typer
 from rich.table import Table
 
-from bisail.cli.common import PRIOR, JsonOpt, bench_app, console, progress_bar, write_json
-from bisail.cli.modulate import PolicyOpt, PriorOpt, SetOpt, TaskOpt, _advance, _config, _models
+from bisail.cli.common import JsonOpt, RobotOpt, bench_app, check_robot, console, prior_dir, progress_bar, write_json
+from bisail.cli.modulate import PolicyOpt, SetOpt, TaskOpt, _advance, _config, _models
 from bisail.core.files import check_output
 
 
@@ -25,8 +25,9 @@ def bench_e2e_cmd(
     methods: Annotated[str | None, typer.Option(help="Comma-separated rows of bisail,dp,idmp,dsrl,lang.")] = None,
     variations: Annotated[str | None, typer.Option(help="Comma-separated variations of one task.")] = None,
     retries: Annotated[int, typer.Option(min=0, max=10, help="Reflection rounds after the first.")] = 2,
-    prior: PriorOpt = PRIOR,
+    prior: Annotated[Path | None, typer.Option(help="The motion prior checkpoint (default: ROBOT's).")] = None,
     policy: PolicyOpt = "auto",
+    robot: RobotOpt = "aloha",
     lang_policy: Annotated[
         str,
         typer.Option(
@@ -75,13 +76,13 @@ def bench_e2e_cmd(
     limit = phrasings or (QUICK_PHRASINGS if quick else None)
     setups = []
     for name in tasks:
-        t = get_task(name)
+        t = get_task(name, check_robot(robot))
         names = tuple(variations.split(",")) if variations else tuple(t.variations)
         for v in names:
             if t.variation(v) is None:
                 raise ConfigError(f"--variations: {name} has no variation {v!r}")
-        base, pol = _models(name, prior, policy)
-        lang, unavailable = _lang_policy(name, lang_policy) if "lang" in rows else (None, {})
+        base, pol = _models(name, prior or prior_dir(robot), policy, robot)
+        lang, unavailable = _lang_policy(name, lang_policy, robot) if "lang" in rows else (None, {})
         mine = tuple(m for m in rows if m not in unavailable)
         setups.append(E2ESetup(t, base, pol, mine, tuple(held_out(t, names, limit)), n_seeds, config, retries,
                                lang=lang, unavailable=unavailable))  # fmt: skip
@@ -104,12 +105,15 @@ def bench_e2e_cmd(
         console.print(f"wrote {plot_e2e(result, plot, METHOD_TITLES)}")
 
 
-def _lang_policy(task: str, option: str):
-    """The lang row's policy, or None and why it is not available (``auto`` without a checkpoint)."""
+def _lang_policy(task: str, option: str, robot: str = "aloha"):
+    """The lang row's policy, or None and why it is not available (``auto`` without a checkpoint, or on
+    a robot other than ALOHA, which has no shipped language policy)."""
     from bisail.core.errors import CheckpointError
     from bisail.diffusion.lang_policy import LangPolicy
     from bisail.eval.e2e_lang import LANG_POLICIES
 
+    if option == "auto" and robot != "aloha":
+        return None, {"lang": f"no language-conditioned policy for {robot} (pass --lang-policy PATH)"}
     path = LANG_POLICIES / task if option == "auto" else Path(option)
     if option == "auto" and not (path / "config.json").is_file():
         why = f"no language-conditioned policy in {path} (train one: bisail train lang-policy {task})"

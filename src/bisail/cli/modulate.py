@@ -13,7 +13,6 @@ from rich.table import Table
 
 from bisail.cli.common import (
     MAX_SEED,
-    PRIOR,
     JsonOpt,
     RobotOpt,
     app,
@@ -97,8 +96,9 @@ def adapt_cmd(
     base_url: Annotated[str | None, typer.Option(help="LLM endpoint (or BISAIL_LLM_BASE_URL).")] = None,
     retries: Annotated[int, typer.Option(min=0, help="Reflection rounds after the first, with --feedback.")] = 3,
     fallback: Annotated[bool, typer.Option(help="Unusable LLM replies: answer offline (else fail).")] = True,
-    prior: PriorOpt = PRIOR,
+    prior: Annotated[Path | None, typer.Option(help="The motion prior checkpoint (default: ROBOT's).")] = None,
     policy: PolicyOpt = "auto",
+    robot: RobotOpt = "aloha",
     out: Annotated[Path, typer.Option(help="Folder for the video, the plot and report.json.")] = Path("out/adapt"),
     video: Annotated[bool, typer.Option(help="Render original vs adapted (headless MuJoCo).")] = True,
     overrides: SetOpt = None,
@@ -127,11 +127,11 @@ def adapt_cmd(
     goal = None
     if objective is not None and feedback is None:
         goal = Objective.parse(read_text(objective, "objective file", error=ObjectiveError), source=str(objective))
-    t = get_task(task)
+    t = get_task(task, check_robot(robot))
     var = t.variation(variation)
     scene = t.scene(seed, variation)
     config = _config(method, overrides or [])
-    base, pol = _models(task, prior, policy)
+    base, pol = _models(task, prior or prior_dir(robot), policy, robot)
     if feedback is None and goal is None:  # after the flags and models are checked, as before the session
         if var is None:
             raise TaskError("adapt needs --feedback TEXT, --variation (its annotated objective) or --objective FILE")
@@ -158,8 +158,8 @@ def adapt_cmd(
     out.mkdir(parents=True, exist_ok=True)
     history = session.history()
     # the last round's entry at the top (as before the session), then what the whole run was
-    report = {**history["rounds"][-1], "task": task, "variation": variation, "seed": seed, "method": method,
-              "feedback": feedback, "reasoning": session.rounds[0].steps, "config": config.to_dict(),
+    report = {**history["rounds"][-1], "task": task, "robot": robot, "variation": variation, "seed": seed,
+              "method": method, "feedback": feedback, "reasoning": session.rounds[0].steps, "config": config.to_dict(),
               "rounds": history["rounds"], "original": history["original"]}  # fmt: skip
     if last.executed is None:  # nothing executed: the report says why, no plot or video
         write_json(out / "report.json", report)

@@ -52,6 +52,7 @@ def task_show(
     variation: VariationOpt = None,
     seed: Annotated[int, typer.Option(min=0, max=MAX_SEED, help="Seed of the object poses.")] = 0,
     out: Annotated[Path, typer.Option(help="PNG to write.")] = Path("out/scene.png"),
+    robot: RobotOpt = "aloha",
 ) -> None:
     """Render the scene at the skill's start state (front and side views) and list its names."""
     from bisail.embodiment.render import save_png
@@ -59,13 +60,13 @@ def task_show(
     from bisail.tasks.render import render_states
 
     check_output(out, "--out")
-    t = get_task(task)
+    t = get_task(task, check_robot(robot))
     scene = t.scene(seed, variation)
-    robot = t.robot_for(scene)
-    views = [render_states(robot, scene, scene.start.q, scene.start.grip, view=v)[0] for v in ("front", "side")]
+    model = t.robot_for(scene)
+    views = [render_states(model, scene, scene.start.q, scene.start.grip, view=v)[0] for v in ("front", "side")]
     console.print(f"wrote {save_png(np.concatenate(views, axis=1), out)}")
     info = scene.describe()
-    table = Table(title=f"{task} ({variation or 'nominal'}, seed {seed})")
+    table = Table(title=f"{task} on {robot} ({variation or 'nominal'}, seed {seed})")
     table.add_column("kind")
     table.add_column("names")
     for key in ("objects", "keypoints", "held_points", "regions"):
