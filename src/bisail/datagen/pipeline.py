@@ -44,6 +44,37 @@ class ChunkResult:
     timings: dict[str, float] = field(default_factory=dict)  # seconds per stage
 
 
+@dataclass
+class _Batch:
+    """One batch of candidates as it goes through the stages: ``reason (k,)`` (index into REASONS, -1
+    while valid), the start ``q0 (k, nq)``, grippers at the check times ``grip (k, T, 2)`` and their
+    ``patterns (k,)``, then the ``pairing (k,)`` and the joint trajectories ``traj (k, T, nq)``."""
+
+    reason: np.ndarray
+    q0: np.ndarray
+    grip: np.ndarray
+    patterns: np.ndarray
+    pairing: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
+    traj: np.ndarray = field(default_factory=lambda: np.zeros(0))
+
+    def reject(self, mask: np.ndarray, name: str) -> None:
+        """Reject the still-valid candidates in ``mask`` for ``name`` (the first reason is kept)."""
+        self.reason[mask & (self.reason < 0)] = REASONS.index(name)
+
+
+@dataclass(frozen=True)
+class _Goals:
+    """Per arm, goal (and via) positions ``(k, 3)`` and rotations ``(k, 3, 3)``; which candidates go
+    through a via pose, and when."""
+
+    goal_pos: list[np.ndarray]
+    goal_rot: list[np.ndarray]
+    via_pos: list[np.ndarray]
+    via_rot: list[np.ndarray]
+    via: np.ndarray
+    via_time: np.ndarray
+
+
 class ChunkGenerator:
     """Generates chunks for one robot, dexterity map and config."""
 
@@ -165,7 +196,7 @@ class ChunkGenerator:
 
     def generate(self, index: int, size: int | None = None) -> ChunkResult:
         """Exactly ``size`` (default ``chunk_size``) valid motions, deterministic in ``(seed, index)``."""
-        cfg, robot = self.cfg, self.robot
+        cfg = self.cfg
         size = cfg.chunk_size if size is None else size
         rng = np.random.default_rng([cfg.seed, index])
         lattice = fibonacci_sphere(cfg.sphere_points) @ random_rotations(1, np.pi, rng)[0].T  # lattice turned per chunk
@@ -182,78 +213,10 @@ class ChunkGenerator:
                 )
             # Draw enough candidates to finish in about one more batch (fixed costs are per batch).
             k = int(min(20 * size, max(64, 1.2 * (size - n_kept) / max(accept, 0.02))))
-            reason = np.full(k, -1)  # per candidate: index into REASONS, -1 while valid
-
-            def reject(mask: np.ndarray, name: str, reason: np.ndarray = reason) -> None:
-                reason[mask & (reason < 0)] = REASONS.index(name)
-
-            t0 = time.perf_counter()
-            q0 = self._initial(k, rng)
-            patterns = rng.choice(len(GRIPPER_PATTERNS), size=k, p=np.array(cfg.gripper) / sum(cfg.gripper))
-            grip = self._gripper(patterns, rng)
-            t1 = time.perf_counter()
-            timings["initial"] += t1 - t0
-
-            pairing = rng.choice(len(PAIRINGS), size=k, p=np.array(cfg.pairing) / sum(cfg.pairing))
-            starts = [self.robot.chains[s].fk(half) for s, half in enumerate(robot.split(q0))]
-            goal_pos, goal_rot = self._paired_goals(starts, pairing, rng, lattice)
-            # Via-point candidates: the goal is drawn around a via pose that is itself drawn around the start.
-            via = np.zeros(k, dtype=bool)
-            via_pos, via_rot, via_time = goal_pos, goal_rot, np.ones(k)
-            if cfg.via_fraction > 0:
-                via = rng.random(k) < cfg.via_fraction
-                via_time = rng.uniform(*cfg.via_time, size=k)
-                step_pos, step_rot = self._paired_goals(
-                    [(np.zeros_like(p), np.broadcast_to(np.eye(3), r.shape)) for p, r in starts], pairing, rng, lattice
-                )
-                goal_pos = [np.where(via[:, None], vp + sp, vp) for vp, sp in zip(via_pos, step_pos, strict=True)]
-                goal_rot = [np.where(via[:, None, None], sr @ vr, vr) for vr, sr in zip(via_rot, step_rot, strict=True)]
-            for side in range(2):
-                reject(~self.dex.arms[side].reachable(goal_pos[side], goal_rot[side]), "unreachable_map")
-                if via.any():
-                    off_map = np.zeros(k, dtype=bool)
-                    off_map[via] = ~self.dex.arms[side].reachable(via_pos[side][via], via_rot[side][via])
-                    reject(off_map, "unreachable_map")
-            t2 = time.perf_counter()
-            timings["goals"] += t2 - t1
-
-            idx = np.flatnonzero(reason < 0)  # the start pair must not collide (self, inter-arm, table)
-            hit = np.zeros(k, dtype=bool)
-            hit[idx] = robot.in_collision_qpos(robot.full_qpos(q0[idx], grip[idx, 0]))
-            reject(hit, "start_collision")
-            t3 = time.perf_counter()
-            timings["initial"] += t3 - t2
-
-            qv = q0.copy()
-            if via.any():  # the via pose by IK from the start, then the goal by IK from the via pose
-                reject(self._solve(np.flatnonzero((reason < 0) & via), via_pos, via_rot, q0, qv, rng), "goal_ik")
-            q1 = q0.copy()
-            reject(self._solve(np.flatnonzero(reason < 0), goal_pos, goal_rot, qv, q1, rng), "goal_ik")
-            t4 = time.perf_counter()
-            timings["ik"] += t4 - t3
-
-            idx = np.flatnonzero(reason < 0)
-            traj = np.zeros((k, len(self.times), robot.nq))
-            traj[idx] = self._trajectory(q0[idx], qv[idx], q1[idx], via[idx], via_time[idx])
-            outside = np.zeros(k, dtype=bool)
-            outside[idx] = ~robot.within_limits(traj[idx].reshape(-1, robot.nq)).reshape(len(idx), len(self.times)).all(
-                axis=1
-            )
-            reject(outside, "joint_limits")
-            t5 = time.perf_counter()
-            timings["interpolation"] += t5 - t4
-
-            for i in np.flatnonzero(reason < 0):
-                qpos = robot.full_qpos(traj[i], grip[i])
-                hits = robot.in_collision_qpos(qpos, first=True)
-                if hits.any():
-                    first = int(np.argmax(hits))
-                    reason[i] = REASONS.index(self._reject_kind(grip[i, first], traj[i, first]))
-            t6 = time.perf_counter()
-            timings["collision"] += t6 - t5
-
+            batch = self._batch(k, rng, lattice, timings)
             # Keep the first valid candidates in draw order; count attempts and rejections up to the
             # last one kept, as a one-at-a-time generator would have.
+            reason = batch.reason
             valid = np.flatnonzero(reason < 0)
             accept = max(len(valid) / k, 1e-3)
             good = valid[: size - n_kept]
@@ -266,10 +229,10 @@ class ChunkGenerator:
             step_times = slice(None, None, cfg.substeps)
             kept.append(
                 {
-                    "q": traj[good][:, step_times],
-                    "grip": grip[good][:, step_times],
-                    "pairing": pairing[good].astype(np.int8),
-                    "gripper": patterns[good].astype(np.int8),
+                    "q": batch.traj[good][:, step_times],
+                    "grip": batch.grip[good][:, step_times],
+                    "pairing": batch.pairing[good].astype(np.int8),
+                    "gripper": batch.patterns[good].astype(np.int8),
                 }
             )
             n_kept += len(good)
@@ -289,6 +252,87 @@ class ChunkGenerator:
             attempts=attempts,
             timings=timings,
         )
+
+    def _batch(self, k: int, rng: np.random.Generator, lattice: np.ndarray, timings: dict[str, float]) -> _Batch:
+        """``k`` candidates through every stage, each stage's seconds added to ``timings``: the start pair
+        and its grippers, the goals (and via poses), the start's collision check, IK, the joint
+        trajectories within limits, and their collision check. The draws from ``rng`` are in that order."""
+        t0 = time.perf_counter()
+        q0 = self._initial(k, rng)
+        patterns = rng.choice(len(GRIPPER_PATTERNS), size=k, p=np.array(self.cfg.gripper) / sum(self.cfg.gripper))
+        b = _Batch(np.full(k, -1), q0, self._gripper(patterns, rng), patterns)
+        t1 = time.perf_counter()
+        timings["initial"] += t1 - t0
+        goals = self._goals(b, rng, lattice)
+        t2 = time.perf_counter()
+        timings["goals"] += t2 - t1
+        idx = np.flatnonzero(b.reason < 0)  # the start pair must not collide (self, inter-arm, table)
+        hit = np.zeros(k, dtype=bool)
+        hit[idx] = self.robot.in_collision_qpos(self.robot.full_qpos(q0[idx], b.grip[idx, 0]))
+        b.reject(hit, "start_collision")
+        t3 = time.perf_counter()
+        timings["initial"] += t3 - t2
+        qv, q1 = self._goal_ik(b, goals, rng)
+        t4 = time.perf_counter()
+        timings["ik"] += t4 - t3
+        self._interpolate(b, qv, q1, goals.via, goals.via_time)
+        t5 = time.perf_counter()
+        timings["interpolation"] += t5 - t4
+        for i in np.flatnonzero(b.reason < 0):
+            hits = self.robot.in_collision_qpos(self.robot.full_qpos(b.traj[i], b.grip[i]), first=True)
+            if hits.any():
+                first = int(np.argmax(hits))
+                b.reason[i] = REASONS.index(self._reject_kind(b.grip[i, first], b.traj[i, first]))
+        timings["collision"] += time.perf_counter() - t5
+        return b
+
+    def _goals(self, b: _Batch, rng: np.random.Generator, lattice: np.ndarray) -> _Goals:
+        """The pairing and the goals of the candidates (via-point candidates: the goal drawn around a via
+        pose that is itself drawn around the start), those off the dexterity map rejected."""
+        k, cfg = len(b.q0), self.cfg
+        b.pairing = rng.choice(len(PAIRINGS), size=k, p=np.array(cfg.pairing) / sum(cfg.pairing))
+        starts = [self.robot.chains[s].fk(half) for s, half in enumerate(self.robot.split(b.q0))]
+        goal_pos, goal_rot = self._paired_goals(starts, b.pairing, rng, lattice)
+        via = np.zeros(k, dtype=bool)
+        via_pos, via_rot, via_time = goal_pos, goal_rot, np.ones(k)
+        if cfg.via_fraction > 0:
+            via = rng.random(k) < cfg.via_fraction
+            via_time = rng.uniform(*cfg.via_time, size=k)
+            step_pos, step_rot = self._paired_goals(
+                [(np.zeros_like(p), np.broadcast_to(np.eye(3), r.shape)) for p, r in starts], b.pairing, rng, lattice
+            )
+            goal_pos = [np.where(via[:, None], vp + sp, vp) for vp, sp in zip(via_pos, step_pos, strict=True)]
+            goal_rot = [np.where(via[:, None, None], sr @ vr, vr) for vr, sr in zip(via_rot, step_rot, strict=True)]
+        for side in range(2):
+            b.reject(~self.dex.arms[side].reachable(goal_pos[side], goal_rot[side]), "unreachable_map")
+            if via.any():
+                off_map = np.zeros(k, dtype=bool)
+                off_map[via] = ~self.dex.arms[side].reachable(via_pos[side][via], via_rot[side][via])
+                b.reject(off_map, "unreachable_map")
+        return _Goals(goal_pos, goal_rot, via_pos, via_rot, via, via_time)
+
+    def _goal_ik(self, b: _Batch, g: _Goals, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+        """Joint configurations at the via pose (by IK from the start) and at the goal (from the via pose,
+        or the start), ``(k, nq)`` each; the candidates whose IK fails are rejected."""
+        qv = b.q0.copy()
+        if g.via.any():
+            b.reject(
+                self._solve(np.flatnonzero((b.reason < 0) & g.via), g.via_pos, g.via_rot, b.q0, qv, rng), "goal_ik"
+            )
+        q1 = b.q0.copy()
+        b.reject(self._solve(np.flatnonzero(b.reason < 0), g.goal_pos, g.goal_rot, qv, q1, rng), "goal_ik")
+        return qv, q1
+
+    def _interpolate(self, b: _Batch, qv: np.ndarray, q1: np.ndarray, via: np.ndarray, via_time: np.ndarray) -> None:
+        """The joint trajectories of the surviving candidates at the check times into ``b.traj``; those
+        leaving the joint limits are rejected."""
+        robot, times = self.robot, len(self.times)
+        idx = np.flatnonzero(b.reason < 0)
+        b.traj = np.zeros((len(b.q0), times, robot.nq))
+        b.traj[idx] = self._trajectory(b.q0[idx], qv[idx], q1[idx], via[idx], via_time[idx])
+        outside = np.zeros(len(b.q0), dtype=bool)
+        outside[idx] = ~robot.within_limits(b.traj[idx].reshape(-1, robot.nq)).reshape(len(idx), times).all(axis=1)
+        b.reject(outside, "joint_limits")
 
     def encode(self, q: np.ndarray, grip: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Joint trajectories ``(C, N, nq)`` and grippers ``(C, N, 2)`` -> relative motions ``(C, N, 20)``
