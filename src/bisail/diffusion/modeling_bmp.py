@@ -8,11 +8,11 @@ positions are learned embeddings; layers are pre-LN. ``eps(x_t, t)`` maps ``(B, 
 from __future__ import annotations
 
 import math
+from typing import Any, ClassVar
 
 import torch
 from torch import nn
 
-from bisail.diffusion.configuration_bmp import BMPConfig
 from bisail.diffusion.denoiser import DenoisingNetwork
 
 
@@ -44,23 +44,36 @@ class TimestepMLP(nn.Module):
 
 
 class BMPTransformer(DenoisingNetwork):
-    """Transformer-encoder denoiser (the paper's BMP)."""
+    """Transformer-encoder denoiser (the paper's BMP), and the backbone the task policies extend:
+    ``HEAD`` condition tokens (here the diffusion step alone) before the motion tokens, learned
+    positions over both, and the motion tokens' outputs as the noise estimate. A subclass adds its
+    condition modules (``add_conditions``, made before the positions so a seed initialises what it
+    did) and says how its tokens are made (``head``); the parameter names are the checkpoints'."""
 
-    def __init__(self, config: BMPConfig) -> None:
+    HEAD: ClassVar[int] = 1  # condition tokens before the motion: time
+
+    def __init__(self, config: Any) -> None:
         super().__init__()
         self.config = config.validate()
         w = config.width
         self.input = nn.Linear(config.dim, w)
         self.time = TimestepMLP(w)
-        self.position = nn.Parameter(torch.zeros(1, config.horizon + 1, w))
-        nn.init.normal_(self.position, std=0.02)
+        self.add_conditions(w)
+        self.position = nn.Parameter(torch.randn(1, config.horizon + self.HEAD, w) * 0.02)
         self.encoder = encoder_stack(w, config.heads, config.ff_mult, config.dropout, config.layers)
         self.norm = nn.LayerNorm(w)
         self.output = nn.Linear(w, config.dim)
 
-    def eps(self, x_t: torch.Tensor, t: torch.Tensor, cond: torch.Tensor | None = None) -> torch.Tensor:
-        tokens = torch.cat([self.time(t)[:, None], self.input(x_t)], dim=1) + self.position[:, : x_t.shape[1] + 1]
-        return self.output(self.norm(self.encoder(tokens)[:, 1:]))
+    def add_conditions(self, width: int) -> None:
+        """The modules of the condition tokens besides the step's (none for the unconditional prior)."""
 
-    def forward(self, x_t: torch.Tensor, t: torch.Tensor) -> torch.Tensor:
-        return self.eps(x_t, t)
+    def head(self, t: torch.Tensor, cond: torch.Tensor | None) -> torch.Tensor:
+        """The condition tokens ``(B, HEAD, width)``."""
+        return self.time(t)[:, None]
+
+    def eps(self, x_t: torch.Tensor, t: torch.Tensor, cond: torch.Tensor | None = None) -> torch.Tensor:
+        tokens = torch.cat([self.head(t, cond), self.input(x_t)], dim=1) + self.position[:, : x_t.shape[1] + self.HEAD]
+        return self.output(self.norm(self.encoder(tokens)[:, self.HEAD :]))
+
+    def forward(self, x_t: torch.Tensor, t: torch.Tensor, cond: torch.Tensor | None = None) -> torch.Tensor:
+        return self.eps(x_t, t, cond)

@@ -23,6 +23,7 @@ class LangPolicyTransformer(PolicyTransformer):
         w = config.width
         self.text = nn.Sequential(nn.Linear(config.text_dim, w), nn.SiLU(), nn.Linear(w, w))
 
-    def head(self, t: torch.Tensor, cond: torch.Tensor) -> torch.Tensor:
+    def head(self, t: torch.Tensor, cond: torch.Tensor | None) -> torch.Tensor:
+        assert cond is not None  # eps checked it
         n = self.config.obs_dim
         return torch.stack([self.time(t), self.observation(cond[:, :n]), self.text(cond[:, n:])], dim=1)
