@@ -174,9 +174,11 @@ def test_steak_flight_is_simulated_physics():
     assert not outcome.ok[0] and "the steak is not turned over" in outcome.reasons[0]
     assert outcome.ok[1], outcome.reasons[1]
     blade_carried = ex.pos[0, -1, 1] + ex.rot[0, -1, 1] @ scene.held_points["steak.center"].offset
-    np.testing.assert_allclose(ex.held["steak.center"][0, -1], blade_carried, atol=0.003)
+    np.testing.assert_allclose(ex.free["steak.center"][0, -1], blade_carried, atol=0.003)
+    np.testing.assert_allclose(ex.held["steak.center"][0, -1], blade_carried, atol=1e-9)  # where the hand carried it
+    assert ex.point("steak.center") is ex.free["steak.center"]  # what the predicates read: the simulated steak
     top = scene.meta["top"] + scene.meta["steak_half"][2]
-    assert abs(ex.held["steak.center"][1, -1, 2] - top) < 0.002  # resting on the pan, upside down
+    assert abs(ex.free["steak.center"][1, -1, 2] - top) < 0.002  # resting on the pan, upside down
 
 
 @pytest.mark.parametrize("name", TASK_NAMES)

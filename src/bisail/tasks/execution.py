@@ -35,8 +35,9 @@ class Execution:
 
     ``q (B, T, nq)``; achieved ``pos (B, T, 2, 3)``, ``rot (B, T, 2, 3, 3)``, ``grip (B, T, 2)``;
     commanded ``target_pos (B, T, 2, 3)``; ``tracking_error (B, T, 2)`` (m); ``held (name -> (B, T,
-    3))`` world positions of the scene's held points; ``contacts[b]`` a list of ``(t, kind, body1,
-    body2, depth)``.
+    3))`` world positions of the scene's held points (where the hands carry them); ``contacts[b]`` a
+    list of ``(t, kind, body1, body2, depth)``; ``free (name -> (B, T, 3))`` points of objects that are
+    not held but simulated (SteakFlip's steak), which ``point`` reads before ``held``.
     """
 
     q: np.ndarray
@@ -47,6 +48,7 @@ class Execution:
     tracking_error: np.ndarray
     held: dict[str, np.ndarray]
     contacts: list[list[tuple[int, str, str, str, float]]] = field(default_factory=list)
+    free: dict[str, np.ndarray] = field(default_factory=dict)
 
     @property
     def batch(self) -> int:
@@ -57,12 +59,12 @@ class Execution:
         return BimanualPoses(*(torch.as_tensor(a[i : i + 1]) for a in (self.pos, self.rot, self.grip)))
 
     def point(self, name: str) -> np.ndarray:
-        """``(B, T, 3)`` executed path of ``left``, ``right`` or a held point (from the tracked joints'
-        forward kinematics): what the ground-truth predicates read, apart from the planned torch path of
-        the same point that the rewards use (``reasoning.rewards.point_path``)."""
+        """``(B, T, 3)`` executed path of ``left``, ``right``, a simulated free object's point, or a held
+        point (from the tracked joints' forward kinematics): what the ground-truth predicates read, apart
+        from the planned torch path of the same point that the rewards use (``reasoning.rewards.point_path``)."""
         if name in ("left", "right"):
             return self.pos[:, :, ("left", "right").index(name)]
-        return self.held[name]
+        return self.free[name] if name in self.free else self.held[name]
 
 
 def absolute_poses(motion: torch.Tensor, scene: Scene) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -123,19 +123,20 @@ class SteakFlip(KitchenTask):
         ]
 
     def execute(self, motion: Any, scene: Scene) -> Execution:
-        """Kinematic tracking, then the steak's flight by physics: ``held["steak.center"]`` and
-        ``held["steak.top"]`` become the simulated steak's (the last state after it has landed)."""
+        """Kinematic tracking, then the steak's flight by physics: ``free["steak.center"]`` and
+        ``free["steak.top"]`` are the simulated steak's (the last state after it has landed); ``held``
+        keeps where the spatula would have carried them."""
         ex = super().execute(motion, scene)
         half = scene.meta["steak_half"]
         steak = FreeObject("steak", half, 0.2, scene.objects["steak"].pos, np.eye(3))
         traj = simulate(scene, ex, (steak,))
-        ex.held["steak.center"] = traj.pos["steak"]
-        ex.held["steak.top"] = traj.pos["steak"] + traj.rot["steak"][..., :, 2] * half[2]
+        ex.free["steak.center"] = traj.pos["steak"]
+        ex.free["steak.top"] = traj.pos["steak"] + traj.rot["steak"][..., :, 2] * half[2]
         return ex
 
     def goal_reached(self, execution: Execution, scene: Scene) -> Outcome:
         flipped = intent_holds({"kind": "flipped", "object": "steak"}, execution, scene)
-        centre = execution.held["steak.center"][:, -1]
+        centre = execution.point("steak.center")[:, -1]
         c, top = scene.keypoints["pan.center"], scene.meta["top"]
         inside = np.linalg.norm(centre[:, :2] - c[:2], axis=-1) <= scene.meta["radius"] - 0.02
         resting = np.abs(centre[:, 2] - (top + scene.meta["steak_half"][2])) <= 0.01
