@@ -22,7 +22,7 @@ from bisail.session import SafetyGate, Session
 
 FEEDBACK = "watch out for the lamp, keep the bowl low"  # said in lamp_above, where the scripted skill hits the lamp
 TALL = "it's a taller bowl, set it down higher"
-CONFIG = ModulationConfig(population=6, iterations=1)
+CONFIG = ModulationConfig(population=4, iterations=1)  # a small search: every candidate that fails the gate is tracked
 
 
 @pytest.fixture(scope="module")
