@@ -194,6 +194,22 @@ def test_every_task_runs_on_the_dual_franka(name):
         assert outcome.ok[0], (name, seed, outcome.reasons[0])
 
 
+def test_a_wider_pan_leaves_the_frankas_holding_hand_where_it_was():
+    """StirFry's ``big_pan`` on the Franka: the pan reaches further from the holding hand instead of pushing
+    it toward its base (its start state self-collided on seeds 2, 3 and 8); on ALOHA the pan keeps its centre."""
+    franka = get_task("stir_fry", "dual_panda")
+    for seed in (2, 3, 8):
+        big, nominal = franka.scene(seed, "big_pan"), franka.scene(seed)
+        np.testing.assert_allclose(big.start.pos[0], nominal.start.pos[0], atol=1e-12)
+        assert big.objects["pan"].size[0] == pytest.approx(0.15)
+        assert nominal.objects["pan"].size[0] == pytest.approx(0.1)
+        centre, nominal_centre = big.keypoints["pan.center"], nominal.keypoints["pan.center"]
+        np.testing.assert_allclose(centre[1], nominal_centre[1] - 0.05, atol=1e-12)
+    aloha = get_task("stir_fry")
+    aloha_big, aloha_nominal = aloha.scene(2, "big_pan"), aloha.scene(2)
+    np.testing.assert_allclose(aloha_big.keypoints["pan.center"], aloha_nominal.keypoints["pan.center"])
+
+
 def test_a_shifted_layout_moves_everything_over_the_table_and_nothing_else():
     """``Layout.shifted`` against the layout itself: objects, keypoints, regions and the start poses move by
     the offset, heights, held points (hand frames), rotations and grips do not; on the Franka, PotPlace's

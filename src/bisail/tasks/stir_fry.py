@@ -35,10 +35,15 @@ class StirFry(KitchenTask):
     description: ClassVar[str] = "the left hand holds a pan by its handle, the right stirs with a spatula"
     allowed_contacts: ClassVar[tuple[tuple[str, str], ...]] = (("spatula.blade", "pan"),)
     observation_keypoints: ClassVar[tuple[str, ...]] = ("pan.center",)
+    # on the Franka a wider pan reaches further from the holding hand (which stays where it holds a
+    # nominal pan) instead of pushing the hand toward its own base (self-contact at the start)
+    layout_changes: ClassVar[dict[str, dict[str, Any]]] = {"dual_panda": {"hand_stays": True}}
 
     def layout(self, rng: np.random.Generator, changes: dict[str, Any]) -> Layout:
         radius, rise = changes.get("pan_radius", 0.1), changes.get("food_rise", 0.0)
         c = np.array([0.16, -0.1, 0.11]) + rng.uniform(-1.0, 1.0, 3) * [0.015, 0.015, 0.01]
+        if changes.get("hand_stays", False):  # a wider pan reaches further from the holding hand, not toward its base
+            c[1] -= max(radius - 0.1, 0.0)
         handle = c + np.array([0.0, radius + HANDLE_HALF[1], 0.0])
         grip = handle + np.array([0.0, HANDLE_HALF[1] - 0.02, 0.0])  # the hand pinches the handle's end
         half = 0.02 + rise / 2  # more food raises the surface; the pan's bottom stays where it was
