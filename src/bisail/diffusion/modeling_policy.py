@@ -20,9 +20,6 @@ class PolicyTransformer(BMPTransformer):
     HEAD = 2  # condition tokens before the motion: time, observation
     config: PolicyConfig
 
-    def __init__(self, config: PolicyConfig) -> None:
-        super().__init__(config)
-
     def add_conditions(self, width: int) -> None:
         self.observation = nn.Sequential(nn.Linear(self.config.obs_dim, width), nn.SiLU(), nn.Linear(width, width))
 

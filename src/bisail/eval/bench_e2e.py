@@ -159,9 +159,7 @@ class E2ESetup:
              "retries": self.retries, "dmp": asdict(self.dmp), "search": asdict(self.search),
              "safety": asdict(self.safety), "track": asdict(TRACK_IK),
              "prior": [self.prior.meta, weights_digest(self.prior.network)], "policy": policy,
-             # the robot and how the task's layout sits on it (a moved layout must not reuse old results)
-             "robot": [self.task.embodiment, self.task.layout_offset,
-                       self.task.layout_changes.get(self.task.embodiment)]},
+             "robot": self.task.placement()},  # a moved layout must not reuse old results
             sort_keys=True, default=str,
         )  # fmt: skip
         return hashlib.sha1(blob.encode()).hexdigest()[:10]

@@ -58,9 +58,7 @@ class BenchSetup:
             {"version": 4, "base": self.base.to_dict(), "tol": [self.pos_tol, self.rot_tol], "task": self.task.name,
              "track": asdict(TRACK_IK),  # how motions are executed: a new tracker must not reuse old results
              "prior": [self.prior.meta, weights_digest(self.prior.network)], "policy": policy,
-             # the robot and how the task's layout sits on it (a moved layout must not reuse old results)
-             "robot": [self.task.embodiment, self.task.layout_offset,
-                       self.task.layout_changes.get(self.task.embodiment)]},
+             "robot": self.task.placement()},  # a moved layout must not reuse old results
             sort_keys=True, default=str,
         )  # fmt: skip
         return hashlib.sha1(blob.encode()).hexdigest()[:10]

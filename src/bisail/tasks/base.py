@@ -109,8 +109,8 @@ class KitchenTask(ABC):
     # skill trained without them would be.
     observation_keypoints: ClassVar[tuple[str, ...]] = ()
     # Where the layout (drawn for the ALOHA pair) goes on another robot: moved by (dx, dy) m over the
-    # table (``Layout.shifted``), by embodiment; each value is the middle of the shifts under which the
-    # scripted skill succeeds on 50 seeds of that robot (README, "The dual Franka").
+    # table (``Layout.shifted``), by embodiment; each value lies inside the shifts under which the scripted
+    # skill succeeds on 50 seeds of that robot (README, "Kitchen tasks", "On the dual Franka").
     layout_offsets: ClassVar[dict[str, tuple[float, float]]] = {}
     # Layout changes by embodiment (a deeper shelf, another grasp), under the variation's own changes
     layout_changes: ClassVar[dict[str, dict[str, Any]]] = {}
@@ -119,6 +119,10 @@ class KitchenTask(ABC):
         self.embodiment = embodiment
         self.layout_offset: tuple[float, float] = self.layout_offsets.get(embodiment, (0.0, 0.0))
         self.variations: dict[str, Variation] = load_variations(self.name)
+
+    def placement(self) -> list[Any]:
+        """The robot and how this task's layout sits on it: what a cache of results must tell apart."""
+        return [self.embodiment, self.layout_offset, self.layout_changes.get(self.embodiment)]
 
     # -- to be supplied by each task ----------------------------------------------------------
 
