@@ -22,6 +22,7 @@ sync_api = pytest.importorskip("playwright.sync_api", reason="playwright (the de
 from bisail.app import AppSettings, serve  # noqa: E402
 from bisail.cli import main  # noqa: E402
 from bisail.modulation import ModulationConfig  # noqa: E402
+from bisail.tasks import get_task  # noqa: E402
 
 FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
          "--disable-background-networking", "--disable-component-update", "--disable-sync"]  # fmt: skip
@@ -177,6 +178,32 @@ def test_two_tabs_run_their_own_sessions_at_once(app, browser):
     second.close()
 
 
+def test_the_robot_picker_loads_the_franka_with_its_own_models_and_adapts_there(app, browser):
+    assert app.robots == ("aloha", "dual_panda")  # the built-in robots, each with a shipped prior
+    page = _open(browser, app)
+    aloha = _nodes(page)
+    _pick(page, "robot", "dual_panda")
+    page.get_by_text("status: ready: bowl_shelve / nominal on dual_panda").wait_for(timeout=WAIT_MS)
+    tab = next(t for t in app.tabs.values() if t.session and t.session.task.embodiment == "dual_panda")
+    session = tab.session
+    assert session.prior.embodiment == "dual_panda" and session.prior is app.prior("dual_panda")
+    assert session.policy is not None and session.policy.task == "bowl_shelve"
+    assert session.policy is app.policy("bowl_shelve", "dual_panda") is not app.policy("bowl_shelve")
+    # the Franka's scene: its own meshes (the page's tree changes with them) and its layout 20 cm forward
+    franka = _nodes(page)
+    assert franka[0] == tab.draw.count and franka != aloha
+    bowl = session.scene.objects["bowl"].pos
+    assert bowl[0] - get_task("bowl_shelve").scene(0).objects["bowl"].pos[0] == pytest.approx(0.2)
+    _say(page, "lift the bowl higher")
+    page.get_by_text("round 1 done").wait_for(timeout=WAIT_MS)
+    r = session.rounds[0]
+    assert r.execution is not None and r.execution.q.shape[-1] == 2 * 7  # two 7-joint Panda arms (ALOHA: 2 x 6)
+    # the gate's verdict on the Franka's motion, as the page shows it (a pass, or the candidate executed instead)
+    assert page.get_by_text(r.selection.line()).count() == 1
+    assert _rows(page)["task"]  # the outcome table
+    page.close()
+
+
 def test_hostile_input_is_one_line_and_the_tab_stays_usable(app, browser):
     page = _open(browser, app)
     _say(page, "   ")
@@ -201,3 +228,11 @@ def test_cli_app_refuses_a_bad_variation_before_serving(capsys):
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1
     assert err[0].startswith("bisail: error: task 'bowl_shelve': unknown variation 'no_such_variation'")
+
+
+def test_cli_app_refuses_a_prior_of_another_robot_before_serving(capsys):
+    with pytest.raises(SystemExit) as exit_:
+        main(["app", "--robot", "dual_panda", "--prior", "models/aloha-prior", "--port", str(_free_port())])
+    assert exit_.value.code == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == ["bisail: error: models/aloha-prior: a motion prior for 'aloha', not 'dual_panda'"]

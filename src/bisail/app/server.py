@@ -1,6 +1,6 @@
-"""The app's server: one viser server, the models every tab shares (the motion prior, a task policy
-per task, the reasoning backend), one lock around the simulator, and a ``Tab`` per connected browser
-client. ``serve`` starts it; the CLI prints ``App.url`` and waits."""
+"""The app's server: one viser server, the models every tab shares (a motion prior per robot, a task
+policy per robot and task, the reasoning backend), one lock around the simulator, and a ``Tab`` per
+connected browser client. ``serve`` starts it; the CLI prints ``App.url`` and waits."""
 
 from __future__ import annotations
 
@@ -13,11 +13,12 @@ import viser
 
 from bisail.app.draw import SceneModel
 from bisail.app.geometry import geom_meshes
-from bisail.core.errors import CheckpointError
+from bisail.core.errors import CheckpointError, ConfigError
+from bisail.core.models import MODELS, POLICIES, policy_folder, prior_folder
 from bisail.core.scene import Scene
 from bisail.diffusion.policy import PolicyMixture, TaskPolicy, load_task_policy
 from bisail.diffusion.prior import MotionPrior
-from bisail.embodiment import DualArm
+from bisail.embodiment import DualArm, builtin_names
 from bisail.modulation import ModulationConfig
 from bisail.reasoning.backends import LLMBackend
 from bisail.session import Session
@@ -27,28 +28,39 @@ from bisail.tasks.base import KitchenTask
 
 @dataclass(frozen=True)
 class AppSettings:
-    """Where the app listens, the scene a new tab opens on, the models and the search's settings."""
+    """Where the app listens, the scene a new tab opens on (``robot`` among them), the models and the
+    search's settings. A robot's prior is ``prior`` for ``robot`` when given, else ``<models>/<robot>-prior``;
+    a task's policy is ``<policies>/<task>`` on ALOHA and ``<policies>/<robot>/<task>`` on another robot,
+    when it exists (``bisail.core.models``)."""
 
     task: str = "bowl_shelve"
     variation: str | None = None
     seed: int = 0
+    robot: str = "aloha"
     host: str = "127.0.0.1"
     port: int = 8080
-    prior: Path = Path("models/aloha-prior")
-    policies: Path = Path("models/policies")  # a task's policy is <policies>/<task>, when it exists
+    prior: Path | None = None
+    models: Path = MODELS
+    policies: Path = POLICIES
     config: ModulationConfig = field(default_factory=ModulationConfig)
 
 
 class App:
     """The running app (see the module docstring). ``backend`` is an ``LLMBackend`` or None (the
-    offline reasoner). The task and variation of ``settings`` are checked before the server starts."""
+    offline reasoner). The task, variation and robot of ``settings`` and the robot's prior are checked
+    before the server starts. ``robots`` are the built-in embodiments with a motion prior (the robot
+    picker's options); another robot's prior is loaded when a tab first picks it."""
 
     def __init__(self, settings: AppSettings, backend: LLMBackend | None = None, verbose: bool = False) -> None:
         get_task(settings.task).variation(settings.variation)  # a bad name fails here, before any port opens
         self.settings, self.backend = settings, backend
         self.config = settings.config.validate()
-        self.prior = MotionPrior.load(settings.prior)
-        self._policies: dict[str, TaskPolicy | PolicyMixture | None] = {}
+        if settings.robot not in builtin_names():
+            raise ConfigError(f"robot {settings.robot!r}: expected one of {', '.join(builtin_names())}")
+        self._priors: dict[str, MotionPrior] = {}
+        self.prior(settings.robot)  # a missing or wrong prior fails here too
+        self.robots = tuple(r for r in builtin_names() if r == settings.robot or self._prior_path(r).is_dir())
+        self._policies: dict[tuple[str, str], TaskPolicy | PolicyMixture | None] = {}
         self._models: dict[int, SceneModel] = {}
         # one tab simulates at a time: the rounds share the two cores (each has its own MuJoCo state, robot_for)
         self.sim = threading.Lock()
@@ -79,19 +91,35 @@ class App:
 
     # -- what the tabs share (call with ``sim`` held) ---------------------------------------------------
 
-    def policy(self, task: str) -> TaskPolicy | PolicyMixture | None:
-        """The task policy in ``<policies>/<task>``, or None without one (the scripted skill, the prior)."""
-        if task not in self._policies:
-            path = self.settings.policies / task
+    def _prior_path(self, robot: str) -> Path:
+        s = self.settings
+        return s.prior if s.prior is not None and robot == s.robot else prior_folder(robot, s.models)
+
+    def prior(self, robot: str) -> MotionPrior:
+        """``robot``'s motion prior (loaded on first use; it must be a prior for ``robot``)."""
+        if robot not in self._priors:
+            path = self._prior_path(robot)
+            prior = MotionPrior.load(path)
+            if prior.embodiment != robot:
+                raise CheckpointError(f"{path}: a motion prior for {prior.embodiment!r}, not {robot!r}")
+            self._priors[robot] = prior
+        return self._priors[robot]
+
+    def policy(self, task: str, robot: str = "aloha") -> TaskPolicy | PolicyMixture | None:
+        """``task``'s policy on ``robot``, or None without one (the scripted skill, the prior)."""
+        if (robot, task) not in self._policies:
+            path = policy_folder(task, robot, self.settings.policies)
             policy = load_task_policy(path) if (path / "config.json").is_file() else None
             if policy is not None and policy.task != task:
                 raise CheckpointError(f"{path}: a policy for {policy.task!r}, not {task!r}")
-            self._policies[task] = policy
-        return self._policies[task]
+            self._policies[robot, task] = policy
+        return self._policies[robot, task]
 
     def session(self, task: KitchenTask, scene: Scene, seed: int) -> Session:
-        """A new session on ``scene`` (its own rounds; the models are shared)."""
-        return Session(task, scene, self.backend, self.prior, self.policy(task.name), config=self.config, seed=seed)
+        """A new session on ``scene`` (its own rounds; the models of ``task``'s robot are shared)."""
+        robot = task.embodiment
+        return Session(task, scene, self.backend, self.prior(robot), self.policy(task.name, robot),
+                       config=self.config, seed=seed)  # fmt: skip
 
     def scene_model(self, robot: DualArm) -> SceneModel:
         """What is drawn of ``robot``'s scene model (cached per model)."""

@@ -63,6 +63,7 @@ class Tab:
         gui.add_markdown("**bisail** — say what should change; watch the robot before and after.")
         with gui.add_folder("Scene"):
             self.task = gui.add_dropdown("task", tuple(TASKS), initial_value=s.task)
+            self.robot = gui.add_dropdown("robot", self.app.robots, initial_value=s.robot)
             self.variation = gui.add_dropdown("variation", self._variations(s.task),
                                               initial_value=s.variation or NOMINAL)  # fmt: skip
             self.seed = gui.add_number("seed", initial_value=s.seed, min=0, step=1)
@@ -94,6 +95,7 @@ class Tab:
     def _wire(self) -> None:
         self.task.on_update(lambda _: self._picked(task_changed=True))
         self.variation.on_update(lambda _: self._picked())
+        self.robot.on_update(lambda _: self._picked())
         self.seed.on_update(lambda _: self._picked())
         self.show_marks.on_update(lambda _: self.draw.set_marks_visible(self.show_marks.value))
         self.show_population.on_update(lambda _: self._population_visible())
@@ -161,7 +163,7 @@ class Tab:
     # -- the scene ------------------------------------------------------------------------------------
 
     def _load(self) -> None:
-        task = get_task(self.task.value)
+        task = get_task(self.task.value, self.robot.value)
         variation = None if self.variation.value == NOMINAL else self.variation.value
         seed = int(self.seed.value)
         if seed < 0:
@@ -183,7 +185,9 @@ class Tab:
         self._aim(scene)
         self._clear_round()
         self.legend.content = "solid robot and orange path: the motion a new feedback adapts"
-        self._say_status(f"ready: {task.name} / {variation or NOMINAL}, seed {seed} — say what should change")
+        self._say_status(
+            f"ready: {task.name} / {variation or NOMINAL} on {task.embodiment}, seed {seed} — say what should change"
+        )
 
     def _aim(self, scene) -> None:
         """Look at the scene from the person's side of the table (front view, from above)."""

@@ -12,6 +12,8 @@ import typer
 from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TaskID, TextColumn, TimeRemainingColumn
 
+from bisail.core.models import encoder_folder, prior_folder
+
 app = typer.Typer(
     no_args_is_help=True,
     pretty_exceptions_enable=False,
@@ -36,23 +38,12 @@ console = Console(soft_wrap=True)
 RobotArg = Annotated[str, typer.Argument(help="A built-in embodiment (aloha, dual_panda) or a robot YAML/JSON file.")]
 
 
-# Where the shipped models live (relative to the working directory, as every --prior / --policy default is).
-PRIOR = Path("models/aloha-prior")
-ENCODER = Path("models/aloha-motion-encoder")
-POLICIES = Path("models/policies")  # ALOHA's policy of a task is POLICIES / <task> (its broad expert below it)
+# Where the shipped models live (bisail.core.models: relative to the working directory, as every --prior /
+# --policy default is).
+PRIOR = prior_folder("aloha")
+ENCODER = encoder_folder("aloha")
 ROBOTS = ("aloha", "dual_panda")  # the embodiments with kitchen-task layouts
 RobotOpt = Annotated[str, typer.Option(help="The embodiment the task runs on (aloha, dual_panda).")]
-
-
-def prior_dir(robot: str = "aloha") -> Path:
-    """The folder of ``robot``'s shipped motion prior (``models/<robot>-prior``)."""
-    return PRIOR if robot == "aloha" else Path("models") / f"{robot}-prior"
-
-
-def policy_dir(task: str, robot: str = "aloha") -> Path:
-    """The folder of ``task``'s shipped policy on ``robot`` (ALOHA's in ``POLICIES``, another
-    robot's in ``POLICIES / <robot>``)."""
-    return POLICIES / task if robot == "aloha" else POLICIES / robot / task
 
 
 def demos_path(task: str, robot: str = "aloha") -> Path:

@@ -9,9 +9,10 @@ from typing import Annotated
 import typer
 from rich.table import Table
 
-from bisail.cli.common import JsonOpt, RobotOpt, bench_app, check_robot, console, prior_dir, progress_bar, write_json
+from bisail.cli.common import JsonOpt, RobotOpt, bench_app, check_robot, console, progress_bar, write_json
 from bisail.cli.modulate import PolicyOpt, SetOpt, TaskOpt, _advance, _config, _models
 from bisail.core.files import check_output
+from bisail.core.models import prior_folder
 
 
 @bench_app.command("e2e")
@@ -81,7 +82,7 @@ def bench_e2e_cmd(
         for v in names:
             if t.variation(v) is None:
                 raise ConfigError(f"--variations: {name} has no variation {v!r}")
-        base, pol = _models(name, prior or prior_dir(robot), policy, robot)
+        base, pol = _models(name, prior or prior_folder(robot), policy, robot)
         lang, unavailable = _lang_policy(name, lang_policy, robot) if "lang" in rows else (None, {})
         mine = tuple(m for m in rows if m not in unavailable)
         setups.append(E2ESetup(t, base, pol, mine, tuple(held_out(t, names, limit)), n_seeds, config, retries,

@@ -19,13 +19,12 @@ from bisail.cli.common import (
     bench_app,
     check_robot,
     console,
-    policy_dir,
-    prior_dir,
     progress_bar,
     write_json,
 )
 from bisail.cli.safety import DurationOpt
 from bisail.core.files import check_output
+from bisail.core.models import policy_folder, prior_folder
 
 TaskOpt = Annotated[str, typer.Option("--task", help="A task name (bisail task list); 'all' for bench modulation.")]
 PriorOpt = Annotated[Path, typer.Option(help="The motion prior checkpoint.")]
@@ -47,7 +46,7 @@ def _models(task: str, prior: Path, policy: str, robot: str = "aloha"):
     if base.embodiment != robot:
         raise CheckpointError(f"{prior}: a motion prior for {base.embodiment!r}, the task runs on {robot!r}")
     default = policy in ("auto", "nominal")
-    path = policy_dir(task, robot) if default else None if policy == "none" else Path(policy)
+    path = policy_folder(task, robot) if default else None if policy == "none" else Path(policy)
     if path is None or (default and not (path / "config.json").is_file()):
         if default:
             console.print(f"[yellow]no task policy for {task} in {path}: composing the prior and the coordination "
@@ -131,7 +130,7 @@ def adapt_cmd(
     var = t.variation(variation)
     scene = t.scene(seed, variation)
     config = _config(method, overrides or [])
-    base, pol = _models(task, prior or prior_dir(robot), policy, robot)
+    base, pol = _models(task, prior or prior_folder(robot), policy, robot)
     if feedback is None and goal is None:  # after the flags and models are checked, as before the session
         if var is None:
             raise TaskError("adapt needs --feedback TEXT, --variation (its annotated objective) or --objective FILE")
@@ -292,7 +291,7 @@ def bench_modulation_cmd(
         names = tuple(variations.split(",")) if variations else tuple(t.variations)
         for v in names:
             t.variation(v)
-        base, pol = _models(name, prior or prior_dir(robot), policy, robot)
+        base, pol = _models(name, prior or prior_folder(robot), policy, robot)
         setups.append(BenchSetup(t, base, pol, rows, names, n_trials, config))
     if diagnose:
         if len(setups) > 1:

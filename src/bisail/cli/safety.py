@@ -12,7 +12,6 @@ from rich.table import Table
 
 from bisail.cli.common import (
     MAX_SEED,
-    POLICIES,
     PRIOR,
     JsonOpt,
     app,
@@ -23,6 +22,7 @@ from bisail.cli.common import (
     write_json,
 )
 from bisail.core.files import CACHE_BYTES, check_output
+from bisail.core.models import POLICIES
 
 DurationOpt = Annotated[
     float,

@@ -17,14 +17,13 @@ from bisail.cli.common import (
     console,
     demos_path,
     finite,
-    policy_dir,
-    prior_dir,
     progress_bar,
     task_app,
     train_app,
     write_json,
 )
 from bisail.core.files import check_output
+from bisail.core.models import policy_folder, prior_folder
 
 TaskArg = Annotated[str, typer.Argument(help="A task name (see 'bisail task list').")]
 VariationOpt = Annotated[str | None, typer.Option(help="A variation of the task (default: nominal).")]
@@ -143,9 +142,9 @@ def task_eval(
     if policy not in ("auto", "none") and len(names) != 1:
         raise TaskError("--policy PATH scores one task's policy: name the task too")
     policies = {
-        n: (Path(policy) if policy not in ("auto", "none") else policy_dir(n, robot))
+        n: (Path(policy) if policy not in ("auto", "none") else policy_folder(n, robot))
         for n in names
-        if policy != "none" and (policy != "auto" or (policy_dir(n, robot) / "config.json").is_file())
+        if policy != "none" and (policy != "auto" or (policy_folder(n, robot) / "config.json").is_file())
     }
     loaded = {n: TaskPolicy.load(path) for n, path in policies.items()}  # a bad checkpoint fails before any work
     skills = {n: _policy_skill(loaded[n], path) for n, path in policies.items()}
@@ -283,14 +282,14 @@ def train_policy_cmd(
     from bisail.tasks.demos import generate_demos, load_demos, save_demos, split_rows
 
     t = get_task(task, check_robot(robot))
-    out = check_output(out or policy_dir(task, robot), "--out", "folder")
+    out = check_output(out or policy_folder(task, robot), "--out", "folder")
     if mixture_share is not None and (out.name != "broad" or not (out.parent / "config.json").is_file()):
         raise CheckpointError(f"--out {out}: a broad expert goes in the nominal policy's folder/broad "
                               "(e.g. models/policies/TASK/broad, beside a trained models/policies/TASK)")  # fmt: skip
     demos = demos or demos_path(task, robot)
     if not demos.exists():  # made here
         check_output(demos, "--demos", "folder")
-    base = policy_prior(prior or prior_dir(robot), t, out, resume)
+    base = policy_prior(prior or prior_folder(robot), t, out, resume)
     if not demos.exists():
         with progress_bar() as bar:
             job = bar.add_task(f"scripting {task} demos", total=seeds)

@@ -8,9 +8,10 @@ from typing import Annotated
 
 import typer
 
-from bisail.cli.common import MAX_SEED, POLICIES, PRIOR, app, console
-from bisail.cli.modulate import PriorOpt, SetOpt, _config
+from bisail.cli.common import MAX_SEED, RobotOpt, app, check_robot, console
+from bisail.cli.modulate import SetOpt, _config
 from bisail.cli.reasoning import BackendOpt, BaseUrlOpt, ModelOpt, make_backend
+from bisail.core.models import POLICIES
 
 
 @app.command("app")
@@ -21,19 +22,25 @@ def app_cmd(
     backend: BackendOpt = "offline",
     model: ModelOpt = None,
     base_url: BaseUrlOpt = None,
+    robot: RobotOpt = "aloha",
     host: Annotated[str, typer.Option(help="Address to listen on (0.0.0.0: every interface).")] = "127.0.0.1",
     port: Annotated[int, typer.Option(min=1, max=65535, help="Port (the next free one if taken).")] = 8080,
-    prior: PriorOpt = PRIOR,
-    policies: Annotated[Path, typer.Option(help="Folder of task policies (<folder>/<task>).")] = POLICIES,
+    prior: Annotated[
+        Path | None,
+        typer.Option(help="ROBOT's motion prior (default: models/ROBOT-prior; a robot a tab picks: its own)."),
+    ] = None,
+    policies: Annotated[
+        Path, typer.Option(help="Folder of task policies (<folder>/<task>; another robot's <folder>/<robot>/<task>).")
+    ] = POLICIES,
     overrides: SetOpt = None,
 ) -> None:
-    """Start the web app and print its URL: the scene in 3D, a feedback box, each round's reasoning,
-    candidates, safety verdict and outcome, playback before and after, Accept / Undo / Try again, and
-    downloads. Every browser tab is its own session. Ctrl-C stops it."""
+    """Start the web app and print its URL: the scene in 3D (task, variation, seed and robot pickers), a
+    feedback box, each round's reasoning, candidates, safety verdict and outcome, playback before and
+    after, Accept / Undo / Try again, and downloads. Every browser tab is its own session. Ctrl-C stops it."""
     from bisail.app import AppSettings, serve
 
-    settings = AppSettings(task=task, variation=variation, seed=seed, host=host, port=port, prior=prior,
-                           policies=policies, config=_config("bmm", overrides or []))  # fmt: skip
+    settings = AppSettings(task=task, variation=variation, seed=seed, robot=check_robot(robot), host=host, port=port,
+                           prior=prior, policies=policies, config=_config("bmm", overrides or []))  # fmt: skip
     running = serve(settings, make_backend(backend, model, base_url))
     console.print(f"bisail app: open {running.url} (Ctrl-C stops it)")
     try:

@@ -27,6 +27,7 @@ import numpy as np
 import torch
 
 from bisail.core.files import CACHE_BYTES, read_data, write_atomic
+from bisail.core.models import policy_folder
 from bisail.core.motion import BimanualPoses, encode, min_jerk
 from bisail.session.safety import JointTrajectory, Limits, SafetyConfig, SafetyGate, Verdict
 from bisail.tasks import TASKS, get_task
@@ -331,7 +332,7 @@ def run_adapted(tasks: tuple[str, ...], seeds: int, prior: Any, policies: Path, 
     units: list[dict[str, Any]] = []
     for done, name in enumerate(tasks, 1):
         task = get_task(name)
-        where = policies / name
+        where = policy_folder(name, task.embodiment, policies)
         policy = load_task_policy(where) if (where / "config.json").is_file() else None
         for seed in range(seeds):
             for var, motions in adaptations(task, prior, policy, seed, cache).items():

@@ -52,7 +52,10 @@ class BowlShelve(CarryTask):
             ),
             "shelf.top": SceneObject("shelf.top", "box", board_half, np.array([bx, ys, upper - 0.01]), rgba=WOOD),
             "shelf.back": SceneObject(
-                "shelf.back", "box", (0.01, 0.2, upper / 2), np.array([xs + 0.1 + deeper, ys, upper / 2]),
+                "shelf.back",
+                "box",
+                (0.01, 0.2, upper / 2),
+                np.array([xs + 0.1 + deeper, ys, upper / 2]),
                 rgba=WOOD,
             ),
         }
