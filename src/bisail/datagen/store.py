@@ -21,8 +21,6 @@ from __future__ import annotations
 
 import json
 import math
-import os
-import shutil
 from pathlib import Path
 from typing import Any, Literal
 
@@ -30,12 +28,30 @@ import numpy as np
 import zarr
 
 from bisail.core.errors import DatasetError
-from bisail.core.files import TMP_MARK
 from bisail.core.motion import MOTION_DIM
+from bisail.core.store import ArraySpec, Schema, create_store, open_store
 from bisail.datagen.config import DatagenConfig
 from bisail.datagen.pipeline import GRIPPER_PATTERNS, PAIRINGS, REASONS, ChunkResult
 
 SCHEMA_VERSION = 1
+# The motion-prior dataset's kind (``bisail.core.store``); datasets written before stores named their
+# kind are read when their arrays fit.
+SCHEMA = Schema(
+    kind="bisail.motion_dataset",
+    title="bisail motion dataset",
+    version=SCHEMA_VERSION,
+    arrays=(
+        ArraySpec("data/motion", "f", (None, MOTION_DIM)),
+        ArraySpec("data/start_pose", "f", (2, 4, 4)),
+        ArraySpec("data/q", "f", (None, None)),
+        ArraySpec("data/pairing", "i"),
+        ArraySpec("data/gripper", "i"),
+        ArraySpec("meta/chunk_done", "b"),
+        ArraySpec("meta/rejections", "i", (len(REASONS),)),
+        ArraySpec("meta/attempts", "i"),
+    ),
+    attrs=("embodiment", "n_motions", "chunk_size", "config"),
+)
 
 
 class MotionStore:
@@ -76,27 +92,9 @@ class MotionStore:
     def create(
         cls, path: str | Path, embodiment: str, robot_source: str, cfg: DatagenConfig, n_motions: int, nq: int
     ) -> MotionStore:
-        path = Path(path)
-        if path.exists():
-            raise DatasetError(f"{path}: already exists; pass --resume to continue it, or choose another --out")
-        # Built under a temporary name and renamed whole: a kill before the rename leaves no dataset, a
-        # kill after it leaves one that --resume accepts (the issue-15 kill in the first 50 ms).
-        tmp = path.with_name(f".{path.name}{TMP_MARK}{os.getpid()}")
-        try:
-            path.parent.mkdir(parents=True, exist_ok=True)
-            _remove_stale(path)
-            group = zarr.open_group(str(tmp), mode="w")
-        except OSError as exc:
-            raise DatasetError(f"{path}: cannot create the dataset here ({exc.strerror or exc})") from None
-        try:
-            cls._layout(group, embodiment, robot_source, cfg, n_motions, nq)
-            os.rename(tmp, path)
-        except OSError as exc:
-            shutil.rmtree(tmp, ignore_errors=True)
-            raise DatasetError(f"{path}: cannot create the dataset here ({exc.strerror or exc})") from None
-        except BaseException:
-            shutil.rmtree(tmp, ignore_errors=True)
-            raise
+        # Built under a temporary name and renamed whole (``create_store``): a kill before the rename leaves no
+        # dataset, a kill after it leaves one that --resume accepts (the issue-15 kill in the first 50 ms).
+        path = create_store(path, lambda group: cls._layout(group, embodiment, robot_source, cfg, n_motions, nq))
         return cls(path, zarr.open_group(str(path), mode="r+"))
 
     @staticmethod
@@ -114,7 +112,7 @@ class MotionStore:
         group.create_array("meta/attempts", shape=(chunks,), chunks=(1,), dtype="int64")
         group.attrs.update(
             {
-                "schema_version": SCHEMA_VERSION,
+                **SCHEMA.header,
                 "embodiment": embodiment,
                 "robot_source": robot_source,
                 "n_motions": n_motions,
@@ -131,16 +129,7 @@ class MotionStore:
 
     @classmethod
     def open(cls, path: str | Path, mode: Literal["r", "r+"] = "r") -> MotionStore:
-        path = Path(path)
-        if not (path / "zarr.json").is_file():
-            raise DatasetError(f"{path}: not a bisail motion dataset (no zarr group there)")
-        try:
-            group = zarr.open_group(str(path), mode=mode)
-        except (OSError, ValueError, TypeError, KeyError) as exc:
-            raise DatasetError(f"{path}: not a readable motion dataset ({str(exc).splitlines()[0]})") from None
-        if group.attrs.get("schema_version") != SCHEMA_VERSION:
-            raise DatasetError(f"{path}: dataset schema {group.attrs.get('schema_version')}, expected {SCHEMA_VERSION}")
-        return cls(path, group)
+        return cls(Path(path), open_store(path, SCHEMA, mode))
 
     @classmethod
     def resume(cls, path: str | Path, embodiment: str, cfg: DatagenConfig, n_motions: int) -> MotionStore:
@@ -214,24 +203,6 @@ def is_empty_shell(path: Path) -> bool:
         return "schema_version" not in zarr.open_group(str(path), mode="r").attrs
     except (OSError, ValueError, TypeError, KeyError):
         return False
-
-
-def _remove_stale(path: Path) -> None:
-    """Remove the temporary stores of creations of ``path`` whose process is gone (killed)."""
-    for tmp in path.parent.glob(f".{path.name}{TMP_MARK}*"):
-        pid = tmp.name.rsplit(TMP_MARK, 1)[-1]
-        if pid.isdigit() and not _alive(int(pid)):
-            shutil.rmtree(tmp, ignore_errors=True)
-
-
-def _alive(pid: int) -> bool:
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except PermissionError:
-        return True
-    return True
 
 
 def _canonical(data: dict) -> str:

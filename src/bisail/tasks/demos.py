@@ -1,15 +1,13 @@
 """The demonstration dataset a task policy trains on: scripted demos that succeed when executed.
 
-A zarr group: ``data/motion (M, 16, 20)`` (relative Motion layout), ``data/obs (M, O)`` (the task's
-observation of the demo's scene) and ``data/seed (M,)``; attributes name the task, the embodiment and
-the observation's fields. Written to a temporary folder and renamed, so a half-written dataset is
-never read as whole.
+A store of kind ``bisail.demos`` (``bisail.core.store``): ``data/motion (M, 16, 20)`` (relative Motion
+layout), ``data/obs (M, O)`` (the task's observation of the demo's scene) and ``data/seed (M,)``;
+attributes name the task, the embodiment and the observation's fields. Written under a temporary
+name and renamed, so a half-written dataset is never read as whole.
 """
 
 from __future__ import annotations
 
-import os
-import shutil
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
@@ -17,10 +15,19 @@ from typing import Any
 
 import numpy as np
 import torch
-import zarr
 
 from bisail.core.errors import DatasetError
+from bisail.core.motion import HORIZON, MOTION_DIM
+from bisail.core.store import ArraySpec, Schema, open_store, read_array, write_store
 from bisail.tasks.base import KitchenTask
+
+DEMO_ARRAYS = (
+    ArraySpec("data/motion", "f", (HORIZON, MOTION_DIM)),
+    ArraySpec("data/obs", "f", (None,)),
+    ArraySpec("data/seed", "i"),
+)
+DEMO_ATTRS = ("task", "embodiment", "obs_names")
+SCHEMA = Schema("bisail.demos", "demo dataset written by 'bisail train policy'", 1, DEMO_ARRAYS, DEMO_ATTRS)
 
 
 @dataclass
@@ -78,47 +85,21 @@ def split_rows(seeds: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return train_rows, val_rows if len(val_rows) else train_rows[:64]
 
 
-def write_demo_group(path: str | Path, arrays: dict[str, np.ndarray], attrs: dict[str, Any]) -> Path:
-    """A demo store: ``arrays`` under ``data/`` and ``attrs``, written beside ``path`` and moved over it."""
-    path = Path(path)
-    tmp = path.with_name(path.name + ".tmp")
-    shutil.rmtree(tmp, ignore_errors=True)
-    group = zarr.open_group(str(tmp), mode="w")
-    for name, data in arrays.items():
-        group.create_array(f"data/{name}", data=data)
-    group.attrs.update(**attrs)
-    if path.exists():
-        shutil.rmtree(path)
-    os.replace(tmp, path)
-    return path
-
-
 def save_demos(demos: Demos, path: str | Path, obs_names: list[str]) -> Path:
     arrays = {"motion": demos.motion.numpy(), "obs": demos.obs.numpy(), "seed": demos.seeds.astype(np.int64)}
-    return write_demo_group(path, arrays, {"task": demos.task, "embodiment": demos.embodiment,
-                                           "obs_names": obs_names, "attempts": demos.attempts})  # fmt: skip
-
-
-def read_array(group: zarr.Group, name: str) -> np.ndarray:
-    """The whole array at ``name`` in a demo group, as numpy (a group there is not a demo set)."""
-    found = group[name]
-    if not isinstance(found, zarr.Array):
-        raise KeyError(f"{name} is not an array")
-    return np.asarray(found[:])
+    arrays = {f"data/{name}": data for name, data in arrays.items()}
+    return write_store(path, SCHEMA, arrays, {"task": demos.task, "embodiment": demos.embodiment,
+                                              "obs_names": obs_names, "attempts": demos.attempts})  # fmt: skip
 
 
 def load_demos(path: str | Path) -> Demos:
-    path = Path(path)
-    try:
-        group = zarr.open_group(str(path), mode="r")
-        attrs: dict[str, Any] = dict(group.attrs)
-        return Demos(
-            torch.as_tensor(read_array(group, "data/motion")),
-            torch.as_tensor(read_array(group, "data/obs")),
-            read_array(group, "data/seed"),
-            str(attrs["task"]),
-            str(attrs["embodiment"]),
-            int(attrs.get("attempts", 0)),
-        )
-    except (FileNotFoundError, KeyError, ValueError) as exc:
-        raise DatasetError(f"{path}: not a demo dataset written by 'bisail train policy' ({exc})") from None
+    group = open_store(path, SCHEMA)
+    attrs: dict[str, Any] = dict(group.attrs)
+    return Demos(
+        torch.as_tensor(read_array(group, "data/motion")),
+        torch.as_tensor(read_array(group, "data/obs")),
+        read_array(group, "data/seed"),
+        str(attrs["task"]),
+        str(attrs["embodiment"]),
+        int(attrs.get("attempts", 0)),
+    )

@@ -12,10 +12,10 @@ Table IV): scripted demos paired with the feedback that asks for them.
   variations never appear; the benchmark's held-out phrasings (``reasoning/data/heldout*.yaml``) are
   never read here.
 
-The zarr group: ``data/motion (M, 16, 20)``, ``data/obs (M, O)``, ``data/seed (M,)``,
-``data/text (M,)`` (an index into the ``texts`` attribute, -1: no feedback) and ``data/variation
-(M,)`` (an index into the ``variations`` attribute, whose first entry is ``nominal``); written to a
-temporary folder and renamed, as the task policy's demos are.
+A store of kind ``bisail.lang_demos`` (``bisail.core.store``): ``data/motion (M, 16, 20)``,
+``data/obs (M, O)``, ``data/seed (M,)``, ``data/text (M,)`` (an index into the ``texts`` attribute,
+-1: no feedback) and ``data/variation (M,)`` (an index into the ``variations`` attribute, whose first
+entry is ``nominal``); written under a temporary name and renamed, as the task policy's demos are.
 """
 
 from __future__ import annotations
@@ -27,15 +27,22 @@ from typing import Any
 
 import numpy as np
 import torch
-import zarr
 
 from bisail.core.errors import DatasetError, TaskError
+from bisail.core.store import ArraySpec, Schema, open_store, read_array, write_store
 from bisail.tasks.base import KitchenTask
-from bisail.tasks.demos import generate_demos, read_array, write_demo_group
+from bisail.tasks.demos import DEMO_ARRAYS, DEMO_ATTRS, generate_demos
 from bisail.tasks.predicates import intent_holds
 from bisail.tasks.variations import KINDS
 
 NOMINAL = "nominal"
+SCHEMA = Schema(
+    "bisail.lang_demos",
+    "language demo dataset written by 'bisail train lang-policy'",
+    1,
+    (*DEMO_ARRAYS, ArraySpec("data/text", "i"), ArraySpec("data/variation", "i")),
+    (*DEMO_ATTRS, "texts", "variations", "split"),
+)
 FIRST_SEED = 1000  # scenes of the training demos: never the benchmark's seeds (0, 1, ...)
 
 
@@ -137,33 +144,31 @@ def generate_lang_demos(
 
 
 def save_lang_demos(demos: LangDemos, path: str | Path, obs_names: list[str]) -> Path:
-    arrays = {"motion": demos.motion.numpy(), "obs": demos.obs.numpy(), "seed": demos.seeds.astype(np.int64),
-              "text": demos.text.astype(np.int64), "variation": demos.variation.astype(np.int64)}  # fmt: skip
+    arrays = {"data/motion": demos.motion.numpy(), "data/obs": demos.obs.numpy(),
+              "data/seed": demos.seeds.astype(np.int64), "data/text": demos.text.astype(np.int64),
+              "data/variation": demos.variation.astype(np.int64)}  # fmt: skip
     attrs = {"task": demos.task, "embodiment": demos.embodiment, "obs_names": obs_names, "attempts": demos.attempts,
              "texts": demos.texts, "variations": demos.variations, "split": demos.split.to_dict()}  # fmt: skip
-    return write_demo_group(path, arrays, attrs)
+    return write_store(path, SCHEMA, arrays, attrs)
 
 
 def load_lang_demos(path: str | Path) -> LangDemos:
-    path = Path(path)
+    group = open_store(path, SCHEMA)
+    attrs: dict[str, Any] = dict(group.attrs)
     try:
-        group = zarr.open_group(str(path), mode="r")
-        attrs: dict[str, Any] = dict(group.attrs)
         split = LanguageSplit(tuple(attrs["split"]["train"]), tuple(attrs["split"]["heldout"]))
-        return LangDemos(
-            torch.as_tensor(read_array(group, "data/motion")),
-            torch.as_tensor(read_array(group, "data/obs")),
-            read_array(group, "data/seed"),
-            read_array(group, "data/text"),
-            read_array(group, "data/variation"),
-            [str(t) for t in attrs["texts"]],
-            [str(v) for v in attrs["variations"]],
-            split,
-            str(attrs["task"]),
-            str(attrs["embodiment"]),
-            int(attrs.get("attempts", 0)),
-        )
-    except (FileNotFoundError, KeyError, ValueError, TypeError) as exc:
-        raise DatasetError(
-            f"{path}: not a language demo dataset written by 'bisail train lang-policy' ({exc})"
-        ) from None
+    except (KeyError, TypeError) as exc:
+        raise DatasetError(f"{path}: its 'split' attribute lacks {exc}; expected train and heldout lists") from None
+    return LangDemos(
+        torch.as_tensor(read_array(group, "data/motion")),
+        torch.as_tensor(read_array(group, "data/obs")),
+        read_array(group, "data/seed"),
+        read_array(group, "data/text"),
+        read_array(group, "data/variation"),
+        [str(t) for t in attrs["texts"]],
+        [str(v) for v in attrs["variations"]],
+        split,
+        str(attrs["task"]),
+        str(attrs["embodiment"]),
+        int(attrs.get("attempts", 0)),
+    )
