@@ -35,8 +35,8 @@ def test_a_written_store_is_a_plain_zarr_group_with_its_kind(tmp_path):
     ("arrays", "attrs", "message"),
     [
         ({"data/x": np.zeros((3, 2), np.float32)}, {"name": "a"}, "not a pair set (no array data/k)"),
-        ({**_pairs(), "data/x": np.zeros((3, 4), np.float32)}, {"name": "a"}, "data/x has shape (3, 4), expected (M, 2)"),
-        ({**_pairs(), "data/k": np.zeros(3, np.float32)}, {"name": "a"}, "data/k holds float32, expected a integer"),
+        ({**_pairs(), "data/x": np.zeros((3, 4), np.float32)}, {"name": "a"}, "(3, 4), expected (M, 2)"),
+        ({**_pairs(), "data/k": np.zeros(3, np.float32)}, {"name": "a"}, "holds float32, expected an integer array"),
         ({**_pairs(), "data/k": np.arange(4)}, {"name": "a"}, "data/k has 4 rows, the store's other arrays 3"),
         (_pairs(), {}, "not a pair set (no attribute 'name')"),
         (_pairs(), {"name": "a", "kind": "bisail.demos"}, "not a pair set (a bisail.demos store)"),

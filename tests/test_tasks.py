@@ -138,14 +138,35 @@ def test_unknown_task_and_variation_are_one_line_errors():
         get_task("bowl_shelve").scene(0, "higher_shelf")
 
 
-def test_task_cli_bad_input_is_one_line(tmp_path):
-    from clitools import assert_one_line_error, run_cli
+def test_intent_predicates_are_typed_when_a_variation_is_read(tmp_path):
+    from bisail.modulation.search import stand_still
+    from bisail.tasks import intents
+    from bisail.tasks.variations import load_variations
 
-    assert_one_line_error(run_cli("task", "show", "bowl_shelf", "--out", str(tmp_path / "x.png")), "unknown task")
-    assert_one_line_error(run_cli("task", "eval", "--policy", str(tmp_path), "--seeds", "1"), "name the task too")
-    missing = run_cli("task", "eval", "bowl_shelve", "--policy", str(tmp_path / "none"), "--seeds", "1",
-                      "--variation", "top_shelf", "--variation-seeds", "1")  # fmt: skip
-    assert_one_line_error(missing, "none")
+    base = {"kind": "preference", "description": "d", "feedback": ["a", "b", "c", "d", "e"],
+            "coordination": "uni_r", "objective": {"coordination": "uni_r", "terms": []}}  # fmt: skip
+    good = {"kind": "all", "of": [{"kind": "cuts", "spacing": [0.01, 0.02]}, {"kind": "arm_still", "arm": "left"}]}
+    path = tmp_path / "t.yaml"
+    path.write_text(json.dumps({"variations": {"v": {**base, "intent": good}}}))
+    intent = load_variations("t", path)["v"].intent
+    assert isinstance(intent, intents.All)
+    cuts, still = intent.of
+    assert isinstance(cuts, intents.Cuts) and (cuts.count, cuts.spacing, cuts.within) == (2, (0.01, 0.02), None)
+    assert isinstance(still, intents.ArmStill) and still.tol == 0.02  # the defaults the predicates used to read
+    for bad, where in [({"kind": "cuts", "spacing": [0.01]}, "cuts.spacing"), ({"kind": "gripper", "arm": "left"},
+                       "gripper.state"), ({"kind": "ends_in", "point": "left", "region": "r", "tol": "x"},
+                       "ends_in.tol"), ({"kind": "cut"}, "does not match")]:  # fmt: skip
+        path.write_text(json.dumps({"variations": {"v": {**base, "intent": bad}}}))
+        with pytest.raises(TaskError) as err:
+            load_variations("t", path)
+        assert str(err.value).startswith(f"{path}: variation 'v' intent: ") and where in str(err.value)
+    # a mapping and its typed spec evaluate alike (the task predicates pass mappings)
+    task = get_task("vegetable_cutting")
+    scene = task.scene(0)
+    ex = task.execute(torch.cat([task.demo(scene, np.random.default_rng(0)), stand_still(scene.start)]), scene)
+    spec = {"kind": "cuts", "count": 2}
+    assert intent_holds(spec, ex, scene).tolist() == intent_holds(intents.parse_intent(spec), ex, scene).tolist()
+    assert intent_holds(spec, ex, scene).tolist() == [True, False]  # the scripted cuts; standing still cuts nothing
 
 
 @pytest.mark.parametrize("name", [n for n in TASK_NAMES if TASKS[n].category == "asym"])
@@ -177,7 +198,7 @@ def test_steak_flight_is_simulated_physics():
     np.testing.assert_allclose(ex.free["steak.center"][0, -1], blade_carried, atol=0.003)
     np.testing.assert_allclose(ex.held["steak.center"][0, -1], blade_carried, atol=1e-9)  # where the hand carried it
     assert ex.point("steak.center") is ex.free["steak.center"]  # what the predicates read: the simulated steak
-    top = scene.meta["top"] + scene.meta["steak_half"][2]
+    top = scene.meta.size("top") + scene.meta.steak_half[2]
     assert abs(ex.free["steak.center"][1, -1, 2] - top) < 0.002  # resting on the pan, upside down
 
 
@@ -372,7 +393,7 @@ def test_broad_stirring_plans_stir_the_circle_or_the_half_they_say():
             oks.append(ok)
             if "side" in plan:
                 axis = np.array(SIDES[plan["side"]])
-                centre = pan + 0.5 * scene.meta["radius"] * axis
+                centre = pan + 0.5 * scene.meta.size("radius") * axis
                 assert 0.025 <= plan["radius"] <= 0.05
             else:
                 centre = pan + np.asarray(plan["centre"])

@@ -339,7 +339,7 @@ class Tab:
         r = session.accepted[-1]
         assert r.selection.verdict is not None and r.selection.trajectory is not None
         robot = session.task.robot_for(session.scene)
-        meta = {"robot": robot.name, "task": session.task.name, "variation": session.scene.meta.get("variation"),
+        meta = {"robot": robot.name, "task": session.task.name, "variation": session.scene.meta.variation,
                 "seed": session.seed, "feedback": r.feedback,
                 "source": f"bisail app, round {r.index + 1}: the {r.selection.source} motion"}  # fmt: skip
         doc = trajectory_document(r.selection.trajectory, Limits.of(robot), r.selection.verdict, meta)

@@ -23,6 +23,37 @@ SIDE_NAMES = ("left", "right")
 PERSON = "person"  # the keypoint of the person's position in every task scene
 
 
+Size = Literal["top", "radius", "half_height", "half_length"]
+
+
+@dataclass(frozen=True)
+class SceneMeta:
+    """Where a scene came from (its ``seed`` and ``variation``) and the task's own sizes that its skill
+    and predicates read, metres; a task sets those it has (``None``: not this task's):
+
+    - ``top``: the height of the surface the tool works on (the carrot's top, the pan's or plate's floor);
+    - ``radius``: of the carried bowl or pot, or of the pan; ``half_height``: of the carried vessel;
+    - ``half_length``: of the carrot; ``plate_half``: the plate's half extents (x, y); ``steak_half``:
+      the steak's half extents (x, y, z).
+    """
+
+    seed: int = 0
+    variation: str = "nominal"
+    top: float | None = None
+    radius: float | None = None
+    half_height: float | None = None
+    half_length: float | None = None
+    plate_half: tuple[float, float] | None = None
+    steak_half: tuple[float, float, float] | None = None
+
+    def size(self, name: Size) -> float:
+        """The size ``name``, which the task must have set."""
+        value = getattr(self, name)
+        if value is None:
+            raise KeyError(f"the scene has no {name} (its task sets none)")
+        return float(value)
+
+
 @dataclass(frozen=True)
 class SceneObject:
     """A primitive solid. ``size``: a box's half-extents ``(3,)``, a cylinder's ``(radius, half
@@ -103,7 +134,7 @@ class Scene:
     start: StartState
     obstacles: tuple[str, ...] = ()  # objects nothing may touch
     allowed_contacts: tuple[tuple[str, str], ...] = ()  # the task's intended contacts (body names, either order)
-    meta: dict[str, Any] = field(default_factory=dict)
+    meta: SceneMeta = field(default_factory=SceneMeta)
 
     def point_names(self) -> list[str]:
         """Names a reward term may use as its moving point: the end effectors and the held points."""

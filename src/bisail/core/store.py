@@ -83,14 +83,14 @@ class Schema:
                 want = ", ".join(["M", *("*" if s is None else str(s) for s in spec.shape)])
                 raise DatasetError(f"{path}: {spec.name} has shape {dims}, expected ({want})")
             if np.dtype(found.dtype).kind != spec.dtype:
-                raise DatasetError(f"{path}: {spec.name} holds {found.dtype}, expected a {_DTYPES[spec.dtype]} array")
+                raise DatasetError(f"{path}: {spec.name} holds {found.dtype}, expected {_DTYPES[spec.dtype]} array")
             if spec.name.startswith("data/"):
                 if rows is not None and dims[0] != rows:
                     raise DatasetError(f"{path}: {spec.name} has {dims[0]} rows, the store's other arrays {rows}")
                 rows = dims[0]
 
 
-_DTYPES = {"f": "float", "i": "integer", "b": "bool"}
+_DTYPES = {"f": "a float", "i": "an integer", "b": "a bool"}
 
 
 def create_store(path: str | Path, build: Callable[[zarr.Group], None], replace: bool = False) -> Path:

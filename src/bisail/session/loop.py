@@ -159,7 +159,7 @@ class Session:
         self.config = (config or ModulationConfig()).validate()
         self.gate = gate or SafetyGate()
         self.seed, self.fallback, self.image_png = seed, fallback, image_png
-        self.variation = task.variation(scene.meta.get("variation"))
+        self.variation = task.variation(scene.meta.variation)
         if original is None:
             original = unadapted_motion(task, scene, policy, seed)
         if original.shape != (1, HORIZON, MOTION_DIM) or not torch.isfinite(original).all():
@@ -289,7 +289,7 @@ class Session:
     def history(self) -> dict[str, Any]:
         """Every round and what was accepted, as JSON-able data."""
         return {"version": HISTORY_VERSION, "task": self.task.name, "embodiment": self.scene.embodiment,
-                "variation": self.scene.meta.get("variation"), "seed": self.seed, "config": self.config.to_dict(),
+                "variation": self.scene.meta.variation, "seed": self.seed, "config": self.config.to_dict(),
                 "backend": "offline" if self.backend is None else getattr(self.backend, "name", "llm"),
                 "original": self.original[0].tolist(), "current": self.current[0].tolist(),
                 "accepted": list(self._accepted), "rounds": [r.to_dict() for r in self.rounds]}  # fmt: skip

@@ -21,7 +21,7 @@ import torch
 
 from bisail.core.errors import TaskError
 from bisail.core.motion import BimanualPoses, encode, min_jerk
-from bisail.core.scene import PERSON, HeldPoint, Scene, SceneObject, StartState
+from bisail.core.scene import PERSON, HeldPoint, Scene, SceneMeta, SceneObject, StartState
 from bisail.embodiment import DualArm
 from bisail.embodiment.build import SIDES, prefix
 from bisail.embodiment.spec import load_spec
@@ -48,7 +48,7 @@ class Layout:
     start_rot: np.ndarray
     start_grip: np.ndarray
     obstacles: tuple[str, ...] = ()
-    meta: dict[str, Any] = field(default_factory=dict)
+    meta: dict[str, Any] = field(default_factory=dict)  # the task's sizes: SceneMeta's fields (top, radius ...)
 
     def shifted(self, dx: float, dy: float) -> Layout:
         """The same layout moved by ``(dx, dy)`` m over the table: objects, keypoints, regions and the
@@ -169,7 +169,7 @@ class KitchenTask(ABC):
             start=StartState(q0, layout.start_pos, layout.start_rot, layout.start_grip),
             obstacles=layout.obstacles,
             allowed_contacts=tuple(self.allowed_contacts),
-            meta={"seed": seed, "variation": variation or "nominal", **layout.meta},
+            meta=SceneMeta(seed=seed, variation=variation or "nominal", **layout.meta),
         )
 
     def robot_for(self, layout: Layout | Scene) -> DualArm:

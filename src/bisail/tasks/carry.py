@@ -41,7 +41,7 @@ class CarryTask(KitchenTask):
 
     def keyframes(self, scene: Scene, rng: np.random.Generator, noise: float, plan: dict[str, Any]) -> list[Keyframe]:
         start = scene.held_start(f"{self.carried}.center")
-        half = scene.meta["half_height"]
+        half = scene.meta.size("half_height")
         offset = np.asarray(plan.get("offset", [0.0, 0.0, 0.0]))
         goal = scene.keypoints[plan.get("goal", self.goal_keypoint)] + np.array([0.0, 0.0, half + RELEASE]) + offset
         jitter = lambda s: noise * rng.normal(0.0, s, 3)  # noqa: E731

@@ -82,7 +82,7 @@ class PlateWiping(KitchenTask):
                 sign * (0.15 + 0.7 * (strokes[:, axis] / (2 * np.abs(strokes[:, axis]).max()) + 0.5)) * extent
             )
         # the gripper's site when the sponge presses 2 mm into the plate
-        press = scene.meta["top"] - 0.002 + SPONGE_HALF[2] + SPONGE_DROP + plan.get("height", 0.0)
+        press = scene.meta.size("top") - 0.002 + SPONGE_HALF[2] + SPONGE_DROP + plan.get("height", 0.0)
         frames, times = [], np.linspace(0.15, 1.0, len(strokes))
         for s, (dx, dy) in zip(times, strokes, strict=True):
             target = np.array([centre[0] + dx, centre[1] + dy, press]) + noise * rng.normal(0.0, 0.004, 3) * [1, 1, 0.3]

@@ -4,19 +4,22 @@ Intent Alignment).
 
 Written independently of the reward primitives (``bisail.reasoning.rewards``): they read the
 *executed* trajectory (tracked joints, achieved poses, MuJoCo contacts), in numpy, and say yes or no.
-A predicate is data: ``{"kind": ..., args}``; ``all`` combines several.
+A predicate is data: ``{"kind": ..., args}``, typed by ``bisail.tasks.intents`` (one model per kind;
+``all`` combines several).
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, TypeVar
 
 import numpy as np
 
 from bisail.core.errors import TaskError
+from bisail.tasks import intents as spec
 from bisail.tasks.execution import Execution
+from bisail.tasks.intents import Intent, parse_intent
 from bisail.tasks.scene import Scene
 
 
@@ -71,13 +74,13 @@ def grasp_kept(execution: Execution, scene: Scene, pos_tol: float = 0.01, rot_to
     return Outcome(ok, reasons)
 
 
-_Check = Callable[[Execution, Scene, dict[str, Any], Execution | None], np.ndarray]
-_CHECKS: dict[str, _Check] = {}
+S = TypeVar("S")
+_CHECKS: dict[type, Callable[[Execution, Scene, Any, Execution | None], np.ndarray]] = {}
 
 
-def _register(name: str) -> Callable[[_Check], _Check]:
-    def wrap(fn: _Check) -> _Check:
-        _CHECKS[name] = fn
+def _register(kind: type[S]) -> Callable[[Callable[[Execution, Scene, S, Execution | None], np.ndarray]], Any]:
+    def wrap(fn: Callable[[Execution, Scene, S, Execution | None], np.ndarray]) -> Any:
+        _CHECKS[kind] = fn
         return fn
 
     return wrap
@@ -95,82 +98,84 @@ def _box(scene: Scene, name: str) -> np.ndarray:
     raise TaskError(f"intent predicate: unknown region {name!r}")
 
 
-@_register("ends_in")
-def _ends_in(ex: Execution, scene: Scene, a: dict[str, Any], _: Execution | None) -> np.ndarray:
+@_register(spec.EndsIn)
+def _ends_in(ex: Execution, scene: Scene, a: spec.EndsIn, _: Execution | None) -> np.ndarray:
     """The point's last position lies in the region (``tol`` m of slack)."""
-    return _inside(ex.point(a["point"])[:, -1], _box(scene, a["region"]), a.get("tol", 0.0))
+    return _inside(ex.point(a.point)[:, -1], _box(scene, a.region), a.tol)
 
 
-@_register("ends_near")
-def _ends_near(ex: Execution, scene: Scene, a: dict[str, Any], _: Execution | None) -> np.ndarray:
+@_register(spec.EndsNear)
+def _ends_near(ex: Execution, scene: Scene, a: spec.EndsNear, _: Execution | None) -> np.ndarray:
     """The point ends within ``tol`` of a keypoint."""
-    return np.linalg.norm(ex.point(a["point"])[:, -1] - scene.keypoints[a["keypoint"]], axis=-1) <= a["tol"]
+    return np.linalg.norm(ex.point(a.point)[:, -1] - scene.keypoints[a.keypoint], axis=-1) <= a.tol
 
 
-@_register("clear_of")
-def _clear_of(ex: Execution, scene: Scene, a: dict[str, Any], _: Execution | None) -> np.ndarray:
+@_register(spec.ClearOf)
+def _clear_of(ex: Execution, scene: Scene, a: spec.ClearOf, _: Execution | None) -> np.ndarray:
     """No contact with the object, and every listed point stays ``margin`` from its solid."""
-    obj = scene.objects[a["object"]]
+    obj = scene.objects[a.object]
     touched = np.array([any(obj.name in (b1, b2) for _, _, b1, b2, _ in found) for found in ex.contacts])
-    points = a.get("points", ["left", "right", *scene.held_points])
+    points = a.points if a.points is not None else ("left", "right", *scene.held_points)
     gap = np.min([obj.distance(ex.point(p)).min(axis=1) for p in points], axis=0)
-    return ~touched & (gap >= a.get("margin", 0.0))
+    return ~touched & (gap >= a.margin)
 
 
-@_register("min_height")
-def _min_height(ex: Execution, scene: Scene, a: dict[str, Any], _: Execution | None) -> np.ndarray:
+def _floor(scene: Scene, height: float, above: str | None) -> float:
+    return height + (float(scene.keypoints[above][2]) if above is not None else 0.0)
+
+
+@_register(spec.MinHeight)
+def _min_height(ex: Execution, scene: Scene, a: spec.MinHeight, _: Execution | None) -> np.ndarray:
     """The point reaches at least ``height`` (m, world z; above keypoint ``above`` if given) at some
     state (``at: any``) or at the end."""
-    z = ex.point(a["point"])[..., 2]
-    floor = a["height"] + (scene.keypoints[a["above"]][2] if "above" in a else 0.0)
-    return (z[:, -1] if a.get("at", "any") == "end" else z.max(axis=1)) >= floor
+    z = ex.point(a.point)[..., 2]
+    return (z[:, -1] if a.at == "end" else z.max(axis=1)) >= _floor(scene, a.height, a.above)
 
 
-@_register("max_height")
-def _max_height(ex: Execution, scene: Scene, a: dict[str, Any], _: Execution | None) -> np.ndarray:
+@_register(spec.MaxHeight)
+def _max_height(ex: Execution, scene: Scene, a: spec.MaxHeight, _: Execution | None) -> np.ndarray:
     """The point never goes above ``height`` (m, world z; above keypoint ``above`` if given)."""
-    ceiling = a["height"] + (scene.keypoints[a["above"]][2] if "above" in a else 0.0)
-    return ex.point(a["point"])[..., 2].max(axis=1) <= ceiling
+    return ex.point(a.point)[..., 2].max(axis=1) <= _floor(scene, a.height, a.above)
 
 
-@_register("height_above")
-def _height_above(ex: Execution, scene: Scene, a: dict[str, Any], _: Execution | None) -> np.ndarray:
+@_register(spec.HeightAbove)
+def _height_above(ex: Execution, scene: Scene, a: spec.HeightAbove, _: Execution | None) -> np.ndarray:
     """The point ends between ``low`` and ``high`` metres above a keypoint's height."""
-    dz = ex.point(a["point"])[:, -1, 2] - scene.keypoints[a["keypoint"]][2]
-    return (dz >= a.get("low", 0.0)) & (dz <= a["high"])
+    dz = ex.point(a.point)[:, -1, 2] - scene.keypoints[a.keypoint][2]
+    return (dz >= a.low) & (dz <= a.high)
 
 
-@_register("arm_still")
-def _arm_still(ex: Execution, scene: Scene, a: dict[str, Any], nominal: Execution | None) -> np.ndarray:
+@_register(spec.ArmStill)
+def _arm_still(ex: Execution, scene: Scene, a: spec.ArmStill, nominal: Execution | None) -> np.ndarray:
     """The arm's end effector stays within ``tol`` of where the nominal skill put it."""
-    side = ("left", "right").index(a["arm"])
+    side = ("left", "right").index(a.arm)
     ref = scene.start.pos[side][None, None] if nominal is None else nominal.pos[:1, :, side]
-    return np.linalg.norm(ex.pos[:, :, side] - ref, axis=-1).max(axis=1) <= a.get("tol", 0.02)
+    return np.linalg.norm(ex.pos[:, :, side] - ref, axis=-1).max(axis=1) <= a.tol
 
 
-@_register("covers")
-def _covers(ex: Execution, scene: Scene, a: dict[str, Any], _: Execution | None) -> np.ndarray:
+@_register(spec.Covers)
+def _covers(ex: Execution, scene: Scene, a: spec.Covers, _: Execution | None) -> np.ndarray:
     """Wiping: at least ``share`` of a 10 x 10 grid over the region's x-y has the point pass within
     ``radius`` while no higher than ``height`` above the region's floor (the surface)."""
-    box = _box(scene, a["region"])
+    box = _box(scene, a.region)
     u = (np.arange(10) + 0.5) / 10
     gx, gy = np.meshgrid(box[0, 0] + u * (box[1, 0] - box[0, 0]), box[0, 1] + u * (box[1, 1] - box[0, 1]))
     cells = np.stack([gx.ravel(), gy.ravel()], -1)  # (100, 2)
-    p = ex.point(a["point"])  # (B, T, 3)
-    low = p[..., 2] <= box[0, 2] + a.get("height", 0.03)
+    p = ex.point(a.point)  # (B, T, 3)
+    low = p[..., 2] <= box[0, 2] + a.height
     d = np.linalg.norm(cells[None, :, None] - p[:, None, :, :2], axis=-1)  # (B, 100, T)
     d = np.where(low[:, None], d, np.inf)
-    return (d.min(axis=-1) <= a.get("radius", 0.03)).mean(axis=-1) >= a["share"]
+    return (d.min(axis=-1) <= a.radius).mean(axis=-1) >= a.share
 
 
-@_register("stays_over")
-def _stays_over(ex: Execution, scene: Scene, a: dict[str, Any], _: Execution | None) -> np.ndarray:
+@_register(spec.StaysOver)
+def _stays_over(ex: Execution, scene: Scene, a: spec.StaysOver, _: Execution | None) -> np.ndarray:
     """Whenever the point is low (at most ``height`` above the region's floor), its x-y lies inside
     the region's (``tol`` m of slack): it works only there."""
-    box = _box(scene, a["region"])
-    p = ex.point(a["point"])
-    low = p[..., 2] <= box[0, 2] + a.get("height", 0.015)
-    tol = a.get("tol", 0.0)
+    box = _box(scene, a.region)
+    p = ex.point(a.point)
+    low = p[..., 2] <= box[0, 2] + a.height
+    tol = a.tol
     inside = np.all((p[..., :2] >= box[0, :2] - tol) & (p[..., :2] <= box[1, :2] + tol), axis=-1)
     return np.all(inside | ~low, axis=1)
 
@@ -197,52 +202,50 @@ def cut_positions(ex: Execution, scene: Scene, depth: float = 0.006) -> list[np.
     return out
 
 
-@_register("cuts")
-def _cuts(ex: Execution, scene: Scene, a: dict[str, Any], _: Execution | None) -> np.ndarray:
+@_register(spec.Cuts)
+def _cuts(ex: Execution, scene: Scene, a: spec.Cuts, _: Execution | None) -> np.ndarray:
     """At least ``count`` through-cuts, neighbours ``spacing`` [min, max] apart, each ``hand`` (2.5 cm)
     from the holding hand and ``end`` (1 cm) from the carrot's tip, all within ``within`` [lo, hi] of
     the carrot's centre along y when given."""
     hand_y, tip_y, mid_y = (scene.keypoints[k][1] for k in ("hand.left", "carrot.tip", "carrot.center"))
-    lo_sp, hi_sp = a.get("spacing", [0.015, 1.0])
+    lo_sp, hi_sp = a.spacing
     ok = []
     for ys in cut_positions(ex, scene):
         ys = np.sort(ys)
         gaps = np.diff(ys)
-        good = len(ys) >= a.get("count", 2) and np.all((gaps >= lo_sp) & (gaps <= hi_sp))
-        good &= bool(np.all(hand_y - ys >= a.get("hand", 0.025)) and np.all(ys - tip_y >= a.get("end", 0.01)))
-        if "within" in a:
-            good &= bool(np.all((ys - mid_y >= a["within"][0]) & (ys - mid_y <= a["within"][1])))
+        good = bool(len(ys) >= a.count and np.all((gaps >= lo_sp) & (gaps <= hi_sp)))
+        good &= bool(np.all(hand_y - ys >= a.hand) and np.all(ys - tip_y >= a.end))
+        if a.within is not None:
+            good &= bool(np.all((ys - mid_y >= a.within[0]) & (ys - mid_y <= a.within[1])))
         ok.append(good)
     return np.array(ok, dtype=bool)
 
 
-@_register("flipped")
-def _flipped(ex: Execution, scene: Scene, a: dict[str, Any], _: Execution | None) -> np.ndarray:
+@_register(spec.Flipped)
+def _flipped(ex: Execution, scene: Scene, a: spec.Flipped, _: Execution | None) -> np.ndarray:
     """A free object ends upside down: its top face's normal (``<object>.top - <object>.center``)
     points down by more than ``cos`` (default 0.7) at the last state."""
-    up = ex.point(f"{a['object']}.top")[:, -1] - ex.point(f"{a['object']}.center")[:, -1]
-    return up[:, 2] / np.maximum(np.linalg.norm(up, axis=-1), 1e-9) <= -a.get("cos", 0.7)
+    up = ex.point(f"{a.object}.top")[:, -1] - ex.point(f"{a.object}.center")[:, -1]
+    return up[:, 2] / np.maximum(np.linalg.norm(up, axis=-1), 1e-9) <= -a.cos
 
 
-@_register("gripper")
-def _gripper(ex: Execution, scene: Scene, a: dict[str, Any], _: Execution | None) -> np.ndarray:
+@_register(spec.Gripper)
+def _gripper(ex: Execution, scene: Scene, a: spec.Gripper, _: Execution | None) -> np.ndarray:
     """The gripper ends open (>= 0.8) or closed (<= 0.2)."""
-    g = ex.grip[:, -1, ("left", "right").index(a["arm"])]
-    return g >= 0.8 if a["state"] == "open" else g <= 0.2
+    g = ex.grip[:, -1, ("left", "right").index(a.arm)]
+    return g >= 0.8 if a.state == "open" else g <= 0.2
 
 
 def intent_holds(
-    spec: dict[str, Any], execution: Execution, scene: Scene, nominal: Execution | None = None
+    intent: Intent | dict[str, Any], execution: Execution, scene: Scene, nominal: Execution | None = None
 ) -> np.ndarray:
-    """Evaluate an intent predicate ``spec`` on ``execution`` -> ``(B,)`` bool. ``nominal`` is the
-    executed unadapted skill (for predicates relative to it)."""
-    kind = spec.get("kind")
-    if kind == "all":
-        parts = [intent_holds(s, execution, scene, nominal) for s in spec["of"]]
-        return np.logical_and.reduce(parts)
-    if kind not in _CHECKS:
-        raise TaskError(f"intent predicate: unknown kind {kind!r} (expected one of all, {', '.join(_CHECKS)})")
+    """Evaluate an intent predicate (a typed spec, or its mapping, ``bisail.tasks.intents``) on
+    ``execution`` -> ``(B,)`` bool. ``nominal`` is the executed unadapted skill (for predicates
+    relative to it)."""
+    a = parse_intent(intent)
+    if isinstance(a, spec.All):
+        return np.logical_and.reduce([intent_holds(s, execution, scene, nominal) for s in a.of])
     try:
-        return np.asarray(_CHECKS[kind](execution, scene, spec, nominal), dtype=bool)
+        return np.asarray(_CHECKS[type(a)](execution, scene, a, nominal), dtype=bool)
     except KeyError as exc:
-        raise TaskError(f"intent predicate {kind!r}: missing argument or unknown name {exc}") from None
+        raise TaskError(f"intent predicate {a.kind!r}: unknown name {exc} in the scene") from None

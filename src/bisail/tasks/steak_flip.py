@@ -95,7 +95,7 @@ class SteakFlip(KitchenTask):
             "steak.top": held_point(1, site, rot[1], steak + np.array([0.0, 0.0, steak_half[2]])),
         }
         layout = Layout(objects, keypoints, regions, points, pos, rot, np.array([0.0, 0.0]))
-        layout.meta.update(top=top, radius=radius, steak_half=steak_half)
+        layout.meta.update(top=top, radius=radius, steak_half=tuple(float(x) for x in steak_half))
         add_obstacles(layout, changes.get("obstacles", []))
         return layout
 
@@ -127,7 +127,8 @@ class SteakFlip(KitchenTask):
         ``free["steak.top"]`` are the simulated steak's (the last state after it has landed); ``held``
         keeps where the spatula would have carried them."""
         ex = super().execute(motion, scene)
-        half = scene.meta["steak_half"]
+        half = scene.meta.steak_half
+        assert half is not None  # this task's layout sets it
         steak = FreeObject("steak", half, 0.2, scene.objects["steak"].pos, np.eye(3))
         traj = simulate(scene, ex, (steak,))
         ex.free["steak.center"] = traj.pos["steak"]
@@ -137,9 +138,9 @@ class SteakFlip(KitchenTask):
     def goal_reached(self, execution: Execution, scene: Scene) -> Outcome:
         flipped = intent_holds({"kind": "flipped", "object": "steak"}, execution, scene)
         centre = execution.point("steak.center")[:, -1]
-        c, top = scene.keypoints["pan.center"], scene.meta["top"]
-        inside = np.linalg.norm(centre[:, :2] - c[:2], axis=-1) <= scene.meta["radius"] - 0.02
-        resting = np.abs(centre[:, 2] - (top + scene.meta["steak_half"][2])) <= 0.01
+        c, top = scene.keypoints["pan.center"], scene.meta.size("top")
+        inside = np.linalg.norm(centre[:, :2] - c[:2], axis=-1) <= scene.meta.size("radius") - 0.02
+        resting = np.abs(centre[:, 2] - (top + np.asarray(scene.meta.steak_half)[2])) <= 0.01
         return Outcome.combine(
             Outcome.check(flipped, "the steak is not turned over"),
             Outcome.check(inside & resting, "the steak did not land in the pan"),

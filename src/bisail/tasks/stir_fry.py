@@ -79,9 +79,9 @@ class StirFry(KitchenTask):
         centre = scene.keypoints["pan.center"] + np.array([*plan.get("centre", (0.0, 0.0)), 0.0])
         if "side" in plan:  # a smaller circle in one half of the pan
             ax, ay = SIDES[plan["side"]]
-            centre = centre + 0.5 * scene.meta["radius"] * np.array([ax, ay, 0.0])
+            centre = centre + 0.5 * scene.meta.size("radius") * np.array([ax, ay, 0.0])
         r = plan.get("radius", 0.05)
-        z = scene.meta["top"] - 0.002 + TIP_BELOW_SITE + plan.get("height", 0.0)  # the site, blade pressing 2 mm
+        z = scene.meta.size("top") - 0.002 + TIP_BELOW_SITE + plan.get("height", 0.0)  # the site, blade pressing 2 mm
         angles = np.pi + np.linspace(0.0, 3 * np.pi, 10)  # from the -x side, one and a half turns
         frames = []
         for s, a in zip(np.linspace(0.12, 1.0, len(angles)), angles, strict=True):

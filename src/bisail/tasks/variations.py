@@ -15,6 +15,7 @@ from typing import Any, Literal
 
 from bisail.core.errors import TaskError
 from bisail.core.files import read_data
+from bisail.tasks.intents import Intent, parse_intent
 
 DATA_DIR = Path(__file__).parent / "data"
 KINDS = ("object", "environment", "preference")
@@ -28,7 +29,7 @@ class Variation:
     changes: dict[str, Any]
     feedback: tuple[str, ...]
     coordination: str
-    intent: dict[str, Any]
+    intent: Intent
     objective: dict[str, Any]
     adapted: dict[str, Any]
 
@@ -49,7 +50,7 @@ def load_variations(task: str, path: Path | None = None) -> dict[str, Variation]
                 changes=dict(v.get("changes") or {}),
                 feedback=tuple(v["feedback"]),
                 coordination=v["coordination"],
-                intent=dict(v["intent"]),
+                intent=parse_intent(v["intent"], f"{path}: variation {name!r} intent"),
                 objective=dict(v["objective"]),
                 adapted=dict(v.get("adapted") or {}),
             )

@@ -86,7 +86,7 @@ class VegetableCutting(KitchenTask):
         return layout
 
     def keyframes(self, scene: Scene, rng: np.random.Generator, noise: float, plan: dict[str, Any]) -> list[Keyframe]:
-        c, top = scene.keypoints["carrot.center"], scene.meta["top"]
+        c, top = scene.keypoints["carrot.center"], scene.meta.size("top")
         hand_y = scene.keypoints["hand.left"][1]
         cuts = plan.get("cuts", CUTS)
         dx = plan.get("x", 0.0)
