@@ -14,6 +14,11 @@ import trimesh
 from bisail.embodiment import DualArm
 
 PLANE_HALF = 1.0  # m: a plane geom of size 0 (infinite) is drawn as a square this wide each way
+# A mesh with more faces is drawn decimated to this many (quadric error metric, fast-simplification via
+# trimesh): the Panda's link meshes have 212k faces in all (ALOHA's 61k), which a browser without a GPU
+# redraws every frame; capped, they are 52k (44k) and stay within a centimetre of the full surface, 9 mm at
+# worst on the Panda's hand and under 7 mm elsewhere (tested). The simulator keeps the full meshes.
+DRAWN_FACES = 3000
 
 
 @dataclass(frozen=True)
@@ -48,6 +53,14 @@ def _primitive(kind: int, size: np.ndarray) -> trimesh.Trimesh | None:
     return None  # height fields and SDFs are not drawn
 
 
+def decimated(vertices: np.ndarray, faces: np.ndarray, limit: int = DRAWN_FACES) -> tuple[np.ndarray, np.ndarray]:
+    """A triangle mesh with at most ``limit`` faces for drawing (itself when it has no more)."""
+    if len(faces) <= limit:
+        return vertices, faces
+    mesh = trimesh.Trimesh(vertices, faces, process=False).simplify_quadric_decimation(face_count=limit)
+    return np.asarray(mesh.vertices), np.asarray(mesh.faces)
+
+
 def geom_meshes(robot: DualArm) -> list[GeomMesh | None]:
     """Every geom of the scene model as a ``GeomMesh`` (None for a geom that is not drawn), in geom
     order."""
@@ -61,6 +74,7 @@ def geom_meshes(robot: DualArm) -> list[GeomMesh | None]:
             d = m.geom_dataid[i]
             verts = m.mesh_vert[m.mesh_vertadr[d] : m.mesh_vertadr[d] + m.mesh_vertnum[d]]
             faces = m.mesh_face[m.mesh_faceadr[d] : m.mesh_faceadr[d] + m.mesh_facenum[d]]
+            verts, faces = decimated(verts, faces)
         else:
             prim = _primitive(int(m.geom_type[i]), m.geom_size[i])
             if prim is None or rgba[3] == 0:
