@@ -12,13 +12,13 @@ import torch
 
 from bisail.core.errors import ConfigError, ObjectiveError
 from bisail.core.motion import decode_from_start
-from bisail.core.normalizer import MotionNormalizer
-from bisail.diffusion import BMPConfig, MotionPrior, NoiseSchedule
+from bisail.diffusion import MotionPrior
 from bisail.modulation import ModulationConfig, adapt
 from bisail.reasoning.objective import Objective
 from bisail.reasoning.offline import OfflineReasoner
 from bisail.reasoning.rewards import objective_reward, reward
-from bisail.session import SafetyGate, Session
+from bisail.session import SafetyConfig, SafetyGate, Session
+from tinymodels import MODELS
 
 FEEDBACK = "watch out for the lamp, keep the bowl low"  # said in lamp_above, where the scripted skill hits the lamp
 TALL = "it's a taller bowl, set it down higher"
@@ -31,10 +31,9 @@ def setup():
 
     task = get_task("bowl_shelve")
     scene = task.scene(0, "tall_bowl")
-    torch.manual_seed(0)
-    normalizer = MotionNormalizer(torch.full((20,), -0.3), torch.full((20,), 0.3))
-    prior = MotionPrior.create(BMPConfig(width=32, layers=1, heads=2), NoiseSchedule(), normalizer, "aloha")
-    return task, scene, prior
+    # the shipped prior: its candidates are motions the IK tracks in a few iterations (an untrained one's are not,
+    # and tracking them was most of this file's time)
+    return task, scene, MotionPrior.load(MODELS / "aloha-prior")
 
 
 @pytest.fixture(scope="module")
@@ -68,6 +67,18 @@ def test_a_round_is_the_stages_composed_and_nothing_else(setup, first):
     assert r.outcome.base_reward == pytest.approx(float(reward(r.objective, base, scene, base)[0]), abs=1e-6)
     assert r.outcome.intent is not None  # a variation's scene: its intent predicate is evaluated
     assert r.reflection is not None and isinstance(r.reflection.success, bool)
+
+
+def test_a_round_executes_the_gates_tracking_which_a_fresh_execution_reproduces(setup, first):
+    task, scene, _ = setup
+    _, r = first
+    assert r.execution is r.selection.tracked  # tracked once by the gate, not again for the execution
+    fresh = task.execute(torch.cat([r.executed, r.base]), scene)
+    for name in ("q", "pos", "rot", "grip", "target_pos", "tracking_error"):
+        assert np.array_equal(getattr(fresh, name), getattr(r.execution, name)), name
+    assert fresh.contacts == r.execution.contacts
+    other = task.execute(r.base, scene, tracked=r.selection.tracked)  # another batch: tracked anew
+    assert other is not r.selection.tracked and np.array_equal(other.q[0], task.execute(r.base, scene).q[0])
 
 
 def test_rounds_build_on_the_accepted_motion_and_undo_steps_back(setup):
@@ -123,24 +134,29 @@ def test_the_history_is_written_atomically_and_says_what_happened(first, tmp_pat
 
 def test_a_round_whose_motions_all_fail_the_gate_executes_nothing(setup):
     """lamp_above: the scripted skill hits the lamp, so the gate stops it; the round executes something
-    exactly when the gate (asked here on its own) passes the adapted motion, a candidate or the original."""
+    exactly when the gate (asked here on its own) passes the adapted motion, a candidate or the original.
+    A gate that allows no tracking error (1 nm) passes nothing: then nothing is executed."""
     from bisail.tasks import get_task
 
     task, _, prior = setup
     scene = get_task("bowl_shelve").scene(0, "lamp_above")
-    session = Session(task, scene, None, prior, None, config=CONFIG, seed=0)
-    r = session.say(FEEDBACK)
-    a = r.adaptation
-    verdicts, _ = SafetyGate().check_motions(task, torch.cat([a.motion, a.candidates, r.base]), scene)
-    assert not verdicts[-1].ok  # the original itself fails
-    assert (r.executed is None) == (not any(v.ok for v in verdicts))
-    if r.executed is None:  # so it is with these seeds: the tiny prior's candidates hit the lamp or the shelf
-        assert r.outcome is None and r.reflection is None and r.execution is None and r.done
-        with pytest.raises(ConfigError, match="executed nothing"):
-            session.accept()
-        with pytest.raises(ConfigError, match="no reflection"):
-            session.retry()
-        assert session.history()["rounds"][0]["executed"] is None
+    executed = []
+    for gate in (SafetyGate(), SafetyGate(SafetyConfig(max_position_error=1e-9))):
+        session = Session(task, scene, None, prior, None, config=CONFIG, seed=0, gate=gate)
+        r = session.say(FEEDBACK)
+        a = r.adaptation
+        verdicts, _ = gate.check_motions(task, torch.cat([a.motion, a.candidates, r.base]), scene)
+        assert not verdicts[-1].ok  # the original itself fails
+        assert (r.executed is None) == (not any(v.ok for v in verdicts))
+        executed.append(r.executed is not None)
+    assert executed[-1] is False  # the strict gate's round
+    assert r.outcome is None and r.reflection is None and r.execution is None and r.done
+    assert "tracking" in r.selection.line()
+    with pytest.raises(ConfigError, match="executed nothing"):
+        session.accept()
+    with pytest.raises(ConfigError, match="no reflection"):
+        session.retry()
+    assert session.history()["rounds"][0]["executed"] is None
 
 
 def test_an_llm_backend_is_shown_the_scene_and_its_objective_is_the_rounds(setup):
@@ -178,7 +194,7 @@ def test_talk_retries_while_the_reflection_fires_and_at_most_retries_times(setup
     task, scene, prior = setup
     session = Session(task, scene, None, prior, None, config=CONFIG, seed=5)
     seen = []
-    # the top shelf is out of the tiny prior's reach: every round leaves the reach unmet and the rule fires
+    # the top shelf is out of the shipped prior's reach (its data stop at 30 cm): every round leaves the reach unmet
     rounds = session.talk("put it on the top shelf", retries=2, on_round=seen.append)
     assert seen == rounds == session.rounds and len(rounds) == 3
     assert all(r.reflection is not None and r.reflection.fired for r in rounds)

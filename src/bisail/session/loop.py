@@ -261,7 +261,7 @@ class Session:
         self.rounds.append(current)
         if safe.motion is None:  # nothing may be executed: the round ends here
             return current
-        ex = task.execute(torch.cat([safe.motion, base]), scene)
+        ex = task.execute(torch.cat([safe.motion, base]), scene, tracked=safe.tracked)  # the gate's tracking, reused
         current.execution, current.outcome = ex, self._outcome(goal, result, safe, ex)
         ok = current.outcome.task_success
         current.reflection = reflect(objective, ex, ok, current.outcome.task_reasons, scene, ex.poses(1))

@@ -259,6 +259,14 @@ class SafetyGate:
         """Check relative motions ``(B, 16, 20)`` in ``task``'s ``scene``: each is tracked as
         ``task.execute`` tracks it, then checked. Returns a verdict per motion and its trajectory
         (None for a motion that does not decode)."""
+        verdicts, trajectories, _ = self.check_tracked(task, motion, scene)
+        return verdicts, trajectories
+
+    def check_tracked(
+        self, task: Any, motion: torch.Tensor, scene: Scene
+    ) -> tuple[list[Verdict], list[JointTrajectory | None], Execution | None]:
+        """``check_motions``, and the IK tracking it checked: the ``Execution`` of the whole batch, which
+        ``task.execute(motion, scene, tracked=...)`` reuses (None when a motion did not decode)."""
         if motion.ndim != 3 or motion.shape[1:] != (HORIZON, MOTION_DIM):
             raise ShapeError(f"motion: expected (B, {HORIZON}, {MOTION_DIM}), got {tuple(motion.shape)}")
         robot = task.robot_for(scene)
@@ -271,10 +279,14 @@ class SafetyGate:
         ]
         trajectories: list[JointTrajectory | None] = [None] * len(motion)
         index = torch.nonzero(good).flatten().tolist()
+        execution = None
         if index:
-            for i, traj in zip(index, self.trajectories(robot, motion[index], scene), strict=True):
+            execution = track(robot, motion[index], scene)
+            trajs = from_execution(execution, motion[index], scene, self.config.duration)
+            for i, traj in zip(index, trajs, strict=True):
                 verdicts[i], trajectories[i] = self.check(robot, traj), traj
-        return [v for v in verdicts if v is not None], trajectories
+        whole = execution if len(index) == len(motion) else None
+        return [v for v in verdicts if v is not None], trajectories, whole
 
     def trajectories(self, robot: DualArm, motion: torch.Tensor, scene: Scene) -> list[JointTrajectory]:
         """Decodable motions ``(B, 16, 20)`` -> their tracked, timed joint trajectories."""
@@ -411,7 +423,8 @@ def from_execution(execution: Execution, motion: torch.Tensor, scene: Scene, dur
 class Selection:
     """What passed the gate for a round: ``motion (1, 16, 20)`` (None: nothing passed), which one it is
     (``source``: ``adapted``, ``candidate <i>`` of the final population, ``original`` or ``none``), its
-    verdict and trajectory, and the adapted motion's own verdict."""
+    verdict and trajectory, the adapted motion's own verdict, and the gate's IK tracking of ``[motion,
+    original]`` (``tracked``: what ``task.execute`` of that batch would compute, for it to reuse)."""
 
     motion: torch.Tensor | None
     source: str
@@ -420,6 +433,7 @@ class Selection:
     adapted: Verdict
     passed: int  # candidates of the final population that passed
     candidates: int
+    tracked: Execution | None = field(default=None, repr=False, compare=False)
 
     def line(self) -> str:
         if self.source == "adapted":
@@ -457,7 +471,9 @@ def select(
     for pick, source in options:
         # confirmed in the batch it is executed in, [motion, original]: the IK's restarts draw from one
         # generator per batch, so another batch may track a motion onto another branch
-        confirmed, trajs = gate.check_motions(task, torch.cat([batch[pick : pick + 1], original.float()]), scene)
+        pair = torch.cat([batch[pick : pick + 1], original.float()])
+        confirmed, trajs, tracked = gate.check_tracked(task, pair, scene)
         if confirmed[0].ok:
-            return Selection(batch[pick : pick + 1], source, confirmed[0], trajs[0], verdicts[0], len(passing), m)
+            return Selection(batch[pick : pick + 1], source, confirmed[0], trajs[0], verdicts[0], len(passing), m,
+                             tracked)  # fmt: skip
     return Selection(None, "none", None, None, verdicts[0], len(passing), m)

@@ -240,7 +240,12 @@ class KitchenTask(ABC):
 
     # -- execution and success -----------------------------------------------------------------
 
-    def execute(self, motion: torch.Tensor, scene: Scene) -> Execution:
+    def execute(self, motion: torch.Tensor, scene: Scene, tracked: Execution | None = None) -> Execution:
+        """Execute motions ``(B, 16, 20)`` in ``scene`` (IK tracking, ``tasks.execution.track``). ``tracked``:
+        that tracking already done for this very batch (the safety gate's, ``Selection.tracked``), used
+        instead of tracking again when its commanded poses are the batch's."""
+        if tracked is not None and tracked.commands(motion, scene):
+            return tracked
         return track(self.robot_for(scene), motion, scene)
 
     def success(self, execution: Execution, scene: Scene) -> Outcome:

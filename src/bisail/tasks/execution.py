@@ -34,10 +34,11 @@ class Execution:
     """The executed trajectory of ``B`` motions over ``T`` tracked states.
 
     ``q (B, T, nq)``; achieved ``pos (B, T, 2, 3)``, ``rot (B, T, 2, 3, 3)``, ``grip (B, T, 2)``;
-    commanded ``target_pos (B, T, 2, 3)``; ``tracking_error (B, T, 2)`` (m); ``held (name -> (B, T,
-    3))`` world positions of the scene's held points (where the hands carry them); ``contacts[b]`` a
-    list of ``(t, kind, body1, body2, depth)``; ``free (name -> (B, T, 3))`` points of objects that are
-    not held but simulated (SteakFlip's steak), which ``point`` reads before ``held``.
+    commanded ``target_pos (B, T, 2, 3)`` and ``target_rot (B, T, 2, 3, 3)``; ``tracking_error (B, T,
+    2)`` (m); ``held (name -> (B, T, 3))`` world positions of the scene's held points (where the hands
+    carry them); ``contacts[b]`` a list of ``(t, kind, body1, body2, depth)``; ``free (name -> (B, T,
+    3))`` points of objects that are not held but simulated (SteakFlip's steak), which ``point`` reads
+    before ``held``.
     """
 
     q: np.ndarray
@@ -49,10 +50,21 @@ class Execution:
     held: dict[str, np.ndarray]
     contacts: list[list[tuple[int, str, str, str, float]]] = field(default_factory=list)
     free: dict[str, np.ndarray] = field(default_factory=dict)
+    target_rot: np.ndarray | None = None
 
     @property
     def batch(self) -> int:
         return len(self.q)
+
+    def commands(self, motion: torch.Tensor, scene: Scene) -> bool:
+        """Whether this is the tracking of ``motion (B, 16, 20)`` from ``scene``'s start: the same
+        commanded poses and grippers, state by state (``track``'s densification of it)."""
+        if self.target_rot is None or len(motion) != self.batch:
+            return False
+        substeps = (self.q.shape[1] - 1) // (HORIZON - 1)
+        pos, rot, grip = densify(*absolute_poses(motion, scene), substeps)
+        same = (self.target_pos, self.target_rot, self.grip)
+        return all(a.shape == b.shape and np.array_equal(a, b) for a, b in zip(same, (pos, rot, grip), strict=True))
 
     def poses(self, i: int) -> BimanualPoses:
         """Motion ``i``'s achieved poses as torch ``BimanualPoses`` with batch 1 (``(1, T, 2, 3)``, ...)."""
@@ -132,6 +144,7 @@ def track(robot: DualArm, motion: torch.Tensor, scene: Scene, substeps: int = 4)
         rot=got_rot,
         grip=grip,
         target_pos=pos,
+        target_rot=rot,
         tracking_error=np.linalg.norm(got_pos - pos, axis=-1),
         held=held,
         contacts=contacts,

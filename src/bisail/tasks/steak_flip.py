@@ -122,11 +122,11 @@ class SteakFlip(KitchenTask):
             Keyframe(1.0, away, rolled, scene.start.grip),
         ]
 
-    def execute(self, motion: Any, scene: Scene) -> Execution:
+    def execute(self, motion: Any, scene: Scene, tracked: Execution | None = None) -> Execution:
         """Kinematic tracking, then the steak's flight by physics: ``free["steak.center"]`` and
         ``free["steak.top"]`` are the simulated steak's (the last state after it has landed); ``held``
         keeps where the spatula would have carried them."""
-        ex = super().execute(motion, scene)
+        ex = super().execute(motion, scene, tracked)
         half = scene.meta.steak_half
         assert half is not None  # this task's layout sets it
         steak = FreeObject("steak", half, 0.2, scene.objects["steak"].pos, np.eye(3))
