@@ -20,3 +20,19 @@ def assert_one_line_error(proc: subprocess.CompletedProcess, *needles: str) -> N
     assert "Traceback" not in proc.stderr
     for needle in needles:
         assert needle in lines[0], lines[0]
+
+
+def run_main(capsys, *args: str) -> subprocess.CompletedProcess:
+    """``bisail ARGS`` in this process (``bisail.cli.main``, the entry point the command runs), its exit
+    code and output captured as ``run_cli``'s: for commands whose subject is not the interpreter's start
+    (a test saves the 3-5 s of importing torch and the sentence encoder again)."""
+    from bisail.cli import main
+
+    capsys.readouterr()
+    try:
+        main(list(args))
+        code = 0
+    except SystemExit as exc:
+        code = exc.code if isinstance(exc.code, int) else 1
+    out = capsys.readouterr()
+    return subprocess.CompletedProcess(["bisail", *args], code, out.out, out.err)

@@ -344,8 +344,8 @@ def test_the_openai_key_only_goes_to_openai(monkeypatch):
     assert OpenAIBackend.from_env(model="m", base_url="http://127.0.0.1:8000/v1").api_key == "local-key"
 
 
-def test_the_reason_command_against_a_failing_endpoint_falls_back_or_fails_as_asked(monkeypatch):
-    from clitools import assert_one_line_error, run_cli
+def test_the_reason_command_against_a_failing_endpoint_falls_back_or_fails_as_asked(monkeypatch, capsys):
+    from clitools import assert_one_line_error, run_cli, run_main
 
     with Replay([(500, {"error": {"message": "down"}}, 0.0)] * 20) as server:
         monkeypatch.setenv("BISAIL_LLM_BASE_URL", server.url)
@@ -356,7 +356,7 @@ def test_the_reason_command_against_a_failing_endpoint_falls_back_or_fails_as_as
         assert fell_back.returncode == 0, fell_back.stderr
         assert "falling back" in fell_back.stdout and "burner.right.space" in fell_back.stdout
         assert KEY not in fell_back.stdout + fell_back.stderr
-        assert_one_line_error(run_cli(*args, "--no-fallback"), "no usable objective")
+        assert_one_line_error(run_main(capsys, *args, "--no-fallback"), "no usable objective")
 
 
 # -- time bounds: a whole-request deadline and Retry-After ---------------------------------------------

@@ -113,8 +113,8 @@ def test_reflection_rules_fire_on_a_missed_margin_and_a_collision():
     assert reflect(met, fine, bool(ok.ok[0]), ok.reasons[0], task.scene(0), fine.poses(0)).success
 
 
-def test_reason_and_bench_commands(tmp_path):
-    from clitools import assert_one_line_error, run_cli
+def test_reason_and_bench_commands(tmp_path, capsys):
+    from clitools import assert_one_line_error, run_cli, run_main
 
     out = tmp_path / "r.json"
     proc = run_cli("reason", "--task", "pot_place", "--feedback", "use the right burner", "--json", str(out))
@@ -122,12 +122,12 @@ def test_reason_and_bench_commands(tmp_path):
     assert "intent" in proc.stdout and "augmentation" in proc.stdout
     data = json.loads(out.read_text())
     assert Objective.parse(data["objective"]).terms[0].target == "burner.right.space"
-    assert_one_line_error(run_cli("reason", "--task", "pot_place", "--feedback", "blorp"), "could not ground")
+    assert_one_line_error(run_main(capsys, "reason", "--task", "pot_place", "--feedback", "blorp"), "could not ground")
     assert_one_line_error(
-        run_cli("reason", "--task", "pot_place", "--feedback", "x", "--backend", "magic"), "--backend"
+        run_main(capsys, "reason", "--task", "pot_place", "--feedback", "x", "--backend", "magic"), "--backend"
     )
     table = tmp_path / "t1.json"
-    proc = run_cli("bench", "reasoning", "--json", str(table))
+    proc = run_main(capsys, "bench", "reasoning", "--json", str(table))
     assert proc.returncode == 0, proc.stderr
     rows = json.loads(table.read_text())["rows"]
     assert set(rows) == {"offline", "offline (held-out paraphrases)", "offline (held-out, people)"}
