@@ -72,13 +72,22 @@ def test_a_round_is_the_stages_composed_and_nothing_else(setup, first):
 def test_a_round_executes_the_gates_tracking_which_a_fresh_execution_reproduces(setup, first):
     task, scene, _ = setup
     _, r = first
-    assert r.execution is r.selection.tracked  # tracked once by the gate, not again for the execution
+    gate = r.selection.tracked
+    assert r.execution.q is gate.q and r.execution.contacts is gate.contacts  # the gate's tracking, not a new one
     fresh = task.execute(torch.cat([r.executed, r.base]), scene)
     for name in ("q", "pos", "rot", "grip", "target_pos", "tracking_error"):
         assert np.array_equal(getattr(fresh, name), getattr(r.execution, name)), name
     assert fresh.contacts == r.execution.contacts
-    other = task.execute(r.base, scene, tracked=r.selection.tracked)  # another batch: tracked anew
-    assert other is not r.selection.tracked and np.array_equal(other.q[0], task.execute(r.base, scene).q[0])
+    # another batch (its length, or its motions), or another scene with the same start: tracked anew
+    shifted = r.base.clone()
+    shifted[:, 8:, 2] += 0.01  # the last half 1 cm higher (relative positions of the left arm)
+    scene2 = task.scene(0, "lamp_above")
+    assert np.array_equal(scene2.start.q, scene.start.q)  # the same start; the lamp is a new obstacle
+    for motion, where in ((r.base, scene), (torch.cat([r.executed, shifted]), scene), (torch.cat([r.executed, r.base]),
+                          scene2)):  # fmt: skip
+        again = task.execute(motion, where, tracked=gate)
+        assert again.q is not gate.q
+        assert np.array_equal(again.q, task.execute(motion, where).q)
 
 
 def test_rounds_build_on_the_accepted_motion_and_undo_steps_back(setup):

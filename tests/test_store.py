@@ -107,3 +107,34 @@ def test_demo_sets_are_stores_of_their_kind(tmp_path):
     group.attrs["kind"] = LANG_DEMOS.kind
     with pytest.raises(DatasetError, match=r"not a demo dataset .* \(a bisail.lang_demos store\)"):
         load_demos(path)
+
+
+def test_a_damaged_store_is_a_one_line_error_not_a_traceback(tmp_path):
+    demos = Demos(torch.zeros(2, 16, 20), torch.ones(2, 3), np.arange(2), "bowl_shelve", "aloha", 2)
+    path = save_demos(demos, tmp_path / "d.zarr", ["a", "b", "c"])
+    (path / "data" / "motion" / "zarr.json").write_text("{ not json")
+    with pytest.raises(DatasetError, match=r"d\.zarr: not a readable demo dataset"):
+        load_demos(path)
+    path = save_demos(demos, tmp_path / "e.zarr", ["a", "b", "c"])
+    zarr.open_group(str(path), mode="r+").attrs["attempts"] = "many"
+    with pytest.raises(DatasetError, match="'attempts' attribute is 'many', expected a count"):
+        load_demos(path)
+
+
+def test_a_replacement_that_fails_after_moving_the_old_store_aside_puts_it_back(tmp_path, monkeypatch):
+    path = write_store(tmp_path / "p.zarr", PAIRS, _pairs(), {"name": "first"})
+    real = os.rename
+    calls = []
+
+    def rename(a, b):  # the second rename (the new store into place) fails, as a full disk would
+        calls.append((a, b))
+        if len(calls) == 2:
+            raise OSError(28, "No space left on device")
+        real(a, b)
+
+    monkeypatch.setattr(os, "rename", rename)
+    with pytest.raises(DatasetError, match="cannot create the dataset here"):
+        write_store(path, PAIRS, _pairs(5), {"name": "second"})
+    monkeypatch.setattr(os, "rename", real)
+    assert open_store(path, PAIRS).attrs["name"] == "first"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["p.zarr"]

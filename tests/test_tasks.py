@@ -138,6 +138,16 @@ def test_unknown_task_and_variation_are_one_line_errors():
         get_task("bowl_shelve").scene(0, "higher_shelf")
 
 
+def test_task_cli_bad_input_is_one_line(tmp_path):
+    from clitools import assert_one_line_error, run_cli
+
+    assert_one_line_error(run_cli("task", "show", "bowl_shelf", "--out", str(tmp_path / "x.png")), "unknown task")
+    assert_one_line_error(run_cli("task", "eval", "--policy", str(tmp_path), "--seeds", "1"), "name the task too")
+    missing = run_cli("task", "eval", "bowl_shelve", "--policy", str(tmp_path / "none"), "--seeds", "1",
+                      "--variation", "top_shelf", "--variation-seeds", "1")  # fmt: skip
+    assert_one_line_error(missing, "none")
+
+
 def test_intent_predicates_are_typed_when_a_variation_is_read(tmp_path):
     from bisail.modulation.search import stand_still
     from bisail.tasks import intents

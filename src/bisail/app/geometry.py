@@ -14,10 +14,10 @@ import trimesh
 from bisail.embodiment import DualArm
 
 PLANE_HALF = 1.0  # m: a plane geom of size 0 (infinite) is drawn as a square this wide each way
-# A mesh with more faces is drawn decimated to this many (quadric error metric, fast-simplification via
-# trimesh): the Panda's link meshes have 212k faces in all (ALOHA's 61k), which a browser without a GPU
-# redraws every frame; capped, they are 52k (44k) and stay within a centimetre of the full surface, 9 mm at
-# worst on the Panda's hand and under 7 mm elsewhere (tested). The simulator keeps the full meshes.
+# A mesh with more faces is drawn decimated to this many (quadric error metric, fast-simplification): the
+# Panda's link meshes have 212k faces in all (ALOHA's 61k), which a browser without a GPU redraws every frame;
+# capped, they are 52k (44k) and stay within a centimetre of the full surface, 9 mm at worst on the Panda's
+# hand and under 7 mm elsewhere (tested). The simulator keeps the full meshes.
 DRAWN_FACES = 3000
 
 
@@ -57,8 +57,11 @@ def decimated(vertices: np.ndarray, faces: np.ndarray, limit: int = DRAWN_FACES)
     """A triangle mesh with at most ``limit`` faces for drawing (itself when it has no more)."""
     if len(faces) <= limit:
         return vertices, faces
-    mesh = trimesh.Trimesh(vertices, faces, process=False).simplify_quadric_decimation(face_count=limit)
-    return np.asarray(mesh.vertices), np.asarray(mesh.faces)
+    from fast_simplification import simplify
+
+    points, triangles = simplify(points=np.asarray(vertices, np.float64), triangles=np.asarray(faces, np.int64),
+                                 target_count=limit)  # fmt: skip
+    return np.asarray(points), np.asarray(triangles)
 
 
 def geom_meshes(robot: DualArm) -> list[GeomMesh | None]:

@@ -14,11 +14,11 @@ import viser
 from bisail.app.draw import SceneModel
 from bisail.app.geometry import geom_meshes
 from bisail.core.errors import CheckpointError, ConfigError
-from bisail.core.models import MODELS, POLICIES, policy_folder, prior_folder
+from bisail.core.models import MODELS, POLICIES, ROBOTS, policy_folder, prior_folder
 from bisail.core.scene import Scene
 from bisail.diffusion.policy import PolicyMixture, TaskPolicy, load_task_policy
 from bisail.diffusion.prior import MotionPrior
-from bisail.embodiment import DualArm, builtin_names
+from bisail.embodiment import DualArm
 from bisail.modulation import ModulationConfig
 from bisail.reasoning.backends import LLMBackend
 from bisail.session import Session
@@ -49,17 +49,18 @@ class App:
     """The running app (see the module docstring). ``backend`` is an ``LLMBackend`` or None (the
     offline reasoner). The task, variation and robot of ``settings`` and the robot's prior are checked
     before the server starts. ``robots`` are the built-in embodiments with a motion prior (the robot
-    picker's options); another robot's prior is loaded when a tab first picks it."""
+    picker's options: those the kitchen tasks have layouts for, ``core.models.ROBOTS``); another robot's prior
+    is loaded when a tab first picks it."""
 
     def __init__(self, settings: AppSettings, backend: LLMBackend | None = None, verbose: bool = False) -> None:
         get_task(settings.task).variation(settings.variation)  # a bad name fails here, before any port opens
         self.settings, self.backend = settings, backend
         self.config = settings.config.validate()
-        if settings.robot not in builtin_names():
-            raise ConfigError(f"robot {settings.robot!r}: expected one of {', '.join(builtin_names())}")
+        if settings.robot not in ROBOTS:
+            raise ConfigError(f"robot {settings.robot!r}: expected one of {', '.join(ROBOTS)}")
         self._priors: dict[str, MotionPrior] = {}
         self.prior(settings.robot)  # a missing or wrong prior fails here too
-        self.robots = tuple(r for r in builtin_names() if r == settings.robot or self._prior_path(r).is_dir())
+        self.robots = tuple(r for r in ROBOTS if r == settings.robot or self._prior_path(r).is_dir())
         self._policies: dict[tuple[str, str], TaskPolicy | PolicyMixture | None] = {}
         self._models: dict[int, SceneModel] = {}
         # one tab simulates at a time: the rounds share the two cores (each has its own MuJoCo state, robot_for)

@@ -12,7 +12,7 @@ import typer
 from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TaskID, TextColumn, TimeRemainingColumn
 
-from bisail.core.models import encoder_folder, prior_folder
+from bisail.core.models import ROBOTS, encoder_folder, prior_folder
 
 app = typer.Typer(
     no_args_is_help=True,
@@ -42,7 +42,6 @@ RobotArg = Annotated[str, typer.Argument(help="A built-in embodiment (aloha, dua
 # --policy default is).
 PRIOR = prior_folder("aloha")
 ENCODER = encoder_folder("aloha")
-ROBOTS = ("aloha", "dual_panda")  # the embodiments with kitchen-task layouts
 RobotOpt = Annotated[str, typer.Option(help="The embodiment the task runs on (aloha, dual_panda).")]
 
 

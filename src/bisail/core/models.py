@@ -12,6 +12,7 @@ from pathlib import Path
 
 MODELS = Path("models")
 POLICIES = MODELS / "policies"
+ROBOTS = ("aloha", "dual_panda")  # the embodiments the kitchen tasks have layouts (and shipped models) for
 
 
 def prior_folder(robot: str = "aloha", root: Path = MODELS) -> Path:

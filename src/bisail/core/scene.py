@@ -53,6 +53,13 @@ class SceneMeta:
             raise KeyError(f"the scene has no {name} (its task sets none)")
         return float(value)
 
+    def extents(self, name: Literal["plate_half", "steak_half"]) -> np.ndarray:
+        """The half extents ``name``, which the task must have set, as an array."""
+        value = getattr(self, name)
+        if value is None:
+            raise KeyError(f"the scene has no {name} (its task sets none)")
+        return np.asarray(value, dtype=np.float64)
+
 
 @dataclass(frozen=True)
 class SceneObject:

@@ -107,20 +107,21 @@ def create_store(path: str | Path, build: Callable[[zarr.Group], None], replace:
         group = zarr.open_group(str(tmp), mode="w")
     except OSError as exc:
         raise DatasetError(f"{path}: cannot create the dataset here ({exc.strerror or exc})") from None
+    old = path.with_name(f".{path.name}{TMP_MARK}old-{os.getpid()}")
     try:
         build(group)
         if path.exists():  # replace: the old store goes only once the new one is whole
-            old = path.with_name(f".{path.name}{TMP_MARK}old-{os.getpid()}")
             os.rename(path, old)
             os.rename(tmp, path)
             shutil.rmtree(old, ignore_errors=True)
         else:
             os.rename(tmp, path)
-    except OSError as exc:
+    except BaseException as exc:
         shutil.rmtree(tmp, ignore_errors=True)
-        raise DatasetError(f"{path}: cannot create the dataset here ({exc.strerror or exc})") from None
-    except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
+        if old.exists() and not path.exists():  # moved aside, the new one not in: the old one goes back
+            os.rename(old, path)
+        if isinstance(exc, OSError):
+            raise DatasetError(f"{path}: cannot create the dataset here ({exc.strerror or exc})") from None
         raise
     return path
 
@@ -145,17 +146,26 @@ def open_store(path: str | Path, schema: Schema, mode: Literal["r", "r+"] = "r")
         raise DatasetError(f"{path}: not a {schema.title} (no zarr group there)")
     try:
         group = zarr.open_group(str(path), mode=mode)
+        schema.check(group, path)  # reads every array's metadata: a damaged one fails here, not in a reader
     except (OSError, ValueError, TypeError, KeyError) as exc:
-        raise DatasetError(f"{path}: not a readable {schema.title} ({str(exc).splitlines()[0]})") from None
-    schema.check(group, path)
+        raise DatasetError(f"{path}: not a readable {schema.title} ({_first_line(exc)})") from None
     return group
 
 
 def read_array(group: zarr.Group, name: str) -> np.ndarray:
-    """The whole array ``name`` of a checked store, as numpy."""
+    """The whole array ``name`` of a checked store, as numpy; a chunk that cannot be read is a
+    ``DatasetError``."""
     found = group[name]
     assert isinstance(found, zarr.Array), name  # open_store checked it
-    return np.asarray(found[:])
+    try:
+        return np.asarray(found[:])
+    except (OSError, ValueError, TypeError, KeyError) as exc:
+        raise DatasetError(f"{found.store_path}: cannot read {name} ({_first_line(exc)})") from None
+
+
+def _first_line(exc: BaseException) -> str:
+    text = str(exc).strip()
+    return text.splitlines()[0] if text else type(exc).__name__
 
 
 def _remove_stale(path: Path) -> None:

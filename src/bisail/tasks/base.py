@@ -245,7 +245,7 @@ class KitchenTask(ABC):
         that tracking already done for this very batch (the safety gate's, ``Selection.tracked``), used
         instead of tracking again when its commanded poses are the batch's."""
         if tracked is not None and tracked.commands(motion, scene):
-            return tracked
+            return replace(tracked, free=dict(tracked.free))  # its arrays shared, what a task adds its own
         return track(self.robot_for(scene), motion, scene)
 
     def success(self, execution: Execution, scene: Scene) -> Outcome:

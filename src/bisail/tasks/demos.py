@@ -95,11 +95,15 @@ def save_demos(demos: Demos, path: str | Path, obs_names: list[str]) -> Path:
 def load_demos(path: str | Path) -> Demos:
     group = open_store(path, SCHEMA)
     attrs: dict[str, Any] = dict(group.attrs)
+    try:
+        attempts = int(attrs.get("attempts", 0))
+    except (TypeError, ValueError):
+        raise DatasetError(f"{path}: its 'attempts' attribute is {attrs.get('attempts')!r}, expected a count") from None
     return Demos(
         torch.as_tensor(read_array(group, "data/motion")),
         torch.as_tensor(read_array(group, "data/obs")),
         read_array(group, "data/seed"),
         str(attrs["task"]),
         str(attrs["embodiment"]),
-        int(attrs.get("attempts", 0)),
+        attempts,
     )

@@ -51,15 +51,17 @@ class Execution:
     contacts: list[list[tuple[int, str, str, str, float]]] = field(default_factory=list)
     free: dict[str, np.ndarray] = field(default_factory=dict)
     target_rot: np.ndarray | None = None
+    scene: Scene | None = field(default=None, repr=False, compare=False)  # the scene it was tracked in
 
     @property
     def batch(self) -> int:
         return len(self.q)
 
     def commands(self, motion: torch.Tensor, scene: Scene) -> bool:
-        """Whether this is the tracking of ``motion (B, 16, 20)`` from ``scene``'s start: the same
-        commanded poses and grippers, state by state (``track``'s densification of it)."""
-        if self.target_rot is None or len(motion) != self.batch:
+        """Whether this is the tracking of ``motion (B, 16, 20)`` in ``scene`` (that very scene: its
+        contacts are that scene model's): the same commanded poses and grippers, state by state
+        (``track``'s densification of it)."""
+        if self.scene is not scene or self.target_rot is None or len(motion) != self.batch:
             return False
         substeps = (self.q.shape[1] - 1) // (HORIZON - 1)
         pos, rot, grip = densify(*absolute_poses(motion, scene), substeps)
@@ -145,6 +147,7 @@ def track(robot: DualArm, motion: torch.Tensor, scene: Scene, substeps: int = 4)
         grip=grip,
         target_pos=pos,
         target_rot=rot,
+        scene=scene,
         tracking_error=np.linalg.norm(got_pos - pos, axis=-1),
         held=held,
         contacts=contacts,

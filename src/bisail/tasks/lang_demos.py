@@ -157,18 +157,22 @@ def load_lang_demos(path: str | Path) -> LangDemos:
     attrs: dict[str, Any] = dict(group.attrs)
     try:
         split = LanguageSplit(tuple(attrs["split"]["train"]), tuple(attrs["split"]["heldout"]))
-    except (KeyError, TypeError) as exc:
-        raise DatasetError(f"{path}: its 'split' attribute lacks {exc}; expected train and heldout lists") from None
+        texts, variations = [str(t) for t in attrs["texts"]], [str(v) for v in attrs["variations"]]
+        attempts = int(attrs.get("attempts", 0))
+    except (KeyError, TypeError, ValueError) as exc:
+        raise DatasetError(f"{path}: a malformed attribute ({type(exc).__name__}: {exc}); expected a 'split' "
+                           "with train and heldout lists, 'texts' and 'variations' lists and a count of "
+                           "'attempts'") from None  # fmt: skip
     return LangDemos(
         torch.as_tensor(read_array(group, "data/motion")),
         torch.as_tensor(read_array(group, "data/obs")),
         read_array(group, "data/seed"),
         read_array(group, "data/text"),
         read_array(group, "data/variation"),
-        [str(t) for t in attrs["texts"]],
-        [str(v) for v in attrs["variations"]],
+        texts,
+        variations,
         split,
         str(attrs["task"]),
         str(attrs["embodiment"]),
-        int(attrs.get("attempts", 0)),
+        attempts,
     )

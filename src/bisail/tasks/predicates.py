@@ -245,7 +245,8 @@ def intent_holds(
     a = parse_intent(intent)
     if isinstance(a, spec.All):
         return np.logical_and.reduce([intent_holds(s, execution, scene, nominal) for s in a.of])
+    check = _CHECKS[type(a)]  # every kind of bisail.tasks.intents has its check (a KeyError here is a bug)
     try:
-        return np.asarray(_CHECKS[type(a)](execution, scene, a, nominal), dtype=bool)
+        return np.asarray(check(execution, scene, a, nominal), dtype=bool)
     except KeyError as exc:
         raise TaskError(f"intent predicate {a.kind!r}: unknown name {exc} in the scene") from None

@@ -127,9 +127,9 @@ class SteakFlip(KitchenTask):
         ``free["steak.top"]`` are the simulated steak's (the last state after it has landed); ``held``
         keeps where the spatula would have carried them."""
         ex = super().execute(motion, scene, tracked)
-        half = scene.meta.steak_half
-        assert half is not None  # this task's layout sets it
-        steak = FreeObject("steak", half, 0.2, scene.objects["steak"].pos, np.eye(3))
+        half = scene.meta.extents("steak_half")
+        size = (float(half[0]), float(half[1]), float(half[2]))
+        steak = FreeObject("steak", size, 0.2, scene.objects["steak"].pos, np.eye(3))
         traj = simulate(scene, ex, (steak,))
         ex.free["steak.center"] = traj.pos["steak"]
         ex.free["steak.top"] = traj.pos["steak"] + traj.rot["steak"][..., :, 2] * half[2]
@@ -140,7 +140,7 @@ class SteakFlip(KitchenTask):
         centre = execution.point("steak.center")[:, -1]
         c, top = scene.keypoints["pan.center"], scene.meta.size("top")
         inside = np.linalg.norm(centre[:, :2] - c[:2], axis=-1) <= scene.meta.size("radius") - 0.02
-        resting = np.abs(centre[:, 2] - (top + np.asarray(scene.meta.steak_half)[2])) <= 0.01
+        resting = np.abs(centre[:, 2] - (top + scene.meta.extents("steak_half")[2])) <= 0.01
         return Outcome.combine(
             Outcome.check(flipped, "the steak is not turned over"),
             Outcome.check(inside & resting, "the steak did not land in the pan"),
