@@ -102,7 +102,7 @@ def _tab_of(app, text: str):
 
 def _screenshot(page, path: str) -> None:
     """The page after a round, tall enough for the round's panels, at mid-motion."""
-    page.set_viewport_size({"width": 1400, "height": 1500})
+    page.set_viewport_size({"width": 1400, "height": 1640})
     for close in page.locator(".mantine-Notification-closeButton").all():
         close.click()  # the renderer's "software WebGL" notice of a headless browser
     slider = _field(page, "time step")
