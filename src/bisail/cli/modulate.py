@@ -27,7 +27,6 @@ from bisail.core.files import check_output
 from bisail.core.models import policy_folder, prior_folder
 
 TaskOpt = Annotated[str, typer.Option("--task", help="A task name (bisail task list); 'all' for bench modulation.")]
-PriorOpt = Annotated[Path, typer.Option(help="The motion prior checkpoint.")]
 PolicyOpt = Annotated[
     str,
     typer.Option(

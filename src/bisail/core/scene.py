@@ -48,17 +48,17 @@ class SceneMeta:
 
     def size(self, name: Size) -> float:
         """The size ``name``, which the task must have set."""
-        value = getattr(self, name)
-        if value is None:
-            raise KeyError(f"the scene has no {name} (its task sets none)")
-        return float(value)
+        return float(self._set(name))
 
     def extents(self, name: Literal["plate_half", "steak_half"]) -> np.ndarray:
         """The half extents ``name``, which the task must have set, as an array."""
+        return np.asarray(self._set(name), dtype=np.float64)
+
+    def _set(self, name: str) -> Any:
         value = getattr(self, name)
         if value is None:
             raise KeyError(f"the scene has no {name} (its task sets none)")
-        return np.asarray(value, dtype=np.float64)
+        return value
 
 
 @dataclass(frozen=True)

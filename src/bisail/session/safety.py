@@ -288,11 +288,6 @@ class SafetyGate:
         whole = execution if len(index) == len(motion) else None
         return [v for v in verdicts if v is not None], trajectories, whole
 
-    def trajectories(self, robot: DualArm, motion: torch.Tensor, scene: Scene) -> list[JointTrajectory]:
-        """Decodable motions ``(B, 16, 20)`` -> their tracked, timed joint trajectories."""
-        execution = track(robot, motion, scene)
-        return from_execution(execution, motion, scene, self.config.duration)
-
     # -- joint trajectories --------------------------------------------------------------------------
 
     def check(self, robot: DualArm, traj: JointTrajectory, limits: Limits | None = None) -> Verdict:

@@ -46,11 +46,11 @@ class Execution:
     rot: np.ndarray
     grip: np.ndarray
     target_pos: np.ndarray
+    target_rot: np.ndarray
     tracking_error: np.ndarray
     held: dict[str, np.ndarray]
     contacts: list[list[tuple[int, str, str, str, float]]] = field(default_factory=list)
     free: dict[str, np.ndarray] = field(default_factory=dict)
-    target_rot: np.ndarray | None = None
     scene: Scene | None = field(default=None, repr=False, compare=False)  # the scene it was tracked in
 
     @property
@@ -61,7 +61,7 @@ class Execution:
         """Whether this is the tracking of ``motion (B, 16, 20)`` in ``scene`` (that very scene: its
         contacts are that scene model's): the same commanded poses and grippers, state by state
         (``track``'s densification of it)."""
-        if self.scene is not scene or self.target_rot is None or len(motion) != self.batch:
+        if self.scene is not scene or len(motion) != self.batch:
             return False
         substeps = (self.q.shape[1] - 1) // (HORIZON - 1)
         pos, rot, grip = densify(*absolute_poses(motion, scene), substeps)

@@ -17,6 +17,7 @@ import numpy as np
 from bisail.tasks.base import Keyframe, KitchenTask, Layout, TaskKind
 from bisail.tasks.carry import object_in_hand
 from bisail.tasks.execution import Execution
+from bisail.tasks.intents import Covers
 from bisail.tasks.layout import DOWN, add_obstacles, held_point
 from bisail.tasks.predicates import Outcome, holder_still, intent_holds
 from bisail.tasks.scene import Scene, SceneObject
@@ -29,6 +30,9 @@ SPONGE_DROP = 0.02  # the sponge hangs this far below the finger pads, clear of 
 RIM_GRASP = np.array([[1.0, 0.0, 0.0], [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])
 STROKES = ((-0.06, -0.05), (0.06, -0.05), (0.06, 0.0), (-0.06, 0.0), (-0.06, 0.05), (0.06, 0.05))
 HALVES = {"left": (1, 1), "right": (1, -1), "far": (0, 1), "near": (0, -1)}  # (axis, sign) of a half
+
+# the task: the sponge passes low (1.5 cm) within 3 cm of 40% of the plate
+WIPED = Covers(point="sponge.bottom", region="plate.surface", share=0.4, radius=0.03, height=0.015)
 
 
 class PlateWiping(KitchenTask):
@@ -101,7 +105,5 @@ class PlateWiping(KitchenTask):
         return {"scale": [float(v) for v in rng.uniform(0.6, 2.0, 2)]}
 
     def goal_reached(self, execution: Execution, scene: Scene) -> Outcome:
-        spec = {"kind": "covers", "point": "sponge.bottom", "region": "plate.surface", "share": 0.4, "radius": 0.03,
-                "height": 0.015}  # fmt: skip
-        wiped = intent_holds(spec, execution, scene)
+        wiped = intent_holds(WIPED, execution, scene)
         return Outcome.combine(Outcome.check(wiped, "less than 40% of the plate wiped"), holder_still(execution, scene))

@@ -21,6 +21,7 @@ import torch
 from bisail.core.rotations import so3_exp
 from bisail.tasks.base import Keyframe, KitchenTask, Layout, TaskKind
 from bisail.tasks.execution import Execution
+from bisail.tasks.intents import Flipped
 from bisail.tasks.layout import SIDE_APPROACH, add_obstacles, held_point, holding
 from bisail.tasks.physics import FreeObject, simulate
 from bisail.tasks.predicates import Outcome, holder_still, intent_holds
@@ -33,6 +34,8 @@ BLADE_HALF = (0.045, 0.04, 0.003)
 STICK_HALF = (0.006, 0.07, 0.005)
 STEAK_HALF = (0.035, 0.04, 0.009)
 SIDES = {"left": (1, 1.0), "right": (1, -1.0), "near": (0, -1.0), "far": (0, 1.0)}
+
+STEAK_FLIPPED = Flipped(object="steak")
 
 
 class SteakFlip(KitchenTask):
@@ -136,7 +139,7 @@ class SteakFlip(KitchenTask):
         return ex
 
     def goal_reached(self, execution: Execution, scene: Scene) -> Outcome:
-        flipped = intent_holds({"kind": "flipped", "object": "steak"}, execution, scene)
+        flipped = intent_holds(STEAK_FLIPPED, execution, scene)
         centre = execution.point("steak.center")[:, -1]
         c, top = scene.keypoints["pan.center"], scene.meta.size("top")
         inside = np.linalg.norm(centre[:, :2] - c[:2], axis=-1) <= scene.meta.size("radius") - 0.02

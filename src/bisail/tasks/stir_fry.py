@@ -16,6 +16,7 @@ import numpy as np
 
 from bisail.tasks.base import Keyframe, KitchenTask, Layout, TaskKind
 from bisail.tasks.execution import Execution
+from bisail.tasks.intents import Covers
 from bisail.tasks.layout import DOWN, SIDE_APPROACH, add_obstacles, held_point, holding
 from bisail.tasks.predicates import Outcome, holder_still, intent_holds
 from bisail.tasks.scene import Scene
@@ -26,6 +27,9 @@ BLADE_HALF = (0.03, 0.025, 0.005)
 STICK_HALF = (0.006, 0.006, 0.04)
 TIP_BELOW_SITE = 0.02 + 2 * STICK_HALF[2] + 2 * BLADE_HALF[2]  # stick below the pads, blade at its end
 SIDES = {"left": (0.0, 1.0), "right": (0.0, -1.0), "near": (-1.0, 0.0), "far": (1.0, 0.0)}
+
+# the task: the tip passes low (1.5 cm) within 3 cm of 40% of the pan
+STIRRED = Covers(point="spatula.tip", region="pan.surface", share=0.4, radius=0.03, height=0.015)
 
 
 class StirFry(KitchenTask):
@@ -102,9 +106,7 @@ class StirFry(KitchenTask):
         return {"radius": float(rng.uniform(0.025, 0.08)), "centre": [float(v) for v in rng.uniform(-0.01, 0.01, 2)]}
 
     def goal_reached(self, execution: Execution, scene: Scene) -> Outcome:
-        spec = {"kind": "covers", "point": "spatula.tip", "region": "pan.surface", "share": 0.4, "radius": 0.03,
-                "height": 0.015}  # fmt: skip
-        stirred = intent_holds(spec, execution, scene)
+        stirred = intent_holds(STIRRED, execution, scene)
         return Outcome.combine(
             Outcome.check(stirred, "less than 40% of the pan stirred"), holder_still(execution, scene)
         )

@@ -17,6 +17,7 @@ import numpy as np
 from bisail.tasks.base import Keyframe, KitchenTask, Layout, TaskKind
 from bisail.tasks.carry import object_in_hand
 from bisail.tasks.execution import Execution
+from bisail.tasks.intents import Cuts
 from bisail.tasks.layout import DOWN, add_obstacles, held_point
 from bisail.tasks.predicates import Outcome, holder_still, intent_holds
 from bisail.tasks.scene import Scene, SceneObject
@@ -27,6 +28,7 @@ BLADE_HALF = (0.03, 0.002, 0.045)
 HANDLE_HALF = (0.01, 0.008, 0.02)
 EDGE_BELOW_SITE = 0.03 + 2 * BLADE_HALF[2]  # the blade hangs below the handle, clear of the fingertips
 CUTS = (-0.08, -0.11)  # nominal cut positions along the carrot, from the holding hand (m)
+TWO_CUTS = Cuts(count=2, spacing=(0.015, 1.0))  # the task: two through-cuts at least 1.5 cm apart
 
 
 class VegetableCutting(KitchenTask):
@@ -115,7 +117,7 @@ class VegetableCutting(KitchenTask):
         return {"cuts": [a, a - gap], "x": float(rng.uniform(-0.01, 0.01))}
 
     def goal_reached(self, execution: Execution, scene: Scene) -> Outcome:
-        cut = intent_holds({"kind": "cuts", "count": 2, "spacing": [0.015, 1.0]}, execution, scene)
+        cut = intent_holds(TWO_CUTS, execution, scene)
         return Outcome.combine(
             Outcome.check(cut, "fewer than two clean cuts through the carrot"), holder_still(execution, scene)
         )
