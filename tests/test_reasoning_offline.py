@@ -111,6 +111,17 @@ def test_reflection_rules_fire_on_a_missed_margin_and_a_collision():
     fine = task.execute(task.demo(task.scene(0), np.random.default_rng(0)), task.scene(0))
     ok = task.success(fine, task.scene(0))
     assert reflect(met, fine, bool(ok.ok[0]), ok.reasons[0], task.scene(0), fine.poses(0)).success
+    # the same execution judged a task failure (as a flipped steak off the pan is, with every term met):
+    # no term to blame, so nothing is refined and the rule is to search again
+    again = reflect(met, fine, False, [], task.scene(0), fine.poses(0))
+    assert not again.success and not again.unmet and again.objective == met
+    assert again.fired == ["no refinement -> search again: the task failed (the same objective, another draw)"]
+    # an unmet term without a rule of its own (an offset): searched again too, the term named
+    far = Objective.parse({"coordination": "sym", "terms": [
+        {"kind": "offset", "point": "bowl.center", "direction": "up", "distance": 0.1}]})  # fmt: skip
+    missed = reflect(far, fine, True, [], task.scene(0), fine.poses(0))
+    assert not missed.success and missed.unmet == ["offset"] and missed.objective == far
+    assert missed.fired and missed.fired[0].startswith("no refinement -> search again: no rule for offset")
 
 
 def test_reason_and_bench_commands(tmp_path, capsys):
@@ -130,7 +141,12 @@ def test_reason_and_bench_commands(tmp_path, capsys):
     proc = run_main(capsys, "bench", "reasoning", "--json", str(table))
     assert proc.returncode == 0, proc.stderr
     rows = json.loads(table.read_text())["rows"]
-    assert set(rows) == {"offline", "offline (held-out paraphrases)", "offline (held-out, people)"}
+    assert set(rows) == {
+        "offline",
+        "offline (held-out paraphrases)",
+        "offline (held-out, people)",
+        "offline (held-out, people, round 3)",
+    }
     assert rows["offline"]["RA"] >= 90 and rows["offline"]["ER"] == 100
 
 

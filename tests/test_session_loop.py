@@ -159,12 +159,15 @@ def test_a_round_whose_motions_all_fail_the_gate_executes_nothing(setup):
         assert (r.executed is None) == (not any(v.ok for v in verdicts))
         executed.append(r.executed is not None)
     assert executed[-1] is False  # the strict gate's round
-    assert r.outcome is None and r.reflection is None and r.execution is None and r.done
+    assert r.outcome is None and r.reflection is None and r.execution is None and not r.done
     assert "tracking" in r.selection.line()
     with pytest.raises(ConfigError, match="executed nothing"):
         session.accept()
-    with pytest.raises(ConfigError, match="no reflection"):
-        session.retry()
+    # nothing to refine, but another draw may pass: a retry searches again on the round's own objective
+    again = session.retry()
+    assert again.retry_of == 0 and again.objective == r.objective and torch.equal(again.base, r.base)
+    assert not torch.equal(again.adaptation.candidates, r.adaptation.candidates)  # the search drawn anew
+    assert again.executed is None  # the 1 nm gate passes nothing, whatever the draw
     assert session.history()["rounds"][0]["executed"] is None
 
 

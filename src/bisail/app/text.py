@@ -31,7 +31,9 @@ def one_line(exc: BaseException) -> str:
 def steps_markdown(r: Round) -> str:
     """The four ESA-CoT steps, one paragraph each (a retry has none: it says so)."""
     if not r.steps:
-        return f"*round {r.index + 1} is a retry: the reflection refined round {(r.retry_of or 0) + 1}'s objective*"
+        of = (r.retry_of or 0) + 1
+        return (f"*round {r.index + 1} is a retry of round {of}: another draw of the search, on its objective as "
+                "the reflection refined it (as it was, if nothing was executed)*")  # fmt: skip
     lines = [f"**{STEP_TITLES.get(k, escape(k))}**: {escape(v)}" for k, v in r.steps.items()]
     return "\n\n".join(lines)
 

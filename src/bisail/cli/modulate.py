@@ -146,7 +146,9 @@ def adapt_cmd(
 
         last = session.talk(feedback, retries, on_round=show)[-1]
         verdict = last.reflection
-        if verdict is not None and not verdict.success:
+        if verdict is None:
+            console.print(f"stopping: nothing passed the safety gate, {retries} retries used")
+        elif not verdict.success:
             console.print("stopping: " + ("no rule applies" if not verdict.fired else f"{retries} retries used"))
     else:
         assert goal is not None

@@ -8,7 +8,11 @@ flag delta and the rules that fired:
   ("collision -> keep away"); one that a term already avoids counts as that term's missed margin;
 - a keep-away term whose margin the execution missed widens it by half ("missed margin -> widen");
 - a reach term whose target the execution missed doubles its weight and halves its tolerance
-  ("unmet target -> tighten").
+  ("unmet target -> tighten");
+- a failure that none of these explains (the task predicate fails with every term met, as when a flipped
+  steak misses the pan, or an unmet term has no rule) searches again: the same objective, another
+  draw of the search ("no refinement -> search again"). Where the outcome depends on what no term
+  models, another candidate is the one thing left to try.
 
 delta = 1 when the task predicate holds and every term is met (its cost within 5 mm or 0.05).
 """
@@ -83,4 +87,7 @@ def reflect(
                 fired.append(f"collision -> keep away: {name} (from {point}, 5 cm)")
     refined = objective.model_copy(update={"terms": terms[:16]})
     success = task_ok and not unmet and not hit
+    if not success and not fired:
+        why = [*(["the task failed"] if not task_ok else []), *([f"no rule for {', '.join(unmet)}"] if unmet else [])]
+        fired.append(f"no refinement -> search again: {'; '.join(why)} (the same objective, another draw)")
     return Reflection(Objective.model_validate(refined.model_dump()), success, fired, unmet)

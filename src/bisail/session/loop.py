@@ -4,8 +4,9 @@ modulate -> safety gate -> execute -> reflect — and returns it as a ``Round``.
 
 A round adapts the session's *current* motion: the task policy's (or the scripted skill's) unadapted
 motion at first, then the executed motion of the last accepted round (``accept``; ``undo`` steps back).
-``retry()`` runs the last round again on the same motion with the objective its reflection refined
-(``talk(text, retries)``: say, then retry while the reflection fires a rule and reports no success);
+``retry()`` runs the last round again on the same motion with the objective its reflection refined, or
+its own when nothing was executed (``talk(text, retries)``: say, then retry until the reflection reports
+success or no rule applies);
 ``pursue(objective)`` runs a round on a given Objective (no reasoning). Each motion is executed beside
 the motion it adapts (``[executed, base]``), so outcome figures compare the two in one batch. The history
 (every round, what was accepted) is saved as JSON, atomically (``save``).
@@ -96,10 +97,10 @@ class Round:
 
     @property
     def done(self) -> bool:
-        """Nothing more to try for this request: the reflection says success, no rule applies, or
-        nothing could be executed."""
+        """Nothing more to try for this request: the reflection says success or no rule applies. A round
+        that executed nothing is not done: another draw of the search may pass the gate."""
         r = self.reflection
-        return r is None or r.success or not r.fired
+        return r is not None and (r.success or not r.fired)
 
     def to_dict(self) -> dict[str, Any]:
         """The round as JSON-able data (the report entry of ``bisail adapt``)."""
@@ -205,14 +206,15 @@ class Session:
         return self._round(objective, label, None, [], self.current, None)
 
     def retry(self) -> Round:
-        """The last round again, on the motion it adapted, with the objective its reflection refined."""
+        """The last round again, on the motion it adapted, with the objective its reflection refined, or
+        with its own objective when it executed nothing (the safety gate stopped every motion): each round
+        draws the search anew (its seed is the session's plus the round's index)."""
         if not self.rounds:
             raise ConfigError("retry: no round yet (say something first)")
         last = self.rounds[-1]
-        if last.reflection is None:
-            raise ConfigError(f"retry: round {last.index} executed nothing, so it has no reflection to refine")
+        objective = last.objective if last.reflection is None else last.reflection.objective
         origin = last.retry_of if last.retry_of is not None else last.index
-        return self._round(last.reflection.objective, None, None, [], last.base, origin)
+        return self._round(objective, None, None, [], last.base, origin)
 
     def talk(self, text: str, retries: int = 0, on_round: Callable[[Round], Any] | None = None) -> list[Round]:
         """``say(text)``, then up to ``retries`` rounds on the reflection's refined objective while the
