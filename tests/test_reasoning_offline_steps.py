@@ -45,6 +45,28 @@ def test_amounts_in_any_unit_and_in_words(words, metres):
     assert quantities.amount(words) == pytest.approx(metres, rel=1e-9)
 
 
+@pytest.mark.parametrize(
+    ("words", "metres"),
+    [("an inch and a half higher", 1.5 * INCH), ("a quarter inch left", INCH / 4), ("a quarter-inch", INCH / 4),
+     ("½ inch", INCH / 2), ("2 1/2 cm", 0.025), ("three quarters of an inch", 0.75 * INCH),
+     ("2 inches and a half", 2.5 * INCH), ("twenty-five millimetres", 0.025), ("a tenth of a metre", 0.1),
+     ("3 cms lower", 0.03), ("20 mms", 0.02), ("about 4 in. higher", 4 * INCH), ("1 in higher", INCH),
+     ("1,5 cm", 0.015), ("a dozen centimetres", 0.12), ("a cm", 0.01), ("eight-centimetre", 0.08)],
+)  # fmt: skip
+def test_fractions_abbreviations_and_decimal_commas(words, metres):
+    """Each by hand: a fraction of the unit, the unit's abbreviation, a decimal comma."""
+    assert quantities.amount(words) == pytest.approx(metres, rel=1e-3)
+
+
+@pytest.mark.parametrize(
+    ("words", "metres"),
+    [("5-6 cm higher", 0.055), ("5 to 6 cm", 0.055), ("two or three centimetres", 0.025),
+     ("about 2 or 3 mm", 0.0025), ("a centimetre or two lower", 0.015)],
+)  # fmt: skip
+def test_a_range_is_its_middle(words, metres):
+    assert [a.metres for a in quantities.amounts(words)] == pytest.approx([metres], rel=1e-3)
+
+
 def test_what_is_no_length_is_no_amount():
     for words in ("in 5 seconds", "50% more", "cut one slice", "put it on the left one in the middle"):
         assert quantities.amount(words) is None, words
@@ -183,3 +205,44 @@ def test_the_offline_backend_answers_through_the_llm_protocol(reasoner, scenes):
     assert set(json.loads(backend.complete(messages))) == {"intent", "context", "augmentation", "objective"}
     with pytest.raises(BackendError, match="could not ground"):
         backend.complete([{"role": "user", "content": "[plate_wiping] sing me a song"}])
+
+
+def test_toward_the_person_moves_a_carried_object_toward_the_person(reasoner, scenes):
+    """Deixis in a carry task: the bowl and the pot move toward (or away from) where the person stands,
+    which is -x from both (the scene's ``person`` keypoint); "set it down" is not a direction."""
+    for task, point in (("bowl_shelve", "bowl.center"), ("pot_place", "pot.center")):
+        scene = scenes(task)
+        assert scene.keypoints["person"][0] < scene.held_start(point)[0]
+        near = [t for t in reasoner.reason("shift it toward me", scene).objective.terms if t.kind == "offset"]
+        assert [(t.point, t.direction) for t in near] == [(point, "backward")]
+        far = reasoner.reason("set it down further away from me", scene).objective.terms
+        assert [t.direction for t in far if t.kind == "offset"] == ["forward"]
+
+
+def test_each_part_of_a_request_keeps_its_own_direction_and_amount(reasoner, scenes):
+    bowl = scenes("bowl_shelve")
+    keys = _keys(reasoner.reason("carry it higher and put it further left", bowl))
+    assert ("pass_above", "height") in keys and ("offset", "left") in keys
+    two = reasoner.reason("lift it 3 cm and move it 2 cm left", bowl).objective.terms
+    offsets = {t.direction: t.distance for t in two if t.kind == "offset"}
+    assert offsets == pytest.approx({"up": 0.03, "left": 0.02})
+
+
+def test_other_words_for_things_and_sizes_reach_the_concepts(reasoner, scenes):
+    """Synonyms and size words from ordinary English: the hob is the burner, a huge wok is a big pan."""
+    assert ("reach", "burner.right.space") in _keys(reasoner.reason("use the other hob", scenes("pot_place")))
+    assert ("coverage", "pan.surface") in _keys(reasoner.reason("this is a huge wok, reach the whole thing",
+                                                                 scenes("stir_fry", "big_pan")))  # fmt: skip
+    # a size word is a size only before a thing: "a little higher" stays a small lift
+    assert ("offset", "up") in _keys(reasoner.reason("hold the pan a little higher", scenes("stir_fry")))
+
+
+def test_a_negated_side_is_the_other_side_and_leave_alone_is_a_negation(reasoner, scenes):
+    pot = scenes("pot_place")
+    assert ("reach", "burner.right.space") in _keys(reasoner.reason("not the left ring", pot))
+    flipped = negation.apply(normalise("never on the left burner"))
+    assert "right burner" in flipped.text
+    at = flipped.text.index("right")
+    assert not negation.negated(flipped.scopes, at) and negation.negated(flipped.scopes, flipped.text.index("on"))
+    plate = scenes("plate_wiping", "right_half")
+    assert ("coverage", "plate.surface.right") in _keys(reasoner.reason("leave the left half alone", plate))

@@ -15,8 +15,10 @@ from dataclasses import dataclass
 CUES = (
     "don't", "dont", "do not", "never", "not", "no", "avoid", "without", "except", "anywhere but", "anything but",
     "other than", "rather than", "instead of", "stay off", "keep off", "keep out of", "stay out of", "stay away from",
-    "keep away from", "nothing on", "leave out",
+    "keep away from", "nothing on", "leave out", "skip", "ignore", "apart from", "stay clear of", "keep clear of",
+    "steer clear of", "mustn't", "shouldn't", "can't", "cannot", "won't", "no need to",
 )  # fmt: skip
+LEAVE_ALONE = re.compile(r"\bleave\b(?=(?:\s+[\w']+){1,6}\s+alone\b)")  # "leave the left half alone": a cue
 CUE = re.compile(r"\b(?:" + "|".join(re.escape(c) for c in sorted(CUES, key=len, reverse=True)) + r")\b")
 END = re.compile(r"\b(?:but|instead|rather)\b")
 SIDES = {"left": "right", "right": "left", "near": "far", "far": "near", "front": "back", "back": "front"}
@@ -59,8 +61,9 @@ def apply(text: str) -> Negated:
         return ANTONYMS[m.group(1)]
 
     text = DEGREE.sub(degree, text)
+    text = LEAVE_ALONE.sub("avoid", text)
     spans = scopes(text)
-    pieces, last = [], 0
+    pieces, last, holes = [], 0, []
     for m in re.finditer(r"\b(" + "|".join(SIDES) + r")\b", text):
         side = m.group(1)
         if not negated(spans, m.start()):
@@ -69,7 +72,16 @@ def apply(text: str) -> Negated:
         if side == "back" and not re.search(r"\b(?:the|to|toward|towards)\s+$", text[: m.start()]):
             continue
         pieces += [text[last : m.start()], SIDES[side]]
+        at = sum(len(x) for x in pieces) - len(SIDES[side])
+        holes.append((at, at + len(SIDES[side])))
         last = m.end()
         flipped.append(f"not {side} -> {SIDES[side]}")
     rewritten = "".join([*pieces, text[last:]])
-    return Negated(rewritten, tuple(scopes(rewritten)), tuple(flipped))
+    # a flipped side says what is wanted ("not the left burner" -> the right burner): outside the scope
+    spans = []
+    for a, b in scopes(rewritten):
+        for h0, h1 in sorted(h for h in holes if a <= h[0] < b):
+            spans.append((a, h0))
+            a = h1
+        spans.append((a, b))
+    return Negated(rewritten, tuple((a, b) for a, b in spans if b > a), tuple(flipped))

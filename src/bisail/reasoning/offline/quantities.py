@@ -13,14 +13,21 @@ import re
 from dataclasses import dataclass
 from functools import cache
 
-VAGUE = {"a few": "3", "a couple of": "2", "a couple": "2", "several": "3", "a pair of": "2"}
+VAGUE = {"a few": "3", "a couple of": "2", "a couple": "2", "several": "3", "a pair of": "2", "a dozen": "12"}
 NUMBER_WORDS = set(
     "zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen fifteen sixteen "
     "seventeen eighteen nineteen twenty thirty forty fifty sixty seventy eighty ninety hundred".split()
 )
-FRACTIONS = {"half a": "0.5", "half an": "0.5", "a half": "0.5", "a quarter of an": "0.25", "a quarter of a": "0.25",
-             "quarter of an": "0.25", "quarter of a": "0.25"}  # fmt: skip
-ARTICLE_UNIT = re.compile(r"\b(?:an?|one)\s+(inch|centimet(?:re|er)|millimet(?:re|er)|met(?:re|er)|foot)\b")
+# a length unit as people write it (words, plurals, abbreviations); "in" only where the text says it is one
+UNIT = r"(?:millimet(?:re|er)s?|centimet(?:re|er)s?|met(?:re|er)s?|inch(?:es)?|foot|feet|mms?|cms?|ft|m)"
+FRACTION_WORDS = {"half": 0.5, "quarter": 0.25, "third": 1 / 3, "tenth": 0.1}
+SEVERAL_PARTS = {"three quarters": "0.75", "three quarter": "0.75", "two thirds": "0.667"}  # "... of an inch"
+UNICODE_FRACTIONS = {"½": " 1/2", "¼": " 1/4", "¾": " 3/4", "⅓": " 1/3", "⅔": " 2/3", "⅛": " 1/8"}
+ABBREVIATIONS = ((r"\bmms\b", "mm"), (r"\bcms\b", "cm"), (r"(\d)\s*(?:in\.|\"|″|inches|inch)", r"\1 inch"),
+                 (r"(\d)\s*in\b(?=\s*(?:$|[,.;!?]|higher|lower|up|down|left|right|further|farther|more|less|closer"
+                  r"|back|forward|toward|towards|away|over|across|deeper|thinner|thicker|to the|from|or|and))",
+                  r"\1 inch"))  # fmt: skip
+_NUM = r"\d+(?:\.\d+)?"
 MAX_DISTANCE = 1.0  # metres: an Offset term's bound
 
 
@@ -71,14 +78,48 @@ def spell_numbers(text: str) -> str:
     return " ".join(out).strip()
 
 
+def normalise(text: str) -> str:
+    """The text with every stated length as ``<number> <unit>``, which quantulum3 reads: number words as
+    digits, fractions ("an inch and a half", "a quarter inch", "2 1/2 cm", "three quarters of an inch",
+    "½"), ranges as their middle ("5-6 cm", "two or three millimetres", "a centimetre or two"), a decimal
+    comma ("1,5 cm"), abbreviations ("3 cms", "4 in.") and vague counts ("a few", "a dozen")."""
+    text = " " + text.lower() + " "
+    for char, value in UNICODE_FRACTIONS.items():
+        text = text.replace(char, value)
+    text = re.sub(r"(?<=[a-z])-(?=[a-z])", " ", text)  # "twenty-five", "quarter-inch", "eight-centimetre"
+    text = re.sub(r"(\d),(\d{1,2})(?=\s*[a-z\"″])", r"\1.\2", text)  # a decimal comma before a unit
+    for pattern, repl in ABBREVIATIONS:
+        text = re.sub(pattern, repl, text)
+    text = re.sub(rf"\b(?:an?|one)\s+({UNIT})\s+or\s+(?:two|2)\b", r"1.5 \1", text)  # "a centimetre or two"
+    for phrase, value in {**VAGUE, **SEVERAL_PARTS}.items():
+        text = re.sub(rf"\b{phrase}\b", value, text)
+    text = spell_numbers(text)
+    text = re.sub(rf"\b({_NUM})\s+of\s+an?\s+({UNIT})\b", r"\1 \2", text)  # "0.75 of an inch"
+    fraction = "|".join(sorted(FRACTION_WORDS, key=len, reverse=True))
+    # "(2 and) (a) quarter (of) (an) inch", "half a centimetre"
+    text = re.sub(rf"\b(?:({_NUM})\s+and\s+)?(?:an?\s+|one\s+)?({fraction})\s+(?:of\s+)?(?:an?\s+)?({UNIT})\b",
+                  lambda m: f"{float(m.group(1) or 0) + FRACTION_WORDS[m.group(2)]:g} {m.group(3)}", text)  # fmt: skip
+    text = re.sub(rf"\b(?:an?|one)\s+({UNIT})\b", r"1 \1", text)  # "an inch", "a cm"
+    # "1 inch and a half", "2 inches and a quarter"
+    text = re.sub(rf"\b({_NUM})\s+({UNIT})\s+and\s+an?\s+({fraction})\b",
+                  lambda m: f"{float(m.group(1)) + FRACTION_WORDS[m.group(3)]:g} {m.group(2)}", text)  # fmt: skip
+    text = re.sub(
+        rf"\b({_NUM})\s+and\s+an?\s+({fraction})\b",
+        lambda m: f"{float(m.group(1)) + FRACTION_WORDS[m.group(2)]:g}",
+        text,
+    )  # "two and a half (cm)"
+    text = re.sub(r"\b(\d+)\s+(\d+)/(\d+)\b", lambda m: f"{int(m.group(1)) + int(m.group(2)) / int(m.group(3)):g}",
+                  text)  # "2 1/2"  # fmt: skip
+    text = re.sub(r"(?<![\d.])(\d+)/(\d+)\b", lambda m: f"{int(m.group(1)) / int(m.group(2)):g}", text)
+    # a range says its middle: "5-6 cm", "5 to 6 cm", "2 or 3 mm"
+    text = re.sub(rf"\b({_NUM})\s*(?:-|–|to|or)\s*({_NUM})\s*({UNIT})\b",
+                  lambda m: f"{(float(m.group(1)) + float(m.group(2))) / 2:g} {m.group(3)}", text)  # fmt: skip
+    return text
+
+
 def amounts(text: str) -> list[Amount]:
     """The lengths ``text`` states, in the order said."""
-    text = " " + text.lower() + " "
-    for phrase, value in {**FRACTIONS, **VAGUE}.items():
-        text = re.sub(rf"\b{phrase}\b", value, text)
-    text = ARTICLE_UNIT.sub(r"1 \1", text)
-    text = spell_numbers(text)
-    text = re.sub(r"\b(\d+) and 0\.5\b", lambda m: f"{int(m.group(1)) + 0.5:g}", text)  # "two and a half"
+    text = normalise(text)
     if not re.search(r"\d", text):
         return []
     found = []

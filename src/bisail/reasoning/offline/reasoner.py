@@ -35,7 +35,11 @@ STOP = set(
     "one now".split()
 )
 RETURN = re.compile(r"\b(?:bring|pull|draw|take)\b(?:\s+\w+){0,3}?\s+back\b(?!\s+(?:of|half|side|part|edge))")
+# "set it down", "put the pot down": setting down, not a direction (a stated "lower" still is one)
+SET_DOWN = re.compile(r"\b((?:set|put|lay|place|settle)(?:\s+(?:it|them|this|that|the\s+\w+))?)\s+down\b")
 OPPOSITE = {"left": "right", "right": "left", "near": "far", "far": "near"}
+PARTS = re.compile(r"\b(?:and also|and then|and|also|then|plus|as well as)\b|[,;]")  # the parts of one request
+OWN = "_own_amount"  # an offset that carries its own part's amount (not the request's first one)
 ROLE_SWAP_NOTE = (
     "the hands' roles would swap, which modulation cannot do online (each hand keeps its grasp): "
     "re-grasp, or record a demonstration with the roles swapped"
@@ -67,6 +71,9 @@ class Clause:
     amounts: list[float] = field(default_factory=list)
     mover: coordination.Mover = None
     notes: list[str] = field(default_factory=list)
+    # the clause as said, before other words for things and sizes became the concepts' words (``text``)
+    plain: str = ""
+    plain_scopes: tuple[tuple[int, int], ...] = ()
 
 
 class OfflineReasoner:
@@ -86,6 +93,29 @@ class OfflineReasoner:
             )
         return tasks[scene.task]
 
+    @staticmethod
+    def _joined_scopes(parts: list[tuple[str, tuple[tuple[int, int], ...]]]) -> list[tuple[int, int]]:
+        """The clauses' negation scopes in their normalised join."""
+        out, offset = [], 1
+        for text, spans in parts:
+            out += [(a - 1 + offset, b - 1 + offset) for a, b in spans]
+            offset += len(text.strip()) + 1
+        return out
+
+    def _canonical(self, text: str) -> str:
+        """``text`` with other words for the scene's things and sizes replaced by the words the concepts
+        use ("this huge wok" -> "this big pan"), longest first."""
+        synonyms = self.data["synonyms"]
+        pairs = [(w, name) for name, words in synonyms.items() for w in words if w != name]
+        for word, name in sorted(pairs, key=lambda p: -len(p[0])):
+            if has(text, word):
+                text = re.sub(rf"\b{re.escape(word)}\b", name, text)
+        things = "|".join(sorted({re.escape(n) for n in synonyms}, key=len, reverse=True))
+        for size, words in self.data["general"].get("sizes", {}).items():  # a size only before a thing's name
+            alts = "|".join(re.escape(w) for w in sorted(words, key=len, reverse=True))
+            text = re.sub(rf"\b(?:{alts})\b(?=\s+(?:[a-z']+\s+)?(?:{things})\b)", size, text)
+        return text
+
     def _names(self, name: str) -> list[str]:
         """Words that refer to scene object ``name``: its own words and the lexicon's synonyms."""
         words = [name.replace(".", " ").replace("_", " "), name.split(".")[0]]
@@ -99,12 +129,15 @@ class OfflineReasoner:
         origin = self._work_point(scene, task)
         r = coordination.roles(scene, task, self.data["synonyms"])
         out = []
-        for raw in utterance.clauses:
+        for words in utterance.clauses:
+            raw = self._canonical(words)  # "the other hob" -> "the other burner", "a huge wok" -> "a big pan"
             text, said = deixis.resolve(raw, scene, origin)
             neg = negation.apply(text)
+            # the words as said, for a concept whose phrase uses one of the other words ("the higher board")
+            plain = negation.apply(deixis.resolve(words, scene, origin)[0]) if raw != words else neg
             clause = Clause(neg.text, negation.apply(raw).text, neg.scopes,
                             [a.metres for a in quantities.amounts(neg.text)], coordination.mover(neg.text, r),
-                            [*said, *neg.flipped])  # fmt: skip
+                            [*said, *neg.flipped], plain.text, plain.scopes)  # fmt: skip
             out.append(clause)
         return out
 
@@ -205,6 +238,7 @@ class OfflineReasoner:
         m = RETURN.search(text)
         if m is not None:
             return "backward", m.group(0).strip()
+        text = SET_DOWN.sub(r"\1", text)
         hits = []
         for direction, words in self.data["general"]["directions"].items():
             for w in words:
@@ -220,12 +254,9 @@ class OfflineReasoner:
         """The tool's terms from the clauses that do not move the held object: concepts, obstacles,
         sides, a plain direction (lexicon first, then the embedding layer)."""
         text = normalise(" ".join(c.text for c in clauses))
-        scopes = []
-        offset = 1
-        for c in clauses:  # the clauses' negation scopes, in the joined text
-            inner = c.text.strip()
-            scopes += [(a - 1 + offset, b - 1 + offset) for a, b in c.scopes]
-            offset += len(inner) + 1
+        scopes = self._joined_scopes([(c.text, c.scopes) for c in clauses])
+        as_said = normalise(" ".join(c.plain for c in clauses))
+        as_said_scopes = self._joined_scopes([(c.plain, c.plain_scopes) for c in clauses])
         general = self.data["general"]
         terms: list[dict[str, Any]] = []
         understood: list[str] = []
@@ -237,7 +268,8 @@ class OfflineReasoner:
         exclusive, ruled_out = False, False
         before_deixis = normalise(" ".join(c.said for c in clauses))
         for concept in task.get("concepts", []):
-            hit = self._concept_hit(text, concept, scopes) or self._concept_hit(before_deixis, concept, [])
+            hit = (self._concept_hit(text, concept, scopes) or self._concept_hit(before_deixis, concept, [])
+                   or (self._concept_hit(as_said, concept, as_said_scopes) if as_said != text else None))  # fmt: skip
             if hit is None or any(has(text, p) for p in concept.get("unless", [])):
                 continue
             if hit == "negated":
@@ -330,15 +362,59 @@ class OfflineReasoner:
                 said.append(concept["means"])
                 keep_goal &= not concept.get("goal", False)
                 break
+        terms += self._further_directions(clauses, terms, task, scene, nominal, understood, said)
         if ruled_out and not terms:
             terms += task.get("nominal", [])
             said.append("the ruled-out place leaves the task's own goal")
             understood.append("ruled out")
             keep_goal = False
-        if stated is not None and terms:  # "3 cm to the left": a stated amount sets every offset's distance
-            terms = [{**t, "distance": stated} if t.get("kind") == "offset" else t for t in terms]
+        if stated is not None and terms:  # "3 cm to the left": a stated amount sets every offset's distance,
+            # the amount of the part that says the offset's direction where parts state their own
+            terms = [{**t, "distance": self._amount_for(clauses, t["direction"], stated)}
+                     if t.get("kind") == "offset" and OWN not in t else t for t in terms]  # fmt: skip
             understood.append(f"{stated * 100:g} cm")
-        return terms, understood, said, keep_goal
+        return [{k: v for k, v in t.items() if k != OWN} for t in terms], understood, said, keep_goal
+
+    def _parts(self, clauses: list[Clause]) -> list[str]:
+        """The parts of a request: its clauses, each split again at "and", "also", "then", commas."""
+        return [normalise(p) for c in clauses for p in PARTS.split(c.text) if p.strip()]
+
+    def _amount_for(self, clauses: list[Clause], direction: str, stated: float) -> float:
+        """The amount stated in the part that says ``direction`` ("lift it 3 cm and 2 cm to the left"),
+        else ``stated`` (the request's first)."""
+        for part in self._parts(clauses):
+            found = quantities.amounts(part)
+            if found and self._direction(part)[0] == direction:
+                return found[0].metres
+        return stated
+
+    def _further_directions(self, clauses: list[Clause], terms: list[dict[str, Any]], task: dict[str, Any],
+                            scene: Scene, nominal: list[str] | None, understood: list[str],
+                            said: list[str]) -> list[dict[str, Any]]:  # fmt: skip
+        """A request of several parts ("carry it higher and a bit more to the right"): a part that no
+        concept, obstacle or side explains but that says a plain direction adds that offset, by its own
+        amount (or the default), when the rest of the request was grounded."""
+        parts = self._parts(clauses)
+        if len(parts) < 2 or not terms:
+            return []
+        general, out = self.data["general"], []
+        have = {t.get("direction") for t in terms if t.get("kind") == "offset"}
+        for part in parts:
+            if any(self._concept_hit(part, c, []) is not None for c in task.get("concepts", [])):
+                continue
+            if self._news(part, scene, nominal) or any(has(part, w) for w in general["side_nouns"]):
+                continue
+            direction, word = self._direction(part)
+            if direction is None or direction in have:
+                continue
+            found = quantities.amounts(part)
+            distance = found[0].metres if found else general["default_distance"]
+            have.add(direction)
+            out.append({"kind": "offset", "point": task["point"], "direction": direction, "distance": distance,
+                        "when": task.get("offset_when", "end"), "weight": 2.0, OWN: True})  # fmt: skip
+            understood.append(word)
+            said.append(f"also move {distance * 100:.3g} cm {direction}")
+        return out
 
     def _concept_hit(self, text: str, concept: dict[str, Any], scopes: list[tuple[int, int]]) -> str | None:
         """The concept's phrase the words say, "negated" when a goal concept ("the top shelf") is said

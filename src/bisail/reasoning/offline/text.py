@@ -49,7 +49,7 @@ class Utterance:
 
 def normalise(text: str) -> str:
     text = unicodedata.normalize("NFKC", text).lower().replace("’", "'")
-    text = re.sub(r"[^a-z0-9.' ]+", " ", text)
+    text = re.sub(r"[^a-z0-9._' ]+", " ", text)
     return " " + re.sub(r"\s+", " ", text).strip() + " "
 
 
