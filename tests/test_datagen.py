@@ -195,31 +195,44 @@ def test_stats_of_a_dataset(small_dataset, tmp_path):
     assert plot_dataset(samples, "test", tmp_path / "s.png").stat().st_size > 10_000
 
 
-def test_cli_datagen_bad_input(small_dataset, tmp_path):
-    from clitools import assert_one_line_error, run_cli
+def test_cli_datagen_bad_input(small_dataset, tmp_path, capsys):
+    from clitools import assert_one_line_error, run_main
 
     assert_one_line_error(
-        run_cli("datagen", "run", "--robot", "r2d2", "--motions", "10", "--out", str(tmp_path / "x.zarr")),
+        run_main(capsys, "datagen", "run", "--robot", "r2d2", "--motions", "10", "--out", str(tmp_path / "x.zarr")),
         "unknown embodiment 'r2d2'",
     )
     blocker = tmp_path / "file"
     blocker.write_text("not a directory")
     assert_one_line_error(
-        run_cli("datagen", "run", "--robot", "aloha", "--motions", "10", "--out", str(blocker / "x.zarr")),
+        run_main(capsys, "datagen", "run", "--robot", "aloha", "--motions", "10", "--out", str(blocker / "x.zarr")),
         "is a file, not a folder",
     )
     before = sorted(p.name for p in small_dataset.rglob("*"))
     assert_one_line_error(
-        run_cli("datagen", "run", "--robot", "aloha", "--motions", "120", "--out", str(small_dataset)),
+        run_main(capsys, "datagen", "run", "--robot", "aloha", "--motions", "120", "--out", str(small_dataset)),
         "already exists",
         "--resume",
     )
     assert_one_line_error(
-        run_cli("datagen", "run", "--robot", "dual_panda", "--motions", "120", "--resume", "--out", str(small_dataset)),
+        run_main(
+            capsys,
+            "datagen",
+            "run",
+            "--robot",
+            "dual_panda",
+            "--motions",
+            "120",
+            "--resume",
+            "--out",
+            str(small_dataset),
+        ),
         "'aloha', not 'dual_panda'",
         "nothing was changed",
     )
     assert sorted(p.name for p in small_dataset.rglob("*")) == before  # nothing overwritten
     assert_one_line_error(
-        run_cli("datagen", "stats", str(tmp_path / "missing.zarr")), "missing.zarr", "not a bisail motion dataset"
+        run_main(capsys, "datagen", "stats", str(tmp_path / "missing.zarr")),
+        "missing.zarr",
+        "not a bisail motion dataset",
     )

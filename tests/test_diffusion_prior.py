@@ -130,16 +130,18 @@ def test_corrupt_or_foreign_checkpoints_are_refused(trained, tmp_path):
         MotionPrior.load(tmp_path / "nothing")
 
 
-def test_cli_train_and_sample_errors(tmp_path):
-    from clitools import assert_one_line_error, run_cli
+def test_cli_train_and_sample_errors(tmp_path, capsys):
+    from clitools import assert_one_line_error, run_main
 
     assert_one_line_error(
-        run_cli("train", "prior", "--data", str(tmp_path / "none.zarr"), "--out", str(tmp_path / "p")),
+        run_main(capsys, "train", "prior", "--data", str(tmp_path / "none.zarr"), "--out", str(tmp_path / "p")),
         "none.zarr",
         "not a bisail motion dataset",
     )
     assert_one_line_error(
-        run_cli("prior", "sample", "--checkpoint", str(tmp_path / "nothing")), "nothing", "expected a checkpoint folder"
+        run_main(capsys, "prior", "sample", "--checkpoint", str(tmp_path / "nothing")),
+        "nothing",
+        "expected a checkpoint folder",
     )
 
 

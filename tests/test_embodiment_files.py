@@ -10,7 +10,7 @@ import pytest
 from bisail.core import EmbodimentError
 from bisail.embodiment import DualArm, load_spec
 from bisail.embodiment.describe import base_poses
-from clitools import assert_one_line_error, run_cli
+from clitools import assert_one_line_error, run_cli, run_main
 
 PANDA_URDF = Path(pybullet_data.getDataPath()) / "franka_panda" / "panda.urdf"
 
@@ -83,11 +83,11 @@ def test_cli_unknown_embodiment():
     assert_one_line_error(run_cli("robot", "info", "r2d2"), "unknown embodiment 'r2d2'", "aloha", "dual_panda")
 
 
-def test_cli_missing_file(tmp_path):
-    assert_one_line_error(run_cli("robot", "info", str(tmp_path / "nope.yaml")), "nope.yaml", "not found")
+def test_cli_missing_file(tmp_path, capsys):
+    assert_one_line_error(run_main(capsys, "robot", "info", str(tmp_path / "nope.yaml")), "nope.yaml", "not found")
 
 
-def test_cli_urdf_with_broken_joint(tmp_path):
+def test_cli_urdf_with_broken_joint(tmp_path, capsys):
     text = PANDA_URDF.read_text().replace('<parent link="panda_link3"/>', '<parent link="panda_link_missing"/>')
     assert "panda_link_missing" in text
     broken = tmp_path / "broken.urdf"
@@ -95,13 +95,13 @@ def test_cli_urdf_with_broken_joint(tmp_path):
     desc = _panda_description(broken)
     (tmp_path / "broken.json").write_text(json.dumps(desc))
     assert_one_line_error(
-        run_cli("robot", "info", str(tmp_path / "broken.json")), "broken.urdf", "MuJoCo could not load"
+        run_main(capsys, "robot", "info", str(tmp_path / "broken.json")), "broken.urdf", "MuJoCo could not load"
     )
 
 
-def test_cli_malformed_yaml(tmp_path):
+def test_cli_malformed_yaml(tmp_path, capsys):
     (tmp_path / "bad.yaml").write_text("name: [unclosed\n")
-    assert_one_line_error(run_cli("robot", "info", str(tmp_path / "bad.yaml")), "bad.yaml", "not valid YAML")
+    assert_one_line_error(run_main(capsys, "robot", "info", str(tmp_path / "bad.yaml")), "bad.yaml", "not valid YAML")
 
 
 def test_cli_info_json_and_render(tmp_path):

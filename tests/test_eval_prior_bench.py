@@ -19,7 +19,7 @@ from bisail.eval.motion_encoder import (
 )
 from bisail.eval.prior_plots import pca_project, plot_prior
 from bisail.eval.prior_variants import Budget, Variant, run_variant
-from clitools import assert_one_line_error, run_cli
+from clitools import assert_one_line_error, run_main
 
 
 def test_frechet_distance_hand_checked():
@@ -128,6 +128,8 @@ def test_plot_prior_writes_a_png(tmp_path):
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
-def test_bench_prior_without_a_dataset_is_one_line(tmp_path):
-    result = run_cli("bench", "prior", "--quick", "--data", str(tmp_path / "none.zarr"), "--work", str(tmp_path))
+def test_bench_prior_without_a_dataset_is_one_line(tmp_path, capsys):
+    result = run_main(
+        capsys, "bench", "prior", "--quick", "--data", str(tmp_path / "none.zarr"), "--work", str(tmp_path)
+    )
     assert_one_line_error(result, "none.zarr: no such dataset")

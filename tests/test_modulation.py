@@ -333,8 +333,8 @@ def test_the_bench_cache_key_changes_with_the_tracker_and_the_config(bowl, monke
     assert setup.key() != key  # units executed by another tracker are not reused
 
 
-def test_the_adapt_command_reports_and_writes_its_files(tmp_path):
-    from clitools import assert_one_line_error, run_cli
+def test_the_adapt_command_reports_and_writes_its_files(tmp_path, capsys):
+    from clitools import assert_one_line_error, run_cli, run_main
 
     out = tmp_path / "result"
     proc = run_cli("adapt", "--task", "bowl_shelve", "--variation", "lamp_above", "--no-video", "--out", str(out))
@@ -344,13 +344,13 @@ def test_the_adapt_command_reports_and_writes_its_files(tmp_path):
 
     report = json.loads((out / "report.json").read_text())
     assert len(report["motion"]) == 16 and (out / "population.png").stat().st_size > 10_000
-    assert_one_line_error(run_cli("adapt", "--task", "bowl_shelve", "--objective", str(tmp_path / "no.json")),
+    assert_one_line_error(run_main(capsys, "adapt", "--task", "bowl_shelve", "--objective", str(tmp_path / "no.json")),
                           "no.json", "not found")  # fmt: skip
     bad = tmp_path / "bad.json"
     bad.write_text('{"coordination": "sym", "terms": [{"kind": "teleport"}]}')
-    assert_one_line_error(run_cli("adapt", "--task", "bowl_shelve", "--objective", str(bad)), "terms.0")
-    assert_one_line_error(run_cli("adapt", "--task", "bowl_shelve", "--variation", "lamp_above", "--set", "mu=99"),
-                          "mu must be in")  # fmt: skip
+    assert_one_line_error(run_main(capsys, "adapt", "--task", "bowl_shelve", "--objective", str(bad)), "terms.0")
+    mu = run_main(capsys, "adapt", "--task", "bowl_shelve", "--variation", "lamp_above", "--set", "mu=99")
+    assert_one_line_error(mu, "mu must be in")
 
 
 def test_execution_refuses_a_motion_with_degenerate_rotations(bowl):

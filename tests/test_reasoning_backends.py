@@ -305,7 +305,7 @@ def test_esa_cot_messages_and_the_llm_rows_of_table_one(monkeypatch):
     assert Unreachable.calls == 1
 
 
-def test_review_regressions_truncated_replies_units_schema_and_markup(tmp_path, monkeypatch):
+def test_review_regressions_truncated_replies_units_schema_and_markup(tmp_path, monkeypatch, capsys):
     import bisail.reasoning.reply as reply
     from bisail.reasoning.esa_cot import answer_schema
     from bisail.reasoning.offline import _amount
@@ -329,9 +329,9 @@ def test_review_regressions_truncated_replies_units_schema_and_markup(tmp_path, 
     import jsonschema
 
     jsonschema.validate(GOOD, schema)
-    from clitools import run_cli
+    from clitools import run_main
 
-    proc = run_cli("reason", "--task", "bowl_shelve", "--feedback", "a bit higher [/b] please [bold]x")
+    proc = run_main(capsys, "reason", "--task", "bowl_shelve", "--feedback", "a bit higher [/b] please [bold]x")
     assert proc.returncode == 0 and "Traceback" not in proc.stderr, proc.stderr
 
 
@@ -345,14 +345,14 @@ def test_the_openai_key_only_goes_to_openai(monkeypatch):
 
 
 def test_the_reason_command_against_a_failing_endpoint_falls_back_or_fails_as_asked(monkeypatch, capsys):
-    from clitools import assert_one_line_error, run_cli, run_main
+    from clitools import assert_one_line_error, run_main
 
     with Replay([(500, {"error": {"message": "down"}}, 0.0)] * 20) as server:
         monkeypatch.setenv("BISAIL_LLM_BASE_URL", server.url)
         monkeypatch.setenv("BISAIL_LLM_MODEL", "replay")
         monkeypatch.setenv("BISAIL_LLM_API_KEY", KEY)
         args = ("reason", "--task", "pot_place", "--feedback", "use the right burner", "--backend", "openai")
-        fell_back = run_cli(*args)
+        fell_back = run_main(capsys, *args)
         assert fell_back.returncode == 0, fell_back.stderr
         assert "falling back" in fell_back.stdout and "burner.right.space" in fell_back.stdout
         assert KEY not in fell_back.stdout + fell_back.stderr

@@ -205,21 +205,28 @@ def test_safety_config_refuses_nonsense():
             SafetyConfig(**bad)
 
 
-def test_cli_export_and_bench_errors_are_one_line(tmp_path):
-    from clitools import assert_one_line_error, run_cli
+def test_cli_export_and_bench_errors_are_one_line(tmp_path, capsys):
+    from clitools import assert_one_line_error, run_main
 
-    assert_one_line_error(run_cli("export", "--out", str(tmp_path / "t.txt")), "--out", ".json or .csv")
+    assert_one_line_error(run_main(capsys, "export", "--out", str(tmp_path / "t.txt")), "--out", ".json or .csv")
     blocker = tmp_path / "file"
     blocker.write_text("")
-    assert_one_line_error(run_cli("export", "--out", str(blocker / "t.json")), "--out", "not a folder")
-    assert_one_line_error(run_cli("bench", "safety", "--tasks", "juggling"), "--tasks", "juggling")
+    assert_one_line_error(run_main(capsys, "export", "--out", str(blocker / "t.json")), "--out", "not a folder")
+    assert_one_line_error(run_main(capsys, "bench", "safety", "--tasks", "juggling"), "--tasks", "juggling")
     assert_one_line_error(
-        run_cli(
-            "adapt", "--variation", "tall_bowl", "--export", str(tmp_path / "t.yaml"), "--out", str(tmp_path / "o")
+        run_main(
+            capsys,
+            "adapt",
+            "--variation",
+            "tall_bowl",
+            "--export",
+            str(tmp_path / "t.yaml"),
+            "--out",
+            str(tmp_path / "o"),
         ),
         "--export",
         ".json or .csv",
     )
-    ok = run_cli("export", "--task", "pot_place", "--variation", "tall_pot", "--out", str(tmp_path / "t.csv"))
+    ok = run_main(capsys, "export", "--task", "pot_place", "--variation", "tall_pot", "--out", str(tmp_path / "t.csv"))
     assert ok.returncode == 0, ok.stderr
     assert "safety: pass" in ok.stdout and (tmp_path / "t.csv").read_text().startswith("t [s],")

@@ -138,12 +138,16 @@ def test_unknown_task_and_variation_are_one_line_errors():
         get_task("bowl_shelve").scene(0, "higher_shelf")
 
 
-def test_task_cli_bad_input_is_one_line(tmp_path):
-    from clitools import assert_one_line_error, run_cli
+def test_task_cli_bad_input_is_one_line(tmp_path, capsys):
+    from clitools import assert_one_line_error, run_main
 
-    assert_one_line_error(run_cli("task", "show", "bowl_shelf", "--out", str(tmp_path / "x.png")), "unknown task")
-    assert_one_line_error(run_cli("task", "eval", "--policy", str(tmp_path), "--seeds", "1"), "name the task too")
-    missing = run_cli("task", "eval", "bowl_shelve", "--policy", str(tmp_path / "none"), "--seeds", "1",
+    assert_one_line_error(
+        run_main(capsys, "task", "show", "bowl_shelf", "--out", str(tmp_path / "x.png")), "unknown task"
+    )
+    assert_one_line_error(
+        run_main(capsys, "task", "eval", "--policy", str(tmp_path), "--seeds", "1"), "name the task too"
+    )
+    missing = run_main(capsys, "task", "eval", "bowl_shelve", "--policy", str(tmp_path / "none"), "--seeds", "1",
                       "--variation", "top_shelf", "--variation-seeds", "1")  # fmt: skip
     assert_one_line_error(missing, "none")
 
@@ -304,14 +308,14 @@ def test_adapt_and_bench_e2e_run_on_the_robot_named(tmp_path, capsys):
     assert len(err) == 1 and "aloha-prior" in err[0] and "'aloha'" in err[0]
 
 
-def test_the_task_commands_run_on_the_robot_named(tmp_path):
+def test_the_task_commands_run_on_the_robot_named(tmp_path, capsys):
     """--robot dual_panda evaluates the Panda layout (its scripted skill, the same success predicate as
     the test above measures in-process); an unknown robot and an ALOHA prior for a Panda task are one
     line each, before any work."""
-    from clitools import assert_one_line_error, run_cli
+    from clitools import assert_one_line_error, run_main
 
     out = tmp_path / "eval.json"
-    proc = run_cli("task", "eval", "plate_wiping", "--robot", "dual_panda", "--policy", "none", "--seeds", "2",
+    proc = run_main(capsys, "task", "eval", "plate_wiping", "--robot", "dual_panda", "--policy", "none", "--seeds", "2",
                    "--variation", "big_plate", "--variation-seeds", "1", "--json", str(out))  # fmt: skip
     assert proc.returncode == 0, proc.stderr
     task = get_task("plate_wiping", "dual_panda")
@@ -319,10 +323,12 @@ def test_the_task_commands_run_on_the_robot_named(tmp_path):
                                   task.scene(s)).ok[0]) for s in range(2)]  # fmt: skip
     row = json.loads(out.read_text())["rows"]["plate_wiping"]
     assert row["success"] == pytest.approx(np.mean(expected))  # a share of the seeds
-    assert_one_line_error(run_cli("task", "eval", "plate_wiping", "--robot", "tripod", "--seeds", "1"), "tripod")
+    assert_one_line_error(
+        run_main(capsys, "task", "eval", "plate_wiping", "--robot", "tripod", "--seeds", "1"), "tripod"
+    )
     aloha_prior = str(MODELS / "aloha-prior")
-    bad = run_cli("bench", "modulation", "--task", "plate_wiping", "--robot", "dual_panda", "--prior", aloha_prior,
-                  "--trials", "1", "--methods", "bmm", "--work", str(tmp_path / "w"))  # fmt: skip
+    bad = run_main(capsys, "bench", "modulation", "--task", "plate_wiping", "--robot", "dual_panda", "--prior",
+                   aloha_prior, "--trials", "1", "--methods", "bmm", "--work", str(tmp_path / "w"))  # fmt: skip
     assert_one_line_error(bad, "aloha-prior")
 
 
