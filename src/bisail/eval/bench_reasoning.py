@@ -29,9 +29,11 @@ from bisail.reasoning.rewards import reward
 
 HELDOUT = Path(__file__).parents[1] / "reasoning" / "data" / "heldout.yaml"
 PEOPLE = Path(__file__).parents[1] / "reasoning" / "data" / "heldout_people.yaml"
-# round 3, written blind (issue 14): scored once as it was first run, never tuned on; round 4
-# (heldout_people_r4.yaml) waits unscored for the reasoner's next round of work
+# rounds 3 and 4, written blind (issue 14): round 3 scored first with the reasoner of d5247a5 and not
+# tuned on item by item since; round 4 first scored in session 29, after that session's work; round 5
+# (heldout_people_r5.yaml) waits unscored for the reasoner's next round of work
 PEOPLE_R3 = PEOPLE.with_name("heldout_people_r3.yaml")
+PEOPLE_R4 = PEOPLE.with_name("heldout_people_r4.yaml")
 PATTERNS = ("held_object", "deixis", "negation", "amount", "vocabulary", "language", "multi_clause")
 AMOUNT_TOLERANCE = 0.3  # a stated amount is met when every offset along the annotated direction is within 30%
 
@@ -190,6 +192,8 @@ def bench_reasoning(
         rows["offline (held-out, people)"] = evaluate(people_items(), reasoner.reason, progress("held-out, people"))
         rows["offline (held-out, people, round 3)"] = evaluate(people_items(PEOPLE_R3), reasoner.reason,
                                                                progress("held-out, people, round 3"))  # fmt: skip
+        rows["offline (held-out, people, round 4)"] = evaluate(people_items(PEOPLE_R4), reasoner.reason,
+                                                               progress("held-out, people, round 4"))  # fmt: skip
     if variants and backend is None:
         raise ConfigError("bench reasoning: prompt variants need an LLM backend")
     for variant in variants:
