@@ -214,3 +214,26 @@ def test_talk_retries_while_the_reflection_fires_and_at_most_retries_times(setup
     assert all(r.retry_of == 0 and torch.equal(r.base, rounds[0].base) for r in rounds[1:])
     for before, after in itertools.pairwise(rounds):
         assert after.objective == before.reflection.objective
+
+
+def test_the_best_round_is_judged_by_what_the_robot_observes():
+    """Hand-built rounds: a success wins; else an executed round whose task held, the fewest unmet terms
+    and collisions first, the earliest on ties; a round that executed nothing only when none did. The intent predicate
+    (``outcome.intent``) is set against each choice and never decides it."""
+    from types import SimpleNamespace as NS
+
+    def rnd(executed, success=False, task=False, unmet=0, intent=False, hit=0):
+        if not executed:
+            return NS(reflection=None, outcome=None)
+        reflection = NS(success=success, unmet=["offset"] * unmet, hit=["cup"] * hit)
+        return NS(reflection=reflection, outcome=NS(task_success=task, intent=intent))
+
+    nothing, failed, won = rnd(False), rnd(True, intent=True), rnd(True, success=True, task=True)
+    done2, done1 = rnd(True, task=True, unmet=2, intent=True), rnd(True, task=True, unmet=1)
+    assert Session.best([failed, done2, won]) is won
+    assert Session.best([failed, done2, done1]) is done1
+    assert Session.best([done1, rnd(True, task=True, unmet=1)]) is done1  # the earliest of equals
+    assert Session.best([nothing, failed]) is failed and Session.best([nothing, rnd(False)]) is nothing
+    collided = rnd(True, task=True, hit=1, intent=True)  # a collision counts as an unmet term does
+    assert Session.best([collided, done2]) is collided and Session.best([collided, done1]) is collided
+    assert Session.best([rnd(True, task=True, unmet=1, hit=1), done1]) is done1

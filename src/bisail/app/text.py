@@ -104,5 +104,9 @@ def outcome_markdown(r: Round) -> str:
     if r.reflection is not None:
         ref = r.reflection
         verdict = "success" if ref.success else "not yet: " + escape(", ".join(ref.unmet) or "see rules")
-        lines += ["", f"reflection: {verdict}" + ("" if ref.success or not ref.fired else " — Try again refines it")]
+        lines += [
+            "",
+            f"reflection: {verdict}"
+            + ("" if ref.success or not ref.fired else " — Try again refines it or draws again"),
+        ]
     return "\n".join(lines)

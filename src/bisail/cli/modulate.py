@@ -101,7 +101,7 @@ def adapt_cmd(
     video: Annotated[bool, typer.Option(help="Render original vs adapted (headless MuJoCo).")] = True,
     overrides: SetOpt = None,
     export: Annotated[
-        Path | None, typer.Option(help="The last round's executed motion as a timed joint trajectory (.json, .csv).")
+        Path | None, typer.Option(help="The kept round's executed motion as a timed joint trajectory (.json, .csv).")
     ] = None,
     duration: DurationOpt = 12.0,
 ) -> None:
@@ -144,12 +144,16 @@ def adapt_cmd(
                 print_reasoning(r.reasoning, r.log)
             _print_round(r, title)
 
-        last = session.talk(feedback, retries, on_round=show)[-1]
-        verdict = last.reflection
+        rounds = session.talk(feedback, retries, on_round=show)
+        verdict = rounds[-1].reflection
         if verdict is None:
             console.print(f"stopping: nothing passed the safety gate, {retries} retries used")
         elif not verdict.success:
-            console.print("stopping: " + ("no rule applies" if not verdict.fired else f"{retries} retries used"))
+            console.print(f"stopping: {retries} retries used")
+        last = Session.best(rounds)  # what is reported, plotted and exported
+        if last is not rounds[-1]:
+            console.print(f"keeping round {last.index + 1}: the reflection judges it best (the task's outcome, "
+                          "then the fewest unmet terms)")  # fmt: skip
     else:
         assert goal is not None
         last = session.pursue(goal)
@@ -157,15 +161,15 @@ def adapt_cmd(
 
     out.mkdir(parents=True, exist_ok=True)
     history = session.history()
-    # the last round's entry at the top (as before the session), then what the whole run was
-    report = {**history["rounds"][-1], "task": task, "robot": robot, "variation": variation, "seed": seed,
+    # the kept round's entry at the top (as before the session), then what the whole run was
+    report = {**history["rounds"][last.index], "task": task, "robot": robot, "variation": variation, "seed": seed,
               "method": method, "feedback": feedback, "reasoning": session.rounds[0].steps, "config": config.to_dict(),
               "rounds": history["rounds"], "original": history["original"]}  # fmt: skip
     if last.executed is None:  # nothing executed: the report says why, no plot or video
         write_json(out / "report.json", report)
         console.print(f"wrote {out / 'report.json'}")
         if export is not None:
-            raise ConfigError(f"--export {export}: no motion of the last round passed the safety gate; nothing written")
+            raise ConfigError(f"--export {export}: no motion of any round passed the safety gate; nothing written")
         return
     if export is not None:
         console.print(f"wrote {_export(session, last, export, variation, feedback)}")

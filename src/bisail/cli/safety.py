@@ -140,7 +140,7 @@ def export_cmd(
         str | None, typer.Option(help="A variation: its scene, and its hand-made adapted skill.")
     ] = None,
     report: Annotated[
-        Path | None, typer.Option(help="A bisail adapt report.json: export the motion its last round executed.")
+        Path | None, typer.Option(help="A bisail adapt report.json: export the motion its kept round executed.")
     ] = None,
     seed: Annotated[int, typer.Option(min=0, max=MAX_SEED, help="Scene seed (with --report: the report's).")] = 0,
     duration: DurationOpt = 12.0,
@@ -164,9 +164,10 @@ def export_cmd(
         doc = read_data(report, "adapt report", fmt="json", max_bytes=CACHE_BYTES)
         try:
             task, variation, seed = str(doc["task"]), doc["variation"], int(doc["seed"])
-            executed = doc["rounds"][-1].get("executed_motion")
+            # the kept round's entry is the report's top level (reports before it: the last round)
+            executed = doc["executed_motion"] if "executed_motion" in doc else doc["rounds"][-1].get("executed_motion")
             if executed is None:
-                raise ConfigError(f"--report {report}: its last round executed no motion (none passed the safety gate)")
+                raise ConfigError(f"--report {report}: its round executed no motion (none passed the safety gate)")
             motion = torch.tensor([executed], dtype=torch.float32)
         except (KeyError, IndexError, TypeError, ValueError) as exc:
             raise ConfigError(f"--report {report}: not a bisail adapt report ({exc})") from None

@@ -8,8 +8,10 @@ demonstration ``feedback`` lists, which are used only where a variation has no h
 
 - ``bisail``: the session loop (``bisail.session.Session``) with the offline reasoner: ``talk(text,
   retries=2)`` — reason, modulate, safety gate, execute, reflect, and up to two more rounds on the
-  reflection's refined objective. Scored on the last round's executed motion (nothing executed: a
-  failure).
+  reflection's refined objective (or another draw where no rule refines it). Scored on the executed
+  motion of the round the reflection judges best (``Session.best``: a success, else the task done
+  with the fewest unmet terms, the earliest on ties; never the intent predicate); nothing executed in
+  any round: a failure.
 - ``dp``: the task policy unadapted (the session's original motion, executed).
 - ``idmp``: IDMP-style dual-arm DMPs fitted to that original motion, goal and via points from the
   Objective the reasoning produced in the session's first round (``bisail.eval.e2e_baselines``).
@@ -57,6 +59,7 @@ from bisail.eval.bench_modulation import weights_digest
 from bisail.eval.e2e_baselines import DMPConfig, NoiseSearchConfig, dsrl_motion, idmp_motion
 from bisail.modulation import ModulationConfig, coordination_error
 from bisail.reasoning.objective import Objective
+from bisail.reasoning.offline.lexicon import LEXICON
 from bisail.session import SafetyConfig, SafetyGate, Session
 from bisail.session.loop import unadapted_motion
 from bisail.tasks.base import KitchenTask
@@ -152,14 +155,16 @@ class E2ESetup:
         return [m for m in self.methods if m not in found or stale(m)]
 
     def key(self) -> str:
-        """A short hash of everything a unit's numbers depend on except the method list and phrasings."""
+        """A short hash of everything a unit's numbers depend on except the method list and phrasings
+        (version 2: the loop searches again where no rule refines, and is scored on its best round)."""
         policy = None if self.policy is None else [self.policy.meta, weights_digest(self.policy.network)]
         blob = json.dumps(
-            {"version": 1, "base": self.base.to_dict(), "tol": [self.pos_tol, self.rot_tol], "task": self.task.name,
+            {"version": 2, "base": self.base.to_dict(), "tol": [self.pos_tol, self.rot_tol], "task": self.task.name,
              "retries": self.retries, "dmp": asdict(self.dmp), "search": asdict(self.search),
              "safety": asdict(self.safety), "track": asdict(TRACK_IK),
              "prior": [self.prior.meta, weights_digest(self.prior.network)], "policy": policy,
-             "robot": self.task.placement()},  # a moved layout must not reuse old results
+             "robot": self.task.placement(),  # a moved layout must not reuse old results
+             "lexicon": hashlib.sha256(LEXICON.read_bytes()).hexdigest()[:16]},  # nor another reasoner's words
             sort_keys=True, default=str,
         )  # fmt: skip
         return hashlib.sha1(blob.encode()).hexdigest()[:10]
@@ -236,7 +241,7 @@ def _run_session(setup: E2ESetup, var: Any, scene: Any, original: torch.Tensor, 
     except BisailError as exc:  # the reasoning refuses the text: nothing is executed
         fail = {"ia": 0.0, "ta": 0.0, "cs": 0.0, "tsr": 0.0, "rounds": 0.0, "latency": float("nan"), "safe": 0.0}
         return {"objective": None, "refused": str(exc), "bisail": fail}
-    last = rounds[-1]
+    last = Session.best(rounds)  # the round the reflection judges best, as a front end would keep
     result: dict[str, Any] = {"rounds": float(len(rounds)), "latency": float(np.mean(np.diff(stamps))),
                               "safe": float(last.execution is not None), "executed": last.selection.source}  # fmt: skip
     if last.execution is None:

@@ -37,6 +37,7 @@ class Reflection:
     success: bool
     fired: list[str] = field(default_factory=list)
     unmet: list[str] = field(default_factory=list)
+    hit: list[str] = field(default_factory=list)  # the scene objects the execution collided with
 
 
 def reflect(
@@ -90,4 +91,4 @@ def reflect(
     if not success and not fired:
         why = [*(["the task failed"] if not task_ok else []), *([f"no rule for {', '.join(unmet)}"] if unmet else [])]
         fired.append(f"no refinement -> search again: {'; '.join(why)} (the same objective, another draw)")
-    return Reflection(Objective.model_validate(refined.model_dump()), success, fired, unmet)
+    return Reflection(Objective.model_validate(refined.model_dump()), success, fired, unmet, sorted(hit))

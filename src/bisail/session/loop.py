@@ -6,7 +6,7 @@ A round adapts the session's *current* motion: the task policy's (or the scripte
 motion at first, then the executed motion of the last accepted round (``accept``; ``undo`` steps back).
 ``retry()`` runs the last round again on the same motion with the objective its reflection refined, or
 its own when nothing was executed (``talk(text, retries)``: say, then retry until the reflection reports
-success or no rule applies);
+success, at most ``retries`` times; ``best`` names the round to keep);
 ``pursue(objective)`` runs a round on a given Objective (no reasoning). Each motion is executed beside
 the motion it adapts (``[executed, base]``), so outcome figures compare the two in one batch. The history
 (every round, what was accepted) is saved as JSON, atomically (``save``).
@@ -97,10 +97,11 @@ class Round:
 
     @property
     def done(self) -> bool:
-        """Nothing more to try for this request: the reflection says success or no rule applies. A round
-        that executed nothing is not done: another draw of the search may pass the gate."""
+        """Nothing more to try for this request: the reflection says success (every failure fires a rule,
+        "search again" where nothing else applies). A round that executed nothing is not done either:
+        another draw of the search may pass the gate."""
         r = self.reflection
-        return r is not None and (r.success or not r.fired)
+        return r is not None and r.success
 
     def to_dict(self) -> dict[str, Any]:
         """The round as JSON-able data (the report entry of ``bisail adapt``)."""
@@ -226,6 +227,23 @@ class Session:
             if rounds[-1].done or len(rounds) > retries:
                 return rounds
             rounds.append(self.retry())
+
+    @staticmethod
+    def best(rounds: list[Round]) -> Round:
+        """The round of a request the reflection judges best (what ``bisail adapt --feedback`` reports
+        and exports at the end of ``talk``, and the e2e bench scores): a success, else the executed
+        round whose task predicate held with the fewest unmet terms and collisions, the earliest on
+        ties; a round that executed nothing only when none did.
+        It reads what the robot observes (the task's outcome, the terms measured on the execution),
+        never the intent predicate."""
+
+        def judged(k: int) -> tuple[bool, bool, bool, int, int]:
+            r, out = rounds[k].reflection, rounds[k].outcome
+            if r is None or out is None:
+                return (False, False, False, 0, -k)
+            return (True, r.success, out.task_success, -len(r.unmet) - len(r.hit), -k)
+
+        return rounds[max(range(len(rounds)), key=judged)]
 
     def accept(self, index: int | None = None) -> Round:
         """Make round ``index`` (default: the last) the motion later rounds build on."""
