@@ -8,10 +8,13 @@ import json
 import numpy as np
 import pytest
 
+from bisail.eval.bench_reasoning import people_items
 from bisail.reasoning.dataset import term_key
 from bisail.reasoning.offline import OfflineBackend, OfflineReasoner, ReasoningError, deixis, negation, quantities
 from bisail.reasoning.offline.text import normalise, split_clauses, tokenise
-from bisail.tasks import get_task
+from bisail.tasks import TASKS, get_task
+
+TASK_NAMES = tuple(TASKS)
 
 INCH = 0.0254  # by definition (1959)
 
@@ -246,3 +249,40 @@ def test_a_negated_side_is_the_other_side_and_leave_alone_is_a_negation(reasoner
     assert not negation.negated(flipped.scopes, at) and negation.negated(flipped.scopes, flipped.text.index("on"))
     plate = scenes("plate_wiping", "right_half")
     assert ("coverage", "plate.surface.right") in _keys(reasoner.reason("leave the left half alone", plate))
+
+
+def test_amounts_reach_the_offsets_through_the_whole_reasoner(reasoner, scenes):
+    """The forms the normalisation and the clause split would break, through ``reason``: each offset
+    moves the amount said (by hand: 1/2 in = 1.27 cm, 2 1/2 cm, the middle of 5-6 cm, 1,5 cm, 4 in)."""
+    bowl = scenes("bowl_shelve")
+    for words, metres in (("lift it ½ inch higher", INCH / 2), ("raise it 2 1/2 cm", 0.025), ("5-6 cm higher", 0.055),
+                          ("lift it 1,5 cm higher", 0.015), ('raise it 4" higher', 4 * INCH),
+                          ("lift it two and a half centimetres higher", 0.025)):  # fmt: skip
+        ups = [t.distance for t in reasoner.reason(words, bowl).objective.terms if t.kind == "offset"]
+        assert ups == pytest.approx([metres], rel=1e-3), words
+    # a zero denominator or a 400-digit number is no amount, and no error
+    assert quantities.amount("1/0 cm") is None and quantities.amount("1" * 400 + " cm") is None
+
+
+def test_a_part_that_says_what_is_not_wanted_adds_no_offset(reasoner, scenes):
+    bowl, pot = scenes("bowl_shelve"), scenes("pot_place")
+    directions = [t.direction for t in reasoner.reason("put it higher, and not lower", bowl).objective.terms
+                  if t.kind == "offset"]  # fmt: skip
+    assert "down" not in directions
+    keys = _keys(reasoner.reason("the burner on the right, not the left", pot))
+    assert ("reach", "burner.right.space") in keys and not any(k[0] == "offset" for k in keys)
+    # a part joined without a verb is a part too ("and also more to the right")
+    assert ("offset", "right") in _keys(reasoner.reason("go a bit higher and also more to the right", bowl))
+
+
+def test_leave_alone_ends_its_scope():
+    flipped = negation.apply(normalise("leave the left half alone and go left"))
+    assert flipped.text.strip().endswith("go left") and "right half" in flipped.text
+
+
+def test_the_next_rounds_held_out_file_loads_unscored():
+    """Round 5 is kept for the next round of work: read (its names and patterns checked), never scored."""
+    from bisail.eval.bench_reasoning import PEOPLE
+
+    items = people_items(PEOPLE.with_name("heldout_people_r5.yaml"))
+    assert len(items) == 96 and {it.task for it in items} == set(TASK_NAMES)

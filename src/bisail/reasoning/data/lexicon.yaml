@@ -29,8 +29,9 @@ general:
     sym: [both hands together, with both hands]
     uncoord_bi: [each hand independently, both hands independently, each arm on its own]
   taken: [taken, occupied, already a, empty, free burner, in the way]
-  # sizes said in other words, read as the word the concepts use ("a huge wok" -> "big pan", with the
-  # synonyms below), for matching concepts only
+  # sizes said in other words before a thing's name, read as the word the concepts use ("a huge wok" ->
+  # "a big pan", with the synonyms below; the reasoner reads the request so rewritten, and matches the
+  # concepts on the words as said too); no verbs among the synonyms ("cover the pan" is no lid)
   sizes:
     big: [huge, giant, enormous, massive, oversized, jumbo]
     small: [little, tiny, mini, teeny, wee, dinky]
@@ -51,7 +52,7 @@ synonyms:
   pan: [pan, skillet, frying pan, wok]
   plate: [plate, dish, saucer, platter, tray]
   carrot: [carrot, vegetable]
-  sponge: [sponge, cloth, scrubber, rag, scourer, dishcloth, brush]
+  sponge: [sponge, cloth, scrubber, rag, scourer, dishcloth]
   spatula: [spatula, turner, spoon, flipper, fish slice]
   hood: [hood, extractor, vent, exhaust, cooker hood, range hood, extractor fan]
   faucet: [faucet, tap, spout]
@@ -59,11 +60,11 @@ synonyms:
   jar: [jar, spice jar, container, canister, spice pot, tin]
   carrot2: [other carrot, another carrot, second carrot, spare carrot, extra carrot]
   peeler: [peeler, potato peeler, vegetable peeler]
-  lid: [lid, cover]
+  lid: [lid]
   egg: [egg, yolk]
   tongs: [tongs]
   shaker: [shaker, salt, pepper, salt cellar, grinder]
-  sauce: [sauce, puddle, spill, drip, splash]
+  sauce: [sauce, puddle]
 tasks:
   bowl_shelve:
     context: both hands carry a bowl by its rim onto the lower board of a shelf (sym)

@@ -20,7 +20,7 @@ CUES = (
 )  # fmt: skip
 LEAVE_ALONE = re.compile(r"\bleave\b(?=(?:\s+[\w']+){1,6}\s+alone\b)")  # "leave the left half alone": a cue
 CUE = re.compile(r"\b(?:" + "|".join(re.escape(c) for c in sorted(CUES, key=len, reverse=True)) + r")\b")
-END = re.compile(r"\b(?:but|instead|rather)\b")
+END = re.compile(r"\b(?:but|instead|rather|alone)\b")  # "leave the left half alone" ends at "alone"
 SIDES = {"left": "right", "right": "left", "near": "far", "far": "near", "front": "back", "back": "front"}
 # "not so high": the degree word's opposite, as a comparative the direction step knows
 ANTONYMS = {

@@ -29,6 +29,7 @@ ABBREVIATIONS = ((r"\bmms\b", "mm"), (r"\bcms\b", "cm"), (r"(\d)\s*(?:in\.|\"|�
                   r"\1 inch"))  # fmt: skip
 _NUM = r"\d+(?:\.\d+)?"
 MAX_DISTANCE = 1.0  # metres: an Offset term's bound
+MAX_NUMBER_WORDS = 8  # a longer run of number words is read in pieces ("one one one ...")
 
 
 @dataclass(frozen=True)
@@ -61,7 +62,7 @@ def spell_numbers(text: str) -> str:
     words, out = text.split(" "), []
     run: list[str] = []
     for w in [*words, ""]:
-        if w in NUMBER_WORDS or (run and w == "and"):
+        if (w in NUMBER_WORDS or (run and w == "and")) and len(run) < MAX_NUMBER_WORDS:
             run.append(w)
             continue
         tail = []
@@ -78,16 +79,31 @@ def spell_numbers(text: str) -> str:
     return " ".join(out).strip()
 
 
+def _fraction(whole: str | None, num: str, den: str, said: str) -> str:
+    """``whole + num / den`` as a plain number, or the words as said when ``den`` is 0."""
+    return f"{int(whole or 0) + int(num) / int(den):g}" if int(den) else said
+
+
+def protect(text: str) -> str:
+    """What the reasoner's normalisation and clause split would destroy, as plain numbers first: "½",
+    "2 1/2", "5-6 cm", a decimal comma before a unit ("1,5 cm"), an inch mark ('4"')."""
+    for char, value in UNICODE_FRACTIONS.items():
+        text = text.replace(char, value)
+    text = re.sub(r"\b(\d+)\s+(\d+)/(\d+)\b", lambda m: _fraction(m[1], m[2], m[3], m[0]), text)  # "2 1/2"
+    text = re.sub(r"(?<![\d.])(\d+)/(\d+)\b", lambda m: _fraction(None, m[1], m[2], m[0]), text)
+    text = re.sub(rf"\b({_NUM})\s*[-–]\s*({_NUM})(?=\s*{UNIT}\b)",
+                  lambda m: f"{(float(m.group(1)) + float(m.group(2))) / 2:g}", text, flags=re.I)  # fmt: skip
+    text = re.sub(rf"(\d),(\d{{1,2}})(?=\s*{UNIT}\b)", r"\1.\2", text, flags=re.I)
+    return re.sub(r"(\d)\s*(?:\"|″)", r"\1 inch", text)
+
+
 def normalise(text: str) -> str:
     """The text with every stated length as ``<number> <unit>``, which quantulum3 reads: number words as
     digits, fractions ("an inch and a half", "a quarter inch", "2 1/2 cm", "three quarters of an inch",
     "½"), ranges as their middle ("5-6 cm", "two or three millimetres", "a centimetre or two"), a decimal
     comma ("1,5 cm"), abbreviations ("3 cms", "4 in.") and vague counts ("a few", "a dozen")."""
-    text = " " + text.lower() + " "
-    for char, value in UNICODE_FRACTIONS.items():
-        text = text.replace(char, value)
+    text = " " + protect(text.lower()) + " "
     text = re.sub(r"(?<=[a-z])-(?=[a-z])", " ", text)  # "twenty-five", "quarter-inch", "eight-centimetre"
-    text = re.sub(r"(\d),(\d{1,2})(?=\s*[a-z\"″])", r"\1.\2", text)  # a decimal comma before a unit
     for pattern, repl in ABBREVIATIONS:
         text = re.sub(pattern, repl, text)
     text = re.sub(rf"\b(?:an?|one)\s+({UNIT})\s+or\s+(?:two|2)\b", r"1.5 \1", text)  # "a centimetre or two"
@@ -108,9 +124,6 @@ def normalise(text: str) -> str:
         lambda m: f"{float(m.group(1)) + FRACTION_WORDS[m.group(2)]:g}",
         text,
     )  # "two and a half (cm)"
-    text = re.sub(r"\b(\d+)\s+(\d+)/(\d+)\b", lambda m: f"{int(m.group(1)) + int(m.group(2)) / int(m.group(3)):g}",
-                  text)  # "2 1/2"  # fmt: skip
-    text = re.sub(r"(?<![\d.])(\d+)/(\d+)\b", lambda m: f"{int(m.group(1)) / int(m.group(2)):g}", text)
     # a range says its middle: "5-6 cm", "5 to 6 cm", "2 or 3 mm"
     text = re.sub(rf"\b({_NUM})\s*(?:-|–|to|or)\s*({_NUM})\s*({UNIT})\b",
                   lambda m: f"{(float(m.group(1)) + float(m.group(2))) / 2:g} {m.group(3)}", text)  # fmt: skip
@@ -118,8 +131,8 @@ def normalise(text: str) -> str:
 
 
 def amounts(text: str) -> list[Amount]:
-    """The lengths ``text`` states, in the order said."""
-    text = normalise(text)
+    """The lengths ``text`` states, in the order said (a number of more than 12 digits is none)."""
+    text = re.sub(r"\d{13,}", " ", normalise(text))
     if not re.search(r"\d", text):
         return []
     found = []

@@ -38,7 +38,8 @@ RETURN = re.compile(r"\b(?:bring|pull|draw|take)\b(?:\s+\w+){0,3}?\s+back\b(?!\s
 # "set it down", "put the pot down": setting down, not a direction (a stated "lower" still is one)
 SET_DOWN = re.compile(r"\b((?:set|put|lay|place|settle)(?:\s+(?:it|them|this|that|the\s+\w+))?)\s+down\b")
 OPPOSITE = {"left": "right", "right": "left", "near": "far", "far": "near"}
-PARTS = re.compile(r"\b(?:and also|and then|and|also|then|plus|as well as)\b|[,;]")  # the parts of one request
+# the parts of one request; not the "and" of a number ("two and a half centimetres")
+PARTS = re.compile(r"\b(?:and also|and then|and(?!\s+an?\s+(?:half|quarter|third)\b)|also|then|plus|as well as)\b|[,;]")
 OWN = "_own_amount"  # an offset that carries its own part's amount (not the request's first one)
 ROLE_SWAP_NOTE = (
     "the hands' roles would swap, which modulation cannot do online (each hand keeps its grasp): "
@@ -400,6 +401,8 @@ class OfflineReasoner:
         general, out = self.data["general"], []
         have = {t.get("direction") for t in terms if t.get("kind") == "offset"}
         for part in parts:
+            if negation.CUE.search(part):  # "not lower", "don't go left": what is not wanted is no offset
+                continue
             if any(self._concept_hit(part, c, []) is not None for c in task.get("concepts", [])):
                 continue
             if self._news(part, scene, nominal) or any(has(part, w) for w in general["side_nouns"]):

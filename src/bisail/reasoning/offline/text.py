@@ -14,6 +14,7 @@ import unicodedata
 from dataclasses import dataclass
 
 from bisail.core.errors import ObjectiveError
+from bisail.reasoning.offline import quantities
 
 MAX_CHARS = 2000
 LANGUAGE_NAMES = {
@@ -138,6 +139,9 @@ def tokenise(feedback: object) -> Utterance:
             f"offline reasoning: the feedback looks {name} ({code}); the offline reasoner understands English "
             "only: say it in English, or use an LLM backend (--backend openai), which reads other languages"
         )
+    # the words' own underscores are spaces (``deictic_<side>`` is the reasoner's own word only); amounts
+    # the normalisation and the clause split would break ("½", "5-6 cm", "1,5 cm") as plain numbers
+    stripped = quantities.protect(stripped.replace("_", " "))
     clauses = tuple(split_clauses(stripped))
     text = normalise(" ".join(clauses)) if clauses else normalise(stripped)
     return Utterance(stripped, text, clauses or (text,))
