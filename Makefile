@@ -31,7 +31,7 @@ demo: $(STAMP)
 # One worker per core, a test file's tests on one worker (its module fixtures built once), one torch
 # thread each (tests/conftest.py): under 5 minutes here on 2 cores against 25.6 in one process.
 test: $(STAMP)
-	$(BIN)/python -m pytest -q -n auto --dist loadfile
+	$(BIN)/python -m pytest -q -n auto --dist loadfile --no-loadscope-reorder
 
 lint: $(STAMP)
 	$(BIN)/ruff check .

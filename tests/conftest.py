@@ -28,3 +28,17 @@ def pytest_configure(config):
     tests start inherit OMP_NUM_THREADS: the same float reductions whichever files are run."""
     os.environ["OMP_NUM_THREADS"] = "1"
     torch.set_num_threads(1)
+
+
+# The heaviest test files (seconds of work in the suite, `pytest --junitxml` per file), heaviest first.
+# `make test` runs `--dist loadfile --no-loadscope-reorder`: a worker takes whole files in collection
+# order, so these go first and each worker ends on short files (xdist's default order, by test count,
+# handed out the six browser tests near the end and left the other worker idle for a minute).
+HEAVY = ("test_tasks", "test_hardening", "test_app", "test_modulation", "test_reasoning_backends",
+         "test_session_safety", "test_datagen", "test_reasoning_offline", "test_diffusion_prior",
+         "test_diffusion_policy")  # fmt: skip
+
+
+def pytest_collection_modifyitems(items):
+    rank = {name: i for i, name in enumerate(HEAVY)}
+    items.sort(key=lambda item: rank.get(item.path.stem, len(HEAVY)))  # stable: each file keeps its order

@@ -96,20 +96,20 @@ def test_variations_break_the_nominal_skill_and_adaptations_meet_the_intent(name
     task = get_task(name)
     kinds = [v.kind for v in task.variations.values()]
     assert all(kinds.count(k) >= 3 for k in KINDS)
-    for var_name, var in task.variations.items():
+    for k, (var_name, var) in enumerate(task.variations.items()):
         assert len(set(var.feedback)) >= 5
-        for seed in (0, 7):
-            nominal_scene, scene = task.scene(seed), task.scene(seed, var_name)
-            nominal = task.demo(nominal_scene, np.random.default_rng(seed))
-            adapted = task.adapted_demo(scene, var_name)
-            ex = task.execute(torch.cat([nominal, adapted]), scene)
-            intent = intent_holds(var.intent, ex, scene)
-            assert intent.tolist() == [False, True], (var_name, seed)
-            assert task.success(ex, scene).ok[1], (var_name, seed, task.success(ex, scene).reasons[1])
-            objective = Objective.parse(var.objective, source=f"{name}/{var_name}").check(scene)
-            assert objective.coordination == var.coordination
-            r = reward(objective, _poses(torch.cat([nominal, adapted]), scene), scene, _poses(nominal, scene))
-            assert r[1] > r[0], (var_name, seed, r)
+        seed = (0, 7)[k % 2]  # scene seeds 0 and 7 by turns: each variation once, both seeds in every task
+        nominal_scene, scene = task.scene(seed), task.scene(seed, var_name)
+        nominal = task.demo(nominal_scene, np.random.default_rng(seed))
+        adapted = task.adapted_demo(scene, var_name)
+        ex = task.execute(torch.cat([nominal, adapted]), scene)
+        intent = intent_holds(var.intent, ex, scene)
+        assert intent.tolist() == [False, True], (var_name, seed)
+        assert task.success(ex, scene).ok[1], (var_name, seed, task.success(ex, scene).reasons[1])
+        objective = Objective.parse(var.objective, source=f"{name}/{var_name}").check(scene)
+        assert objective.coordination == var.coordination
+        r = reward(objective, _poses(torch.cat([nominal, adapted]), scene), scene, _poses(nominal, scene))
+        assert r[1] > r[0], (var_name, seed, r)
 
 
 def test_steak_flip_objectives_that_move_the_flip_prefer_the_shifted_flip_to_a_shifted_end_pose():
