@@ -286,3 +286,13 @@ def test_the_next_rounds_held_out_file_loads_unscored():
 
     items = people_items(PEOPLE.with_name("heldout_people_r5.yaml"))
     assert len(items) == 96 and {it.task for it in items} == set(TASK_NAMES)
+
+
+def test_the_rear_and_the_front_are_directions(reasoner, scenes):
+    """ "The rear" is away from the person (forward), "the front" toward them (backward), as "the back"
+    already was; "the rear of the ring" is the back of the burner."""
+    pot = scenes("pot_place", "back_of_burner")
+    assert ("reach", "burner.left.back") in _keys(reasoner.reason("set it on the rear of the ring", pot))
+    front = reasoner.reason("put it at the front of the burner", scenes("pot_place")).objective.terms
+    offsets = [t.direction for t in front if t.kind == "offset"]
+    assert offsets == ["backward"]

@@ -20,9 +20,9 @@ general:
     right: [to the right, further right, more right, right, deictic_right]
     up: [higher, up, raise, lift]
     down: [lower, down]
-    backward: [closer to me, toward me, towards me, nearer, deictic_near]
+    backward: [closer to me, toward me, towards me, nearer, deictic_near, the front, to the front]
     forward: [further away, further from me, away from me, further back, to the back, toward the back,
-              towards the back, deictic_far, back]
+              towards the back, deictic_far, back, rear, to the rear]
   arms:
     uni_l: [use your left hand, with your left hand, only your left, left hand only, just the left arm]
     uni_r: [use your right hand, with your right hand, only your right, right hand only, just the right arm]
@@ -147,7 +147,8 @@ tasks:
           - {kind: reach, point: pot.center, target: burner.right.space, when: end, weight: 2.0}
           - {kind: reach, point: pot.bottom, target: burner.right, when: end, tolerance: 0.02}
       - means: set the pot further back on the burner
-        when: [further back, towards the back, toward the back, move it back, further from me]
+        when: [further back, towards the back, toward the back, move it back, further from me, rear of the burner,
+               back of the burner, to the rear]
         goal: true
         exclusive: true
         terms:
