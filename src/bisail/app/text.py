@@ -106,7 +106,6 @@ def outcome_markdown(r: Round) -> str:
         verdict = "success" if ref.success else "not yet: " + escape(", ".join(ref.unmet) or "see rules")
         lines += [
             "",
-            f"reflection: {verdict}"
-            + ("" if ref.success or not ref.fired else " — Try again refines it or draws again"),
+            f"reflection: {verdict}" + ("" if ref.success else " — Try again refines it or draws again"),
         ]
     return "\n".join(lines)

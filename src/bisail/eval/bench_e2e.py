@@ -266,8 +266,9 @@ def run_bench(
     averages the kinds (each kind weighs the same). Rates in %, latency in ms."""
     units = [(p, s) for p in setup.phrasings for s in range(setup.seeds)]
     per: dict[tuple[Phrasing, int], dict[str, Any]] = {}
+    folder = cache / setup.key() if cache else None  # the key hashes the weights and the lexicon: once
     for done, (phrasing, seed) in enumerate(units, 1):
-        path = cache / setup.key() / f"{phrasing.variation}-{phrasing.tag}-{seed}.json" if cache else None
+        path = folder / f"{phrasing.variation}-{phrasing.tag}-{seed}.json" if folder else None
         found = read_data(path, "cached unit", "json", CACHE_BYTES, allow_nan=True) if path and path.is_file() else {}
         if setup.missing(found):
             found = run_unit(setup, phrasing, seed, found)

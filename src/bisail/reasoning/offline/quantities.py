@@ -23,7 +23,7 @@ UNIT = r"(?:millimet(?:re|er)s?|centimet(?:re|er)s?|met(?:re|er)s?|inch(?:es)?|f
 FRACTION_WORDS = {"half": 0.5, "quarter": 0.25, "third": 1 / 3, "tenth": 0.1}
 SEVERAL_PARTS = {"three quarters": "0.75", "three quarter": "0.75", "two thirds": "0.667"}  # "... of an inch"
 UNICODE_FRACTIONS = {"½": " 1/2", "¼": " 1/4", "¾": " 3/4", "⅓": " 1/3", "⅔": " 2/3", "⅛": " 1/8"}
-ABBREVIATIONS = ((r"\bmms\b", "mm"), (r"\bcms\b", "cm"), (r"(\d)\s*(?:in\.|\"|″|inches|inch)", r"\1 inch"),
+ABBREVIATIONS = ((r"\bmms\b", "mm"), (r"\bcms\b", "cm"), (r"(\d)\s*(?:in\.|inches|inch)", r"\1 inch"),
                  (r"(\d)\s*in\b(?=\s*(?:$|[,.;!?]|higher|lower|up|down|left|right|further|farther|more|less|closer"
                   r"|back|forward|toward|towards|away|over|across|deeper|thinner|thicker|to the|from|or|and))",
                   r"\1 inch"))  # fmt: skip
@@ -124,8 +124,8 @@ def normalise(text: str) -> str:
         lambda m: f"{float(m.group(1)) + FRACTION_WORDS[m.group(2)]:g}",
         text,
     )  # "two and a half (cm)"
-    # a range says its middle: "5-6 cm", "5 to 6 cm", "2 or 3 mm"
-    text = re.sub(rf"\b({_NUM})\s*(?:-|–|to|or)\s*({_NUM})\s*({UNIT})\b",
+    # a range in words says its middle: "5 to 6 cm", "2 or 3 mm" ("5-6 cm": protect)
+    text = re.sub(rf"\b({_NUM})\s+(?:to|or)\s+({_NUM})\s*({UNIT})\b",
                   lambda m: f"{(float(m.group(1)) + float(m.group(2))) / 2:g} {m.group(3)}", text)  # fmt: skip
     return text
 

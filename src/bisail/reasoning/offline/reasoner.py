@@ -17,6 +17,7 @@ it refuses with a one-line ``ReasoningError`` instead of guessing.
 
 from __future__ import annotations
 
+import functools
 import itertools
 import re
 from dataclasses import dataclass, field
@@ -103,18 +104,24 @@ class OfflineReasoner:
             offset += len(text.strip()) + 1
         return out
 
+    @functools.cached_property
+    def _rewrites(self) -> list[tuple[re.Pattern[str], str]]:
+        """The lexicon's other words for things (longest first), then for sizes before a thing's name."""
+        synonyms = self.data["synonyms"]
+        pairs = sorted(((w, name) for name, words in synonyms.items() for w in words if w != name),
+                       key=lambda p: -len(p[0]))  # fmt: skip
+        out = [(re.compile(rf"\b{re.escape(word)}\b"), name) for word, name in pairs]
+        things = "|".join(sorted({re.escape(n) for n in synonyms}, key=len, reverse=True))
+        for size, words in self.data["general"].get("sizes", {}).items():
+            alts = "|".join(re.escape(w) for w in sorted(words, key=len, reverse=True))
+            out.append((re.compile(rf"\b(?:{alts})\b(?=\s+(?:[a-z']+\s+)?(?:{things})\b)"), size))
+        return out
+
     def _canonical(self, text: str) -> str:
         """``text`` with other words for the scene's things and sizes replaced by the words the concepts
-        use ("this huge wok" -> "this big pan"), longest first."""
-        synonyms = self.data["synonyms"]
-        pairs = [(w, name) for name, words in synonyms.items() for w in words if w != name]
-        for word, name in sorted(pairs, key=lambda p: -len(p[0])):
-            if has(text, word):
-                text = re.sub(rf"\b{re.escape(word)}\b", name, text)
-        things = "|".join(sorted({re.escape(n) for n in synonyms}, key=len, reverse=True))
-        for size, words in self.data["general"].get("sizes", {}).items():  # a size only before a thing's name
-            alts = "|".join(re.escape(w) for w in sorted(words, key=len, reverse=True))
-            text = re.sub(rf"\b(?:{alts})\b(?=\s+(?:[a-z']+\s+)?(?:{things})\b)", size, text)
+        use ("this huge wok" -> "this big pan")."""
+        for pattern, word in self._rewrites:
+            text = pattern.sub(word, text)
         return text
 
     def _names(self, name: str) -> list[str]:
