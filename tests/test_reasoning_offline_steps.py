@@ -296,3 +296,85 @@ def test_the_rear_and_the_front_are_directions(reasoner, scenes):
     front = reasoner.reason("put it at the front of the burner", scenes("pot_place")).objective.terms
     offsets = [t.direction for t in front if t.kind == "offset"]
     assert offsets == ["backward"]
+
+
+@pytest.mark.parametrize(
+    ("words", "wanted"),
+    [(" the pan is too high ", " the pan is lower "), (" it's too far from me ", " it's closer to me "),
+     (" too far to the left ", " further right "), (" it sits too close to the tap ", " it sits further from the tap "),
+     (" the cuts are too close together ", " the cuts are further apart "), (" not too high ", " not too high ")],
+)  # fmt: skip
+def test_an_excess_is_the_other_way_round(words, wanted):
+    """Hand-checked: "too X" asks for X's opposite; "not too high" is the negation step's, left as it is."""
+    assert negation.excess(words)[0] == wanted
+
+
+def test_the_held_thing_as_the_subject_is_moved_by_its_holder(reasoner, scenes):
+    """ "The plate should be further left": the plate (the left hand's) moves, the sponge follows (asym_l),
+    against the scene's holder; a part of the plate named ("its left side") stays the wiping arm's."""
+    said = [("the plate should be further left", "left"), ("the plate is too far from me", "backward")]
+    for words, direction in said:
+        result = reasoner.reason(words, scenes("plate_wiping"))
+        assert result.objective.coordination == "asym_l", words
+        assert [(t.point, t.direction) for t in result.objective.terms if t.kind == "offset"] == [
+            ("plate.center", direction)
+        ]
+    pan = reasoner.reason("the pan is too low", scenes("steak_flip"))
+    assert pan.objective.coordination == "asym_l" and ("offset", "up") in _keys(pan)
+    side = reasoner.reason("the plate's left side is still dirty", scenes("plate_wiping"))
+    assert side.objective.coordination == "uni_r"
+
+
+def test_my_side_and_this_way_are_toward_the_person(reasoner, scenes):
+    """The person stands at -x of every scene (its keypoint): "my side", "this way" resolve toward it."""
+    scene = scenes("plate_wiping")
+    assert scene.keypoints["person"][0] < np.asarray(scene.regions["plate.surface"]).min(axis=0)[0]
+    wipe = reasoner.reason("wipe on my side", scene)
+    assert ("stay_in_region", "plate.surface.near") in _keys(wipe)
+    bowl = reasoner.reason("bring the bowl over this way", scenes("bowl_shelve"))
+    assert ("offset", "backward") in _keys(bowl) and not any(t.kind == "pass_above" for t in bowl.objective.terms)
+    mine = reasoner.reason("the bowl should go on my side of the shelf", scenes("bowl_shelve"))
+    assert ("offset", "backward") in _keys(mine) and ("reach", "shelf.top.center") not in _keys(mine)
+
+
+def test_a_direction_is_not_swapped_for_a_concept_of_the_other_way(reasoner, scenes):
+    """Dense similarity misses antonyms: "lower" must not become the concept "carry the pot higher"."""
+    result = reasoner.reason("the pot is too high while you move it", scenes("pot_place"))
+    assert ("offset", "down") in _keys(result) and not any(t.kind == "pass_above" for t in result.objective.terms)
+
+
+def test_a_side_with_its_noun_and_backwards_are_directions(reasoner, scenes):
+    far = reasoner.reason("set the bowl down on the far end of the shelf", scenes("bowl_shelve"))
+    assert ("offset", "forward") in _keys(far)
+    back = reasoner.reason("slide it a touch backwards", scenes("pot_place"))
+    assert ("offset", "backward") in _keys(back)
+    # "near" before "the" is a preposition, not the near side of the pan
+    middle = reasoner.reason("stay near the middle", scenes("stir_fry"))
+    assert not any("near" in str(getattr(t, "region", "")) for t in middle.objective.terms)
+
+
+def test_short_english_with_a_word_only_english_has_is_english():
+    assert tokenise("mind the jar").text == " mind the jar "
+    with pytest.raises(ReasoningError, match="Spanish"):
+        tokenise("mueve el plato a la izquierda por favor")
+
+
+def test_the_holding_hand_and_wishes_move_the_held_thing(reasoner, scenes):
+    """The left hand holds the plate and the pan (the scenes' holder 0): naming that hand, a particle
+    after the verb, a wish ("I'd like the plate nearer") or the thing said after a comma all move it
+    (asym_l); the arm's side is no direction ("move the left arm to the right" goes right)."""
+    cases = [("plate_wiping", "raise your left hand a bit", "up"),
+             ("plate_wiping", "move the left arm to the right", "right"),
+             ("plate_wiping", "could you lift up the plate for me", "up"),
+             ("plate_wiping", "I'd like the plate nearer", "backward"),
+             ("stir_fry", "hold it nearer to me, the pan", "backward"),
+             ("stir_fry", "have the pan lower", "down")]  # fmt: skip
+    for task, words, direction in cases:
+        result = reasoner.reason(words, scenes(task))
+        assert result.objective.coordination == "asym_l", words
+        assert [t.direction for t in result.objective.terms if t.kind == "offset"] == [direction], words
+    # "it" stays the tool's thing where the words name no held thing after a comma
+    steak = reasoner.reason("put it on the front half of the pan", scenes("steak_flip", "near_side"))
+    assert steak.objective.coordination == "uni_r"
+    # using an arm is the arms' phrase, not the holding hand moved
+    assert reasoner.reason("wipe with your left hand", scenes("plate_wiping")).objective.coordination != "asym_l"

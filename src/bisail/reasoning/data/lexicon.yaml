@@ -20,9 +20,10 @@ general:
     right: [to the right, further right, more right, right, deictic_right]
     up: [higher, up, raise, lift]
     down: [lower, down]
-    backward: [closer to me, toward me, towards me, nearer, deictic_near, the front, to the front]
+    backward: [closer to me, toward me, towards me, nearer, deictic_near, the front, to the front, backwards,
+               backward, in reverse]
     forward: [further away, further from me, away from me, further back, to the back, toward the back,
-              towards the back, deictic_far, back, rear, to the rear]
+              towards the back, deictic_far, back, rear, to the rear, forwards, forward, ahead]
   arms:
     uni_l: [use your left hand, with your left hand, only your left, left hand only, just the left arm]
     uni_r: [use your right hand, with your right hand, only your right, right hand only, just the right arm]
@@ -199,7 +200,8 @@ tasks:
       far: *plate_side
     concepts:
       - means: stay on the small plate
-        when: [small plate, past the edge, smaller strokes, off the plate, sponge on the plate, tiny, just the plate]
+        when: [small plate, past the edge, smaller strokes, off the plate, sponge on the plate, tiny, just the plate,
+               smaller circles, tighter strokes, tighter circles]
         unless_news: true
         exclusive: true
         terms:
@@ -211,7 +213,8 @@ tasks:
         terms:
           - {kind: coverage, point: sponge.bottom, region: plate.surface, weight: 3.0}
       - means: wipe all of the bigger plate
-        when: [bigger, wider strokes, whole plate, further out, edges, large, all of it]
+        when: [bigger, wider strokes, whole plate, further out, edges, large, all of it, rim, outer, whole thing,
+               everything, all over, every part, the middle too, border]
         exclusive: true
         terms:
           - {kind: coverage, point: sponge.bottom, region: plate.surface, weight: 3.0}

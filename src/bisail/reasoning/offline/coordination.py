@@ -63,12 +63,42 @@ def roles(scene: Scene, task: dict[str, Any], synonyms: dict[str, list[str]]) ->
     return Roles(tool, holder, words(holder), words(tool), held[0] if held else ARMS[holder])
 
 
+# "the plate should be further left", "the pan is too far from me" (after the excess step: "closer to me"):
+# the held thing as the subject of where it is, with a way it should go and no part of it named
+STATE = r"\s+(?:is|'s|was|should|needs|must|has|could|can|ought|sits|stays|seems|looks|feels|goes|has to|come|comes)\b"
+PARTICLE = r"(?:(?:up|down|over|back|in|out|forward|away|onto)\s+)?"  # "lift up the plate", "bring over the pan"
+# verbs that say what one wants of a thing rather than move it: "I'd like the plate nearer", "get the pan up"
+WISH = "get|have|let|want|like|need|prefer|make"
+WAY = re.compile(r"\b(?:further|farther|more|higher|lower|closer|nearer|up|down|left|right|away|toward|towards|"
+                 r"back|front|rear|forwards?|backwards?|ahead|deictic_\w+)\b")  # fmt: skip
+HAND = re.compile(r"\b(?:left|right)\s+(?:hand|arm)s?\b")  # "the left arm": which arm, not which way
+PART = re.compile(
+    r"\b(?:side|half|part|edge|end|corner|(?<!\ba\s)bit|rim|centre|center|middle|border|spot|area|surface)\b"
+)
+WORK = re.compile(r"\b(?:wip\w*|scrub\w*|clean\w*|cut\w*|slic\w*|chop\w*|stir\w*|flip\w*|mix\w*|toss\w*)\b")
+
+
 def _moved(text: str, words: tuple[str, ...]) -> bool:
-    return any(re.search(rf"\b(?:{MOVES})\s+{ARTICLE}{re.escape(w)}\b", text) for w in words)
+    if any(re.search(rf"\b(?:{MOVES})\s+{PARTICLE}{ARTICLE}{re.escape(w)}\b", text) for w in words):
+        return True
+    said_where = any(re.search(rf"\b(?:the|your|this|that|my)\s+(?:\w+\s+)?{re.escape(w)}{STATE}", text) for w in words)
+    wished = any(re.search(rf"\b(?:{WISH})\s+{ARTICLE}{re.escape(w)}\b", text) for w in words)
+    return (said_where or wished) and WAY.search(text) is not None and not PART.search(text) and not WORK.search(text)
 
 
-def mover(text: str, r: Roles | None) -> Mover:
-    """What a normalised clause changes (module docstring)."""
+def _holding_hand(text: str, r: Roles, names_holder: bool) -> bool:
+    """ "Raise your left hand" (the left holds), "the holding hand", "the hand with the pan": the holder's
+    hand itself, moved some way, with no work of the tool said."""
+    hand = re.search(rf"\b{ARMS[r.holder]}\s+(?:hand|arm)\b|\bholding\s+(?:hand|arm)\b", text) or (
+        names_holder and re.search(r"\b(?:hand|arm)\s+(?:holding|with|that holds|carrying)\b", text)
+    )
+    arms_phrase = re.search(r"\b(?:use|using|with|only|just)\s+(?:your|the)\s+(?:left|right)\b", text)
+    return bool(hand) and not arms_phrase and WAY.search(text) is not None and not WORK.search(text)
+
+
+def mover(text: str, r: Roles | None, context: str = "") -> Mover:
+    """What a normalised clause changes (module docstring). ``context``: the whole request, in which a
+    held thing named and the tool not makes "it" that thing ("hold it nearer to me, the pan")."""
     if r is None:
         return None
     holder_side, tool_side = ARMS[r.holder], ARMS[r.tool]
@@ -83,7 +113,10 @@ def mover(text: str, r: Roles | None) -> Mover:
         rf"\b(?:with|in)\s+(?:your|the)\s+{holder_side}\b", text
     ):
         return "swap"
-    if _moved(text, r.holder_words):
+    if _moved(text, r.holder_words) or _holding_hand(text, r, names_holder):
+        return "holder"
+    context_holder = any(has(context, w) for w in r.holder_words) and not any(has(context, w) for w in r.tool_words)
+    if context_holder and not names_tool and _moved(text, ("it",)) and not WORK.search(context):
         return "holder"
     return "tool"
 

@@ -15,12 +15,18 @@ from bisail.core.scene import PERSON, Scene
 
 ROBOT = np.zeros(3)  # the world origin: midway between the arm bases, on the table top
 TOWARD = (
-    r"(?:toward|towards|closer to|nearer to|nearer|close to|nearest to|nearest|closest to|closest|next to|by|facing)"
+    r"(?:toward|towards|closer to|nearer to|nearer|close to|nearest to|nearest|closest to|closest|next to|by|facing|"
+    r"over to|up to|to)"
 )
 AWAY = r"(?:away from|further from|farther from|furthest from|farthest from|facing away from|far from)"
 ME = r"(?:me|us|myself|where i am|where i stand|my side)"
 YOU = r"(?:you|yourself|the robot|your body|your base)"
 SIDE_OF = {"backward": "near", "forward": "far", "left": "left", "right": "right"}
+# said without "toward": "on my side", "this way", "over here" (the person's); "your side" (the robot's)
+# (the noun stays: "wipe on my side" -> "wipe on deictic_near side", a side of the surface)
+NOUN = r"(?=\s+(?:side|end|half|part|edge)\b)"
+MINE = rf"(?:my|our){NOUN}|this way|my way|over here|toward here"
+YOURS = rf"your{NOUN}"
 
 
 def direction_to(target: np.ndarray, origin: np.ndarray) -> str:
@@ -36,14 +42,15 @@ def resolve(text: str, scene: Scene, origin: np.ndarray) -> tuple[str, list[str]
     lexicon knows, and through it a direction), measured from ``origin`` (3,); returns the text and
     what was resolved."""
     person = scene.keypoints.get(PERSON)
-    referents = [(ME, person), (YOU, ROBOT)]
+    referents = [(ME, MINE, person), (YOU, YOURS, ROBOT)]
     said = []
-    for words, where in referents:
+    for words, own, where in referents:
         if where is None:
             continue
         toward = SIDE_OF[direction_to(where, origin)]
         away = SIDE_OF[direction_to(origin + (origin - where), origin)]
-        for pattern, side in ((rf"\b{AWAY}\s+{words}\b", away), (rf"\b{TOWARD}\s+{words}\b", toward)):
+        patterns = ((rf"\b{AWAY}\s+{words}\b", away), (rf"\b{TOWARD}\s+{words}\b", toward), (rf"\b(?:{own})\b", toward))
+        for pattern, side in patterns:
             for m in list(re.finditer(pattern, text))[::-1]:
                 said.append(f"{m.group(0)} -> {side}")
                 text = text[: m.start()] + f"deictic_{side}" + text[m.end() :]

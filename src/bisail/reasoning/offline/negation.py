@@ -4,13 +4,16 @@ right half; "not so high" means lower; "anywhere but the upper board" rules the 
 A cue ("don't", "never", "not", "no", "avoid", "anywhere but", "keep out of" ...) opens a scope that
 runs to the end of its clause or to a "but" / "instead". Inside a scope a side word becomes its
 complement ("never on the right half" -> the left half) and a degree word its antonym ("not so high"
--> "lower"); ``negated`` tells a later step whether a phrase it found lies inside a scope.
+-> "lower"); ``negated`` tells a later step whether a phrase it found lies inside a scope. An excess is
+the same request said the other way round ("too high" -> "lower", "too far from me" -> "closer to me"):
+``excess`` rewrites it, before deixis.
 """
 
 from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from typing import Any
 
 CUES = (
     "don't", "dont", "do not", "never", "not", "no", "avoid", "without", "except", "anywhere but", "anything but",
@@ -27,9 +30,26 @@ ANTONYMS = {
     "high": "lower", "higher": "lower", "low": "higher", "lower": "higher", "thick": "thinner", "thicker": "thinner",
     "thin": "thicker", "thinner": "thicker", "deep": "shallower", "deeper": "shallower", "far": "closer",
     "big": "smaller", "bigger": "smaller", "wide": "narrower", "wider": "narrower", "hard": "gentler",
-    "fast": "slower", "quick": "slower", "much": "less",
+    "fast": "slower", "quick": "slower", "much": "less", "shallow": "deeper", "narrow": "wider", "small": "bigger",
 }  # fmt: skip
 DEGREE = re.compile(r"\b(?:not|n't|no|never)\s+(?:so|too|as|that)\s+(" + "|".join(ANTONYMS) + r")\b")
+# "too high", "too far from me", "too far to the left": an excess asks for the other way. Applied before
+# deixis, so that "too far from me" becomes "closer to me" and is then resolved against the person.
+# (not after a negation, which the degree step reads, nor after a preposition: "dropping from too high" says
+# what happens, not which way to go)
+NOT_BEFORE = r"(?<!\bnot\s)(?<!n't\s)(?<!\bno\s)(?<!\bnever\s)(?<!\bfrom\s)(?<!\bof\s)(?<!\bat\s)(?<!\bwith\s)"
+EXCESS = (
+    (re.compile(NOT_BEFORE + r"\btoo\s+(?:close|near)\s+together\b"), lambda m: "further apart"),
+    (re.compile(NOT_BEFORE + r"\btoo\s+far\s+apart\b"), lambda m: "closer together"),
+    (re.compile(NOT_BEFORE + r"\btoo\s+(?:far|much)\s+(?:over\s+)?(?:to\s+|towards?\s+)?(?:the\s+)?(left|right)\b"),
+     lambda m: "further " + SIDES[m.group(1)]),
+    (re.compile(NOT_BEFORE + r"\btoo\s+far\s+(?:away\s+|off\s+|out\s+)?from\b"), lambda m: "closer to"),
+    (re.compile(NOT_BEFORE + r"\btoo\s+(?:close|near)\s+(?:to\s+)?(?=(?:the|me|us|you|your|my|this|that)\b)"),
+     lambda m: "further from "),
+    (re.compile(NOT_BEFORE + r"\btoo\s+far(?:\s+(?:away|off|out|back))?\b"), lambda m: "closer to me"),
+    (re.compile(NOT_BEFORE + r"\btoo\s+(?:close|near)\b"), lambda m: "further away"),
+    (re.compile(NOT_BEFORE + r"\btoo\s+(" + "|".join(ANTONYMS) + r")\b"), lambda m: ANTONYMS[m.group(1)]),
+)
 
 
 @dataclass(frozen=True)
@@ -50,6 +70,19 @@ def scopes(text: str) -> list[tuple[int, int]]:
 
 def negated(spans: tuple[tuple[int, int], ...] | list[tuple[int, int]], start: int) -> bool:
     return any(a <= start < b for a, b in spans)
+
+
+def excess(text: str) -> tuple[str, list[str]]:
+    """Rewrite a normalised clause's excesses as the way wanted ("too high" -> "lower", "too far from
+    me" -> "closer to me", "too far to the left" -> "further right"); returns the text and what changed."""
+    said = []
+    for pattern, wanted in EXCESS:
+        def sub(m: re.Match[str], wanted: Any = wanted) -> str:
+            said.append(f"{m.group(0).strip()} -> {wanted(m).strip()}")
+            return wanted(m)
+
+        text = pattern.sub(sub, text)
+    return text, said
 
 
 def apply(text: str) -> Negated:

@@ -3,7 +3,8 @@ in the scene, no network. It runs as small steps, each its own module:
 
 1. ``text.tokenise``: bounds, other languages refused by name, clauses, "all right" is not a side;
 2. ``deixis.resolve``: "toward me" / "away from you" against the person's and the robot's positions;
-3. ``negation.apply``: "never on the right half" -> the left half, "not so high" -> lower;
+3. ``negation.apply``: "never on the right half" -> the left half, "not so high" -> lower (and, before
+   deixis, ``negation.excess``: "too high" -> lower, "too far from me" -> closer to me);
 4. ``quantities.amounts``: "three inches", "half a centimetre" in metres (quantulum3, pint, word2number);
 5. grounding (here): the task's concepts, the obstacles the words name, a side of the work surface, a
    plain direction — the lexicon (``reasoning/data/lexicon.yaml``) first, the sentence-embedding
@@ -39,8 +40,10 @@ RETURN = re.compile(r"\b(?:bring|pull|draw|take)\b(?:\s+\w+){0,3}?\s+back\b(?!\s
 # "set it down", "put the pot down": setting down, not a direction (a stated "lower" still is one)
 SET_DOWN = re.compile(r"\b((?:set|put|lay|place|settle)(?:\s+(?:it|them|this|that|the\s+\w+))?)\s+down\b")
 OPPOSITE = {"left": "right", "right": "left", "near": "far", "far": "near"}
+REVERSE = {"left": "right", "right": "left", "up": "down", "down": "up", "forward": "backward", "backward": "forward"}
 # the parts of one request; not the "and" of a number ("two and a half centimetres")
 PARTS = re.compile(r"\b(?:and also|and then|and(?!\s+an?\s+(?:half|quarter|third)\b)|also|then|plus|as well as)\b|[,;]")
+ASIDE = re.compile(r"\s*(?:the|that|this|your|my)?\s*([\w ]+?)\s*(?:i mean|please)?\s*")  # "..., the pan I mean"
 OWN = "_own_amount"  # an offset that carries its own part's amount (not the request's first one)
 ROLE_SWAP_NOTE = (
     "the hands' roles would swap, which modulation cannot do online (each hand keeps its grasp): "
@@ -137,15 +140,23 @@ class OfflineReasoner:
         origin = self._work_point(scene, task)
         r = coordination.roles(scene, task, self.data["synonyms"])
         out = []
+        things = r.holder_words + r.tool_words if r is not None else ()
+        # "hold it nearer to me, the pan": a clause that only names a thing says what "it" is (the context)
+        asides = [m.group(1) for m in map(ASIDE.fullmatch, utterance.clauses) if m is not None and m.group(1) in things]
+        context = f" {' '.join(asides)} " if len(utterance.clauses) > 1 else ""
         for words in utterance.clauses:
+            aside = ASIDE.fullmatch(words)
+            if context and aside is not None and aside.group(1) in things:
+                continue
+            words, excess = negation.excess(words)  # "too far from me" -> "closer to me", "too high" -> "lower"
             raw = self._canonical(words)  # "the other hob" -> "the other burner", "a huge wok" -> "a big pan"
             text, said = deixis.resolve(raw, scene, origin)
             neg = negation.apply(text)
             # the words as said, for a concept whose phrase uses one of the other words ("the higher board")
             plain = negation.apply(deixis.resolve(words, scene, origin)[0]) if raw != words else neg
             clause = Clause(neg.text, negation.apply(raw).text, neg.scopes,
-                            [a.metres for a in quantities.amounts(neg.text)], coordination.mover(neg.text, r),
-                            [*said, *neg.flipped], plain.text, plain.scopes)  # fmt: skip
+                            [a.metres for a in quantities.amounts(neg.text)], coordination.mover(neg.text, r, context),
+                            [*excess, *said, *neg.flipped], plain.text, plain.scopes)  # fmt: skip
             out.append(clause)
         return out
 
@@ -240,19 +251,38 @@ class OfflineReasoner:
                 said.append(f"move the held object ({point}) {distance * 100:.3g} cm {direction}; the other follows")
         return terms, understood, said
 
+    @functools.cached_property
+    def _side_noun(self) -> re.Pattern[str]:
+        """A side word with a noun after it ("far end", "front edge")."""
+        general = self.data["general"]
+        sides = "|".join(re.escape(w) for words in general["sides"].values() for w in words)
+        nouns = "|".join([*general["side_nouns"], "edge", "corner"])
+        return re.compile(rf"\b({sides})\s+(?:{nouns})\b")
+
+    def _about_side(self, concept: dict[str, Any], word: str) -> bool:
+        """Whether a concept's own phrases speak of the side ``word`` names ("the back of the burner")."""
+        sides = self.data["general"]["sides"]
+        side = next(s for s, words in sides.items() if word in words)
+        said = normalise(" ".join([concept["means"], *concept["when"]]))
+        return any(has(said, w) for w in sides[side] if not w.startswith("deictic"))
+
     def _direction(self, text: str) -> tuple[str | None, str]:
         """The first plain direction the words say ("higher", "to the left", "back" ...); "bring it
         back" is toward the robot, "further back" away from it."""
         m = RETURN.search(text)
         if m is not None:
             return "backward", m.group(0).strip()
-        text = SET_DOWN.sub(r"\1", text)
+        text = coordination.HAND.sub(" hand ", SET_DOWN.sub(r"\1", text))
         hits = []
         for direction, words in self.data["general"]["directions"].items():
             for w in words:
                 m = find(text, w)
                 if m is not None:
                     hits.append((m.start(), -len(w), direction, w))
+        if not hits:  # "the far end of the shelf", "its front edge": a side with a noun says the way too
+            for m in self._side_noun.finditer(text):
+                side = next(s for s, words in self.data["general"]["sides"].items() if m.group(1) in words)
+                hits.append((m.start(), -len(m.group(1)), self.data["general"]["side_directions"][side], m.group(0)))
         if not hits:
             return None, ""
         _, _, direction, word = min(hits)
@@ -343,12 +373,18 @@ class OfflineReasoner:
                 plain = not terms[:-1]
 
         # a bare direction word with no amount may be shorthand for a concept near in meaning
-        bare = plain and stated is None and not news
+        # (deixis and a side with its noun, "the far end", are precise: not shorthand)
+        bare = plain and stated is None and not news and "deictic" not in word
+        side_said = self._side_noun.fullmatch(word) if bare else None
         if bare and self.embeddings:
             for c in clauses:
                 match = self._nearest_concept(c.text, task, news)
                 if match is not None and match.score >= embedding.STRONG and not negation.negated(c.scopes, 1):
                     concept = task["concepts"][int(match.key)]
+                    if self._direction(normalise(concept["means"]))[0] == REVERSE.get(direction or ""):
+                        continue  # near in meaning, the other way round ("lower" ~ "carry it higher"): no
+                    if side_said and not self._about_side(concept, side_said.group(1)):
+                        continue  # "the far end of the shelf" is no shorthand for a concept of no side
                     terms = list(concept["terms"])
                     understood.append(f"{c.text.strip()} ~ {match.phrase} ({match.score:.2f})")
                     said[-1] = concept["means"]

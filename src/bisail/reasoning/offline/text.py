@@ -34,6 +34,8 @@ NOT_A_SIDE = re.compile(
     r"\b(?:all right|alright|that's right|thats right|right away|right now|right then)\b"
     r"|^\s*right\b(?=\s*$)"
     r"|\bright(?=\s+(?:there|here|away|above|below|next|under|over|up|down|beside|behind|in front|on top|through)\b)"
+    # "near" as a preposition ("stay near the middle"), not the near side ("the near side", "near me" stay)
+    r"|(?<!\bthe\s)\bnear(?=\s+(?:the|a|an|its|this|that|where)\b)"
 )
 
 
@@ -86,8 +88,12 @@ def detect_language(text: str) -> str:
     code = _langdetect(text)
     if code is None or code == "en":
         return "en"
-    # Latin-script text: only refuse when English words are rare in it (names like "steak" are shared)
-    english = sum(w.lower() in _english_words() for w in words)
+    # Latin-script text: only refuse when English words are rare in it (names like "steak" are shared) and
+    # no word that only English has is said ("mind the jar" is English whatever a detector guesses of 3 words)
+    lower = [w.lower() for w in words]
+    if any(w in ENGLISH_ONLY for w in lower):
+        return "en"
+    english = sum(w in _english_words() for w in lower)
     return code if english <= len(words) / 3 else "en"
 
 
@@ -103,6 +109,10 @@ def _langdetect(text: str) -> str | None:
     return best.lang if best.prob >= 0.7 else None
 
 
+# function words of English that are no word of the other languages a detector names for short Latin text
+ENGLISH_ONLY = frozenset(
+    "the you your you're please don't it's with and this that there from should would could isn't what".split()
+)
 _ENGLISH: set[str] = set()
 
 
