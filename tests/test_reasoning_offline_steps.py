@@ -281,10 +281,10 @@ def test_leave_alone_ends_its_scope():
 
 
 def test_the_next_rounds_held_out_file_loads_unscored():
-    """Round 5 is kept for the next round of work: read (its names and patterns checked), never scored."""
+    """Round 6 is kept for the next round of work: read (its names and patterns checked), never scored."""
     from bisail.eval.bench_reasoning import PEOPLE
 
-    items = people_items(PEOPLE.with_name("heldout_people_r5.yaml"))
+    items = people_items(PEOPLE.with_name("heldout_people_r6.yaml"))
     assert len(items) == 96 and {it.task for it in items} == set(TASK_NAMES)
 
 
