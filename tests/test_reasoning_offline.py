@@ -147,6 +147,8 @@ def test_reason_and_bench_commands(tmp_path, capsys):
         "offline (held-out, people)",
         "offline (held-out, people, round 3)",
         "offline (held-out, people, round 4)",
+        "offline (held-out, people, round 5)",
+        "offline (held-out, people, round 6)",
     }
     assert rows["offline"]["RA"] >= 90 and rows["offline"]["ER"] == 100
 

@@ -281,10 +281,10 @@ def test_leave_alone_ends_its_scope():
 
 
 def test_the_next_rounds_held_out_file_loads_unscored():
-    """Round 6 is kept for the next round of work: read (its names and patterns checked), never scored."""
+    """Round 7 is kept for the next round of work: read (its names and patterns checked), never scored."""
     from bisail.eval.bench_reasoning import PEOPLE
 
-    items = people_items(PEOPLE.with_name("heldout_people_r6.yaml"))
+    items = people_items(PEOPLE.with_name("heldout_people_r7.yaml"))
     assert len(items) == 96 and {it.task for it in items} == set(TASK_NAMES)
 
 
@@ -359,6 +359,14 @@ def test_short_english_with_a_word_only_english_has_is_english():
         tokenise("mueve el plato a la izquierda por favor")
 
 
+def _assert_the_holder_leads(reasoner, scenes, cases):
+    """Each (task, words, direction): the left hand (the scenes' holder) leads, moved that one way."""
+    for task, words, direction in cases:
+        result = reasoner.reason(words, scenes(task))
+        assert result.objective.coordination == "asym_l", words
+        assert [t.direction for t in result.objective.terms if t.kind == "offset"] == [direction], words
+
+
 def test_the_holding_hand_and_wishes_move_the_held_thing(reasoner, scenes):
     """The left hand holds the plate and the pan (the scenes' holder 0): naming that hand, a particle
     after the verb, a wish ("I'd like the plate nearer") or the thing said after a comma all move it
@@ -369,12 +377,113 @@ def test_the_holding_hand_and_wishes_move_the_held_thing(reasoner, scenes):
              ("plate_wiping", "I'd like the plate nearer", "backward"),
              ("stir_fry", "hold it nearer to me, the pan", "backward"),
              ("stir_fry", "have the pan lower", "down")]  # fmt: skip
-    for task, words, direction in cases:
-        result = reasoner.reason(words, scenes(task))
-        assert result.objective.coordination == "asym_l", words
-        assert [t.direction for t in result.objective.terms if t.kind == "offset"] == [direction], words
+    _assert_the_holder_leads(reasoner, scenes, cases)
     # "it" stays the tool's thing where the words name no held thing after a comma
     steak = reasoner.reason("put it on the front half of the pan", scenes("steak_flip", "near_side"))
     assert steak.objective.coordination == "uni_r"
     # using an arm is the arms' phrase, not the holding hand moved
     assert reasoner.reason("wipe with your left hand", scenes("plate_wiping")).objective.coordination != "asym_l"
+
+
+def test_and_then_an_adverb_before_a_verb_starts_a_clause():
+    """Hand-checked: "and only wipe" starts a clause as "and wipe" does; "salt and pepper" stays one."""
+    assert split_clauses("keep away from the tap and only wipe the left half") == [
+        " keep away from the tap ", " only wipe the left half "
+    ]
+    assert len(split_clauses("put the salt and pepper on the left")) == 1
+
+
+def test_a_negated_level_and_a_negated_verb_of_degree_are_the_other_way():
+    """ "never the lower board" rules the lower board out (the other level is wanted); "don't raise it
+    that much" is lower; "the lower board" is a place, not the direction "lower"."""
+    assert negation.apply(" never the lower board ").text == " never the upper board "
+    assert negation.apply(" lower it ").text == " lower it "  # a level only as a place's adjective flips
+    assert negation.apply(" don't hit the top of the shelf ").text == " don't hit the top of the shelf "
+    assert "lower" in negation.apply(" don't raise it that much ").text.split()
+    assert "higher" in negation.apply(" never drop the pot so low ").text.split()
+
+
+def test_levels_and_degrees_reach_the_objective(reasoner, scenes):
+    bowl = scenes("bowl_shelve")
+    assert ("reach", "shelf.top.center") in _keys(reasoner.reason("never the lower board", bowl))
+    ruled_out = reasoner.reason("anywhere but the upper board", bowl)
+    assert ("reach", "shelf.top.center") not in _keys(ruled_out) and ("offset", "down") not in _keys(ruled_out)
+    less = reasoner.reason("don't lift the pot so high", scenes("pot_place"))
+    assert ("offset", "up") not in _keys(less) and not any(t.kind == "pass_above" for t in less.objective.terms)
+
+
+def test_a_half_or_twice_as_much_is_a_comparative():
+    assert negation.excess(" slices half as thick as before ")[0] == " slices thinner before "
+    assert negation.excess(" carry it twice as high ")[0] == " carry it higher "
+
+
+def test_a_concept_is_not_reached_by_meaning_from_its_opposite(reasoner, scenes):
+    """ "The bottom shelf" is near "the top shelf" in meaning: the embedding layer must not take it."""
+    bowl = scenes("bowl_shelve")
+    try:
+        result = reasoner.reason("the bottom shelf is fine", bowl)
+    except ReasoningError:
+        return  # refusing is right too: it asks for no change
+    assert ("reach", "shelf.top.center") not in _keys(result)
+
+
+def test_a_side_said_is_more_precise_than_a_concept_of_the_whole_surface(reasoner, scenes):
+    result = reasoner.reason("don't stir the middle, stir the edges on the left", scenes("stir_fry", "big_pan"))
+    assert ("coverage", "pan.surface.left") in _keys(result) and ("coverage", "pan.surface") not in _keys(result)
+    whole = reasoner.reason("stir the edges", scenes("stir_fry", "big_pan"))
+    assert ("coverage", "pan.surface") in _keys(whole)
+
+
+def test_bare_closer_is_toward_the_person():
+    """Hand-checked: "closer" with nothing after it is closer to the one who speaks."""
+    scene = get_task("bowl_shelve").scene(0, None)
+    assert "deictic_near" in deixis.resolve(" bring it closer ", scene, np.array([0.3, 0.0, 0.1]))[0]
+    assert "deictic" not in deixis.resolve(" closer together ", scene, np.array([0.3, 0.0, 0.1]))[0]
+    assert "deictic" not in deixis.resolve(" closer to the vase ", scene, np.array([0.3, 0.0, 0.1]))[0]
+
+
+def test_the_held_thing_without_a_verb_or_its_name_is_moved_by_its_holder(reasoner, scenes):
+    """ "Pan down a little", "hold the handle lower" (only the pan has a handle in StirFry), "shift what
+    you're holding", "drag the pan": the left hand leads (asym_l); in VegetableCutting the handle is the
+    knife's, the tool's."""
+    cases = [("stir_fry", "pan down a little", "down"), ("stir_fry", "hold the handle lower", "down"),
+             ("stir_fry", "drag the pan toward me", "backward"),
+             ("plate_wiping", "shift what you're holding to the right", "right")]  # fmt: skip
+    _assert_the_holder_leads(reasoner, scenes, cases)
+    assert reasoner.reason("hold the handle lower", scenes("vegetable_cutting")).objective.coordination == "uni_r"
+
+
+def test_each_part_of_a_request_adds_its_concept_beside_the_place_chosen(reasoner, scenes):
+    """ "On the right burner and further back": the right burner, and further back as the back concept's
+    offset; a direction with its amount in a second part is its offset."""
+    pot = reasoner.reason("put it on the right burner and further back", scenes("pot_place"))
+    assert ("reach", "burner.right") in _keys(pot) and ("offset", "forward") in _keys(pot)
+    assert ("reach", "burner.left.back") not in _keys(pot)
+    bowl = reasoner.reason("2 cm to the left and 3 cm higher", scenes("bowl_shelve"))
+    offsets = {t.direction: t.distance for t in bowl.objective.terms if t.kind == "offset"}
+    assert offsets == pytest.approx({"left": 0.02, "up": 0.03})
+
+
+def test_a_cue_of_a_noun_phrase_ends_where_the_wanted_begins():
+    """Hand-checked: "instead of the whole plate just do the left half" negates the whole plate only;
+    "leave the right half" leaves that part undone; "less high" and "not as far to the left" go the
+    other way."""
+    text = " instead of the whole plate just do the left half "
+    (a, b), = negation.scopes(text)
+    assert text[a:b].strip() == "instead of the whole plate"
+    assert negation.apply(" leave the right half ").text == " skip the left half "
+    assert negation.apply(" leave it on the left ").text == " leave it on the left "
+    assert negation.apply(" less high ").text == " lower "
+    assert negation.apply(" not as far to the left ").text.split() == ["further", "right"]
+
+
+@pytest.mark.parametrize(
+    ("words", "language"),
+    [("把碗放高一点", "Chinese"), ("ボウルをもっと高く", "Japanese"), ("그릇을 더 높이 올려", "Korean"),
+     ("βάλε το μπολ πιο ψηλά", "Greek"), ("põe a tigela mais alta", "Portuguese"), ("połóż miskę wyżej", "Polish")],
+)  # fmt: skip
+def test_a_script_or_a_letter_of_one_language_names_it(words, language):
+    """Hand-checked: Han without kana is Chinese (a detector guesses Korean for short text), kana is
+    Japanese; 'õ' is written in Portuguese only of the languages named, 'ł' in Polish."""
+    with pytest.raises(ReasoningError, match=language):
+        tokenise(words)

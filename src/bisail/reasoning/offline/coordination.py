@@ -21,8 +21,11 @@ from bisail.reasoning.offline.lexicon import has
 
 MOVES = (
     "hold|holding|bring|slide|move|shift|lift|raise|lower|keep|pull|push|tilt|set|put|place|carry|drop|angle|turn|"
-    "rotate|nudge|draw|tip|hang"
+    "rotate|nudge|draw|tip|hang|drag|shove|scoot|shuffle|swing|budge|ease|bump|reposition"
 )
+# the held thing said without its name: "shift what you're holding to the right"
+HELD = ("what you're holding", "what you are holding", "the thing you're holding", "the thing you are holding",
+        "whatever you're holding", "the thing in your hand", "what's in your hand", "the held object")  # fmt: skip
 ARTICLE = r"(?:(?:the|your|this|that|my|its|our)\s+)?(?:\w+\s+)?"
 SWAP = ("other hand", "other arm", "opposite hand", "swap hands", "switch hands", "swap arms", "switch arms",
         "change hands", "swap the hands", "switch the hands")  # fmt: skip
@@ -51,13 +54,18 @@ def roles(scene: Scene, task: dict[str, Any], synonyms: dict[str, list[str]]) ->
     tool = ARM.get(point, scene.held_points[point].arm if point in scene.held_points else 1)
     holder = 1 - tool
 
+    def parts(arm: int) -> set[str]:
+        return {o.name.split(".")[1] for o in scene.objects.values() if o.holder == arm and "." in o.name}
+
     def words(arm: int) -> tuple[str, ...]:
         out: list[str] = []
         for obj in scene.objects.values():
             if obj.holder == arm:
                 base = obj.name.split(".")[0]
                 out += [base, *synonyms.get(base, [])]
-        return tuple(dict.fromkeys(out))
+        # a part only this hand holds ("hold the handle lower" when only the pan has one)
+        out += sorted(parts(arm) - parts(1 - arm))
+        return tuple(dict.fromkeys(out + (list(HELD) if arm == holder else [])))
 
     held = [n for n, h in scene.held_points.items() if h.arm == holder and n.endswith(".center")]
     return Roles(tool, holder, words(holder), words(tool), held[0] if held else ARMS[holder])
@@ -83,7 +91,11 @@ def _moved(text: str, words: tuple[str, ...]) -> bool:
         return True
     said_where = any(re.search(rf"\b(?:the|your|this|that|my)\s+(?:\w+\s+)?{re.escape(w)}{STATE}", text) for w in words)
     wished = any(re.search(rf"\b(?:{WISH})\s+{ARTICLE}{re.escape(w)}\b", text) for w in words)
-    return (said_where or wished) and WAY.search(text) is not None and not PART.search(text) and not WORK.search(text)
+    # said with no verb, the thing and then its way: "pan down a little", "the plate a bit higher"
+    bare = any(re.match(rf"\s*(?:the\s+|your\s+)?{re.escape(w)}\s+(?:(?:a\s+)?(?:bit|little|touch|tad)\s+|"
+                        rf"slightly\s+)?{WAY.pattern}", text) for w in words)  # fmt: skip
+    said = said_where or wished or bare
+    return said and WAY.search(text) is not None and not PART.search(text) and not WORK.search(text)
 
 
 def _holding_hand(text: str, r: Roles, names_holder: bool) -> bool:

@@ -19,14 +19,20 @@ TOWARD = (
     r"over to|up to|to)"
 )
 AWAY = r"(?:away from|further from|farther from|furthest from|farthest from|facing away from|far from)"
-ME = r"(?:me|us|myself|where i am|where i stand|my side)"
-YOU = r"(?:you|yourself|the robot|your body|your base)"
+ME = r"(?:me|us|myself|where i(?:'m| am)(?: standing| sitting)?|where i stand|where i sit|my side|my position|my end)"
+YOU = r"(?:you|yourself|the robot|your body|your base|your arms|your shoulders)"
 SIDE_OF = {"backward": "near", "forward": "far", "left": "left", "right": "right"}
 # said without "toward": "on my side", "this way", "over here" (the person's); "your side" (the robot's)
 # (the noun stays: "wipe on my side" -> "wipe on deictic_near side", a side of the surface)
 NOUN = r"(?=\s+(?:side|end|half|part|edge)\b)"
 MINE = rf"(?:my|our){NOUN}|this way|my way|over here|toward here"
 YOURS = rf"your{NOUN}"
+
+
+# "closer" with nothing it is closer to (not "closer to the tap", "closer together", "closer than that")
+BARE_CLOSER = re.compile(
+    r"\b(?:closer|nearer)\b(?!\s+(?:to|together|than|apart|in|into|by|with|toward|towards|up|the|its|each)\b)"
+)
 
 
 def direction_to(target: np.ndarray, origin: np.ndarray) -> str:
@@ -42,6 +48,8 @@ def resolve(text: str, scene: Scene, origin: np.ndarray) -> tuple[str, list[str]
     lexicon knows, and through it a direction), measured from ``origin`` (3,); returns the text and
     what was resolved."""
     person = scene.keypoints.get(PERSON)
+    if person is not None:  # "bring it closer": closer to the one who speaks
+        text = BARE_CLOSER.sub(lambda m: f"{m.group(0)} to me", text)
     referents = [(ME, MINE, person), (YOU, YOURS, ROBOT)]
     said = []
     for words, own, where in referents:

@@ -22,6 +22,15 @@ CUES = (
     "steer clear of", "mustn't", "shouldn't", "can't", "cannot", "won't", "no need to",
 )  # fmt: skip
 LEAVE_ALONE = re.compile(r"\bleave\b(?=(?:\s+[\w']+){1,6}\s+alone\b)")  # "leave the left half alone": a cue
+# "leave the right half" (for later): a part of the work left undone, not a place to leave something
+LEAVE_PART = re.compile(
+    r"\bleave\b(?=\s+(?:the\s+)?(?:\w+\s+)?(?:half|side|part|bit|end|edge|corner)\b(?!\s+(?:on|at|in)\b))"
+)
+# a cue that takes a noun phrase ("instead of the whole plate, just do the left half"): its scope ends
+# where a verb or "just" / "only" begins what is wanted, after the phrase
+PHRASE_CUES = ("instead of", "rather than", "other than", "except", "apart from", "anywhere but", "anything but",
+               "without")  # fmt: skip
+WANTED = re.compile(r"\b(?:just|only|do|use|go|put|set|place|wipe|clean|scrub|cut|slice|stir|flip|move|keep|try|aim)\b")
 CUE = re.compile(r"\b(?:" + "|".join(re.escape(c) for c in sorted(CUES, key=len, reverse=True)) + r")\b")
 END = re.compile(r"\b(?:but|instead|rather|alone)\b")  # "leave the left half alone" ends at "alone"
 SIDES = {"left": "right", "right": "left", "near": "far", "far": "near", "front": "back", "back": "front"}
@@ -33,6 +42,20 @@ ANTONYMS = {
     "fast": "slower", "quick": "slower", "much": "less", "shallow": "deeper", "narrow": "wider", "small": "bigger",
 }  # fmt: skip
 DEGREE = re.compile(r"\b(?:not|n't|no|never)\s+(?:so|too|as|that)\s+(" + "|".join(ANTONYMS) + r")\b")
+# "less high": the degree's opposite; "not as far to the left": the other side
+LESS = re.compile(r"\bless\s+(" + "|".join(ANTONYMS) + r")\b")
+LESS_FAR = re.compile(
+    r"(?:\b(?:not|never|no)|n't)\s+(?:so|as|that|too)\s+far\s+(?:over\s+)?(?:to\s+|towards?\s+)?(?:the\s+)?(left|right)\b"
+)
+# "don't raise it that much", "never lift the pan so high": the verb's movement, less of it -> the other way
+VERB_DEGREE = re.compile(
+    r"\b(?:don't|do not|dont|never|not|no need to)\s+(raise|lift|lower|drop)\s+((?:it|them|this|that|the\s+[a-z]+)\s+)?"
+    r"(?:up\s+|down\s+)?(?:so|too|as|that|very)\s+(?:much|high|far|low|a lot)\b"
+)
+OTHER_WAY = {"raise": "lower", "lift": "lower", "lower": "higher", "drop": "higher"}
+# a level of the scene's places said after "the" ("never the lower board"): its complement, like a side
+LEVELS = {"lower": "upper", "upper": "lower", "top": "bottom", "bottom": "top", "higher": "lower", "highest": "lowest",
+          "lowest": "highest", "uppermost": "lowest"}  # fmt: skip
 # "too high", "too far from me", "too far to the left": an excess asks for the other way. Applied before
 # deixis, so that "too far from me" becomes "closer to me" and is then resolved against the person.
 # (not after a negation, which the degree step reads, nor after a preposition: "dropping from too high" says
@@ -49,6 +72,12 @@ EXCESS = (
     (re.compile(NOT_BEFORE + r"\btoo\s+far(?:\s+(?:away|off|out|back))?\b"), lambda m: "closer to me"),
     (re.compile(NOT_BEFORE + r"\btoo\s+(?:close|near)\b"), lambda m: "further away"),
     (re.compile(NOT_BEFORE + r"\btoo\s+(" + "|".join(ANTONYMS) + r")\b"), lambda m: ANTONYMS[m.group(1)]),
+    # a fraction or a multiple of a degree: "half as thick" -> "thinner", "twice as high" -> "higher"
+    (re.compile(r"\b(?:half|a third|a quarter|a fraction)\s+as\s+(" + "|".join(ANTONYMS) + r")(?:\s+as)?\b"),
+     lambda m: ANTONYMS[m.group(1)]),
+    (re.compile(r"\b(?:twice|double|three times|two times)\s+as\s+("
+                + "|".join(a for a in ANTONYMS if ANTONYMS[a] in ANTONYMS) + r")(?:\s+as)?\b"),
+     lambda m: ANTONYMS[ANTONYMS[m.group(1)]]),
 )
 
 
@@ -64,7 +93,12 @@ def scopes(text: str) -> list[tuple[int, int]]:
     out = []
     for m in CUE.finditer(text):
         end = END.search(text, m.end())
-        out.append((m.start(), end.start() if end else len(text)))
+        stop = end.start() if end else len(text)
+        if m.group(0) in PHRASE_CUES:
+            first = re.search(r"\S+\s", text[m.end() :])  # the phrase's first word stays in the scope
+            wanted = WANTED.search(text, m.end() + (first.end() if first else 0))
+            stop = min(stop, wanted.start()) if wanted else stop
+        out.append((m.start(), stop))
     return out
 
 
@@ -89,26 +123,45 @@ def apply(text: str) -> Negated:
     """Rewrite a normalised clause's negated sides and degrees (module docstring)."""
     flipped = []
 
+    def less_far(m: re.Match[str]) -> str:
+        flipped.append(f"{m.group(0).strip()} -> further {SIDES[m.group(1)]}")
+        return f"further {SIDES[m.group(1)]}"
+
     def degree(m: re.Match[str]) -> str:
         flipped.append(f"{m.group(0).strip()} -> {ANTONYMS[m.group(1)]}")
         return ANTONYMS[m.group(1)]
 
+    text = LESS_FAR.sub(less_far, text)
     text = DEGREE.sub(degree, text)
-    text = LEAVE_ALONE.sub("avoid", text)
+    text = LESS.sub(degree, text)
+
+    def verb_degree(m: re.Match[str]) -> str:
+        wanted = OTHER_WAY[m.group(1)]
+        flipped.append(f"{m.group(0).strip()} -> {wanted}")
+        return f" {wanted} "
+
+    text = VERB_DEGREE.sub(verb_degree, text)
+    text = LEAVE_PART.sub("skip", LEAVE_ALONE.sub("avoid", text))
     spans = scopes(text)
     pieces, last, holes = [], 0, []
-    for m in re.finditer(r"\b(" + "|".join(SIDES) + r")\b", text):
+    flips = {**LEVELS, **SIDES}
+    for m in re.finditer(r"\b(" + "|".join(flips) + r")\b", text):
         side = m.group(1)
         if not negated(spans, m.start()):
+            continue
+        # a level only as a place's adjective: "the lower board" ("lower it", "the top of the vase" are not)
+        if side in LEVELS and side not in SIDES and (
+            not re.search(r"\b(?:the|that|this)\s+$", text[: m.start()]) or re.match(r"\s+of\b", text[m.end() :])
+        ):
             continue
         # "the back" is a side; "back" as in "bring it back" is a direction, left alone
         if side == "back" and not re.search(r"\b(?:the|to|toward|towards)\s+$", text[: m.start()]):
             continue
-        pieces += [text[last : m.start()], SIDES[side]]
-        at = sum(len(x) for x in pieces) - len(SIDES[side])
-        holes.append((at, at + len(SIDES[side])))
+        pieces += [text[last : m.start()], flips[side]]
+        at = sum(len(x) for x in pieces) - len(flips[side])
+        holes.append((at, at + len(flips[side])))
         last = m.end()
-        flipped.append(f"not {side} -> {SIDES[side]}")
+        flipped.append(f"not {side} -> {flips[side]}")
     rewritten = "".join([*pieces, text[last:]])
     # a flipped side says what is wanted ("not the left burner" -> the right burner): outside the scope
     spans = []

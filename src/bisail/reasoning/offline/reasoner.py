@@ -40,6 +40,12 @@ RETURN = re.compile(r"\b(?:bring|pull|draw|take)\b(?:\s+\w+){0,3}?\s+back\b(?!\s
 # "set it down", "put the pot down": setting down, not a direction (a stated "lower" still is one)
 SET_DOWN = re.compile(r"\b((?:set|put|lay|place|settle)(?:\s+(?:it|them|this|that|the\s+\w+))?)\s+down\b")
 OPPOSITE = {"left": "right", "right": "left", "near": "far", "far": "near"}
+# words at the two ends of one scale: a concept that says one is not reached by meaning from the other
+OPPOSITES = {a: b for x, y in (("top", "bottom"), ("upper", "lower"), ("highest", "lowest"), ("left", "right"),
+                               ("near", "far"), ("front", "back"), ("higher", "lower"), ("high", "low"),
+                               ("thick", "thin"), ("thicker", "thinner"), ("big", "small"), ("bigger", "smaller"),
+                               ("tall", "short"), ("taller", "shorter"), ("deep", "shallow"), ("deeper", "shallower"),
+                               ("wide", "narrow"), ("wider", "narrower")) for a, b in ((x, y), (y, x))}  # fmt: skip
 REVERSE = {"left": "right", "right": "left", "up": "down", "down": "up", "forward": "backward", "backward": "forward"}
 # the parts of one request; not the "and" of a number ("two and a half centimetres")
 PARTS = re.compile(r"\b(?:and also|and then|and(?!\s+an?\s+(?:half|quarter|third)\b)|also|then|plus|as well as)\b|[,;]")
@@ -49,6 +55,12 @@ ROLE_SWAP_NOTE = (
     "the hands' roles would swap, which modulation cannot do online (each hand keeps its grasp): "
     "re-grasp, or record a demonstration with the roles swapped"
 )
+
+
+def _same(a: dict[str, Any], b: dict[str, Any]) -> bool:
+    """Two terms that ask the same thing of the same point (the weights and margins aside)."""
+    keys = ("kind", "point", "target", "obstacle", "region", "direction")
+    return all(a.get(k) == b.get(k) for k in keys)
 
 
 @dataclass
@@ -277,8 +289,9 @@ class OfflineReasoner:
         for direction, words in self.data["general"]["directions"].items():
             for w in words:
                 m = find(text, w)
-                if m is not None:
-                    hits.append((m.start(), -len(w), direction, w))
+                if m is None or (w in negation.LEVELS and re.search(r"\b(?:the|that|this)\s+$", text[: m.start()])):
+                    continue  # "the lower board" is a place, not a way
+                hits.append((m.start(), -len(w), direction, w))
         if not hits:  # "the far end of the shelf", "its front edge": a side with a noun says the way too
             for m in self._side_noun.finditer(text):
                 side = next(s for s, words in self.data["general"]["sides"].items() if m.group(1) in words)
@@ -304,6 +317,8 @@ class OfflineReasoner:
 
         # the task's concepts (a concept the words rule out keeps the task's own goal)
         exclusive, ruled_out = False, False
+        parts = self._parts(clauses) if len(clauses) > 1 or PARTS.search(text) else [text]
+        exclusive_parts: set[int] = set()
         before_deixis = normalise(" ".join(c.said for c in clauses))
         for concept in task.get("concepts", []):
             hit = (self._concept_hit(text, concept, scopes) or self._concept_hit(before_deixis, concept, [])
@@ -315,13 +330,21 @@ class OfflineReasoner:
                 continue
             if concept.get("unless_news", False) and news:
                 continue
-            terms += concept["terms"]
+            part = next((i for i, p in enumerate(parts) if self._concept_hit(p, concept, []) is not None), -1)
+            if exclusive and (part in exclusive_parts or part < 0):
+                continue  # one exclusive concept a part ("the top shelf, clear of the ladle" shadows "the top shelf")
+            new_terms = concept["terms"]
+            if exclusive:  # another part's concept adds what it says beside the place already chosen
+                new_terms = [t for t in new_terms if t.get("kind") != "reach" and not any(_same(t, u) for u in terms)]
+                if not new_terms:
+                    continue
+            terms += new_terms
             understood.append(hit)
             said.append(concept["means"])
             keep_goal &= not concept.get("goal", False)
-            exclusive |= concept.get("exclusive", False)
-            if exclusive:
-                break
+            if concept.get("exclusive", False):
+                exclusive = True
+                exclusive_parts.add(part)
 
         # obstacles: what the words name, by where they are
         sides = self._sides(text)
@@ -348,12 +371,13 @@ class OfflineReasoner:
 
         # a side of the work surface
         side_terms = self._side_terms(task, side_word) if side_word else []
-        if (
-            side_word
-            and side_terms
-            and not exclusive
-            and (task.get("bare_sides", False) or any(has(text, w) for w in general["side_nouns"]))
-        ):
+        side_said = task.get("bare_sides", False) or any(has(text, w) for w in general["side_nouns"])
+        whole = [t for t in terms if t.get("region") is not None and t.get("region") == task.get("surface")]
+        if exclusive and side_word and side_terms and side_said and whole:
+            # "the edges on the left": a side said is more precise than a concept of the whole surface
+            terms = [t for t in terms if t not in whole]
+            exclusive = False
+        if side_word and side_terms and not exclusive and side_said:
             terms += side_terms
             understood.append(side_word)
             said.append(f"work on the {side_word} side")
@@ -378,7 +402,8 @@ class OfflineReasoner:
         side_said = self._side_noun.fullmatch(word) if bare else None
         if bare and self.embeddings:
             for c in clauses:
-                match = self._nearest_concept(c.text, task, news)
+                # (the opposite is judged below: near in meaning and the other way round is no shorthand)
+                match = self._nearest_concept(c.text, task, news, opposites=False)
                 if match is not None and match.score >= embedding.STRONG and not negation.negated(c.scopes, 1):
                     concept = task["concepts"][int(match.key)]
                     if self._direction(normalise(concept["means"]))[0] == REVERSE.get(direction or ""):
@@ -407,6 +432,8 @@ class OfflineReasoner:
                 keep_goal &= not concept.get("goal", False)
                 break
         terms += self._further_directions(clauses, terms, task, scene, nominal, understood, said)
+        # "anything but the top shelf" said the other level: the task's own place, when no concept is that level
+        ruled_out |= any(n.startswith("not ") and n.split()[1] in negation.LEVELS for c in clauses for n in c.notes)
         if ruled_out and not terms:
             terms += task.get("nominal", [])
             said.append("the ruled-out place leaves the task's own goal")
@@ -446,7 +473,8 @@ class OfflineReasoner:
         for part in parts:
             if negation.CUE.search(part):  # "not lower", "don't go left": what is not wanted is no offset
                 continue
-            if any(self._concept_hit(part, c, []) is not None for c in task.get("concepts", [])):
+            hits = [h for c in task.get("concepts", []) if (h := self._concept_hit(part, c, [])) is not None]
+            if any(not self._measured_direction(part, h) for h in hits):
                 continue
             if self._news(part, scene, nominal) or any(has(part, w) for w in general["side_nouns"]):
                 continue
@@ -462,6 +490,10 @@ class OfflineReasoner:
             said.append(f"also move {distance * 100:.3g} cm {direction}")
         return out
 
+    def _measured_direction(self, part: str, hit: str) -> bool:
+        """Whether a concept's phrase found in ``part`` is only a direction word said with an amount."""
+        return bool(quantities.amounts(part)) and self._direction(normalise(hit))[1] == hit.strip()
+
     def _concept_hit(self, text: str, concept: dict[str, Any], scopes: list[tuple[int, int]]) -> str | None:
         """The concept's phrase the words say, "negated" when a goal concept ("the top shelf") is said
         only inside a negation (a phrase that holds its own negation, "don't drop", is the concept
@@ -476,11 +508,21 @@ class OfflineReasoner:
             negated_hit = True
         return "negated" if negated_hit else None
 
-    def _nearest_concept(self, text: str, task: dict[str, Any], news: list) -> embedding.Match | None:
+    def _nearest_concept(
+        self, text: str, task: dict[str, Any], news: list, opposites: bool = True
+    ) -> embedding.Match | None:
+        """The concept nearest in meaning to ``text``; with ``opposites``, never one that says the other
+        end of a word said ("the bottom shelf" is near "the top shelf" in meaning, and its opposite)."""
+        said = set(text.split())
+        opposite = {OPPOSITES[w] for w in said if w in OPPOSITES} - said if opposites else set()
+
+        def fits(phrase: str) -> bool:
+            return not opposite & set(phrase.split())
+
         candidates = {
-            str(i): [c["means"], *c["when"]]
+            str(i): [p for p in [c["means"], *c["when"]] if fits(p)]
             for i, c in enumerate(task.get("concepts", []))
-            if not (c.get("unless_news", False) and news)
+            if not (c.get("unless_news", False) and news) and fits(c["means"])
         }
         return embedding.nearest([text.strip()], candidates, embedding.CONCEPT_THRESHOLD, embedding.MARGIN)
 

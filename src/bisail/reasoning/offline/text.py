@@ -29,11 +29,19 @@ VERBS = set(
     "put set place lift raise lower move bring slide push pull keep hold go stay stir wipe clean cut slice flip "
     "turn carry avoid make use do shift press drop leave land aim work scrub mind watch stop take give tilt".split()
 )
+# an adverb between "and" and its verb ("and only wipe the left half", "and just lower it")
+ADVERBS = set("only just also please now gently carefully slowly still simply then maybe try to".split())
 # "right" that is not a side: an interjection or an intensifier ("right there", "right above")
 NOT_A_SIDE = re.compile(
     r"\b(?:all right|alright|that's right|thats right|right away|right now|right then)\b"
-    r"|^\s*right\b(?=\s*$)"
+    # a clause of only "right" and words of assent around it ("okay right", "exactly right", "right then")
+    r"|^\s*(?:(?:ok|okay|yes|yeah|yep|so|well|oh|ah|um|good|great|fine|sure|exactly|perfect|quite|that's|thats)\s+)*"
+    r"right(?:\s+(?:ok|okay|so|then|yes|good|now))*(?=\s*$)"
     r"|\bright(?=\s+(?:there|here|away|above|below|next|under|over|up|down|beside|behind|in front|on top|through)\b)"
+    # "right in the middle", "right at the back", "right where it was": an intensifier before a place said
+    # (not "to the right on the shelf", where "right" is the side)
+    r"|(?<!\bthe\s)(?<!\bto\s)(?<!\byour\s)(?<!\bmy\s)(?<!\bmore\s)(?<!\bfurther\s)(?<!\bfarther\s)"
+    r"\bright(?=\s+(?:in|at|on|onto|into|where|against|by|along|across|inside|around|to the edge)\b)"
     # "near" as a preposition ("stay near the middle"), not the near side ("the near side", "near me" stay)
     r"|(?<!\bthe\s)\bnear(?=\s+(?:the|a|an|its|this|that|where)\b)"
 )
@@ -68,7 +76,9 @@ def split_clauses(text: str) -> list[str]:
         words = part.split()
         start = 0
         for k, w in enumerate(words):
-            if w in ("and", "but") and k + 1 < len(words) and words[k + 1] in VERBS | {"separately", "also"}:
+            after = next((v for v in words[k + 1 : k + 4] if v not in ADVERBS), None)
+            starts = k + 1 < len(words) and (words[k + 1] in {"separately", "also"} or after in VERBS)
+            if w in ("and", "but") and starts:
                 out.append(" ".join(words[start:k]))
                 start = k + 1
         out.append(" ".join(words[start:]))
@@ -81,13 +91,16 @@ def detect_language(text: str) -> str:
     if not letters:
         return "en"
     if sum(ord(c) > 0x24F for c in letters) > len(letters) / 2:  # mostly non-Latin script
-        return _langdetect(text) or "und"
+        return _script(letters) or _langdetect(text) or "und"
     words = re.findall(r"[a-zA-Z\u00C0-\u024F']+", text)
     if len(words) < 3:
         return "en"
     code = _langdetect(text)
     if code is None or code == "en":
         return "en"
+    # a letter only one of the languages named writes ("põe", "łyżka"); else the detector's best named guess
+    marked = {LETTERS[c] for c in text.lower() if c in LETTERS}
+    code = marked.pop() if len(marked) == 1 else code
     # Latin-script text: only refuse when English words are rare in it (names like "steak" are shared) and
     # no word that only English has is said ("mind the jar" is English whatever a detector guesses of 3 words)
     lower = [w.lower() for w in words]
@@ -97,16 +110,42 @@ def detect_language(text: str) -> str:
     return code if english <= len(words) / 3 else "en"
 
 
+# scripts a language has to itself (Unicode blocks): kana is Japanese whatever Han characters are beside it
+SCRIPTS = (((0x3040, 0x30FF), "ja"), ((0xAC00, 0xD7AF), "ko"), ((0x1100, 0x11FF), "ko"), ((0x4E00, 0x9FFF), "zh-cn"),
+           ((0x0370, 0x03FF), "el"), ((0x0590, 0x05FF), "he"), ((0x0600, 0x06FF), "ar"), ((0x0E00, 0x0E7F), "th"),
+           ((0x0900, 0x097F), "hi"))  # fmt: skip
+# letters of the Latin script that only one of the named languages uses
+LETTERS = {
+    **dict.fromkeys("ãõ", "pt"), **dict.fromkeys("ñ¿¡", "es"), "ß": "de", **dict.fromkeys("łśżźńąę", "pl"),
+    **dict.fromkeys("ğşı", "tr"), **dict.fromkeys("őű", "hu"), **dict.fromkeys("řěů", "cs"),
+    **dict.fromkeys("ășț", "ro"),
+}  # fmt: skip
+
+
+def _script(letters: list[str]) -> str | None:
+    """The language of the first script in ``SCRIPTS`` the letters are written in (None for others)."""
+    for (lo, hi), code in SCRIPTS:
+        if any(lo <= ord(c) <= hi for c in letters):
+            return code
+    return None
+
+
 def _langdetect(text: str) -> str | None:
+    """The detector's most likely language among those named (``LANGUAGE_NAMES``, and English)."""
     from langdetect import DetectorFactory, detect_langs
     from langdetect.lang_detect_exception import LangDetectException
 
     DetectorFactory.seed = 0  # langdetect samples; a fixed seed makes it deterministic
     try:
-        best = detect_langs(text)[0]
+        guesses = detect_langs(text)
     except LangDetectException:
         return None
-    return best.lang if best.prob >= 0.7 else None
+    if guesses[0].prob >= 0.7 and (guesses[0].lang in LANGUAGE_NAMES or guesses[0].lang == "en"):
+        return guesses[0].lang
+    named = [g for g in guesses if g.lang in LANGUAGE_NAMES or g.lang == "en"]
+    if guesses[0].prob >= 0.7 and named:  # sure of a language it cannot name: the nearest one named
+        return named[0].lang
+    return guesses[0].lang if guesses[0].prob >= 0.7 else None
 
 
 # function words of English that are no word of the other languages a detector names for short Latin text
