@@ -281,10 +281,10 @@ def test_leave_alone_ends_its_scope():
 
 
 def test_the_next_rounds_held_out_file_loads_unscored():
-    """Round 7 is kept for the next round of work: read (its names and patterns checked), never scored."""
+    """Round 8 is kept for the next round of work: read (its names and patterns checked), never scored."""
     from bisail.eval.bench_reasoning import PEOPLE
 
-    items = people_items(PEOPLE.with_name("heldout_people_r7.yaml"))
+    items = people_items(PEOPLE.with_name("heldout_people_r8.yaml"))
     assert len(items) == 96 and {it.task for it in items} == set(TASK_NAMES)
 
 
@@ -487,3 +487,29 @@ def test_a_script_or_a_letter_of_one_language_names_it(words, language):
     Japanese; 'õ' is written in Portuguese only of the languages named, 'ł' in Polish."""
     with pytest.raises(ReasoningError, match=language):
         tokenise(words)
+
+
+def test_toward_you_heads_straight_for_the_robots_body():
+    """Hand-checked: the robot is as wide as its arm bases; from a pot 11 cm to the left of the midpoint
+    between them, "toward yourself" is back (-x), not right toward that midpoint."""
+    scene = get_task("pot_place").scene(0, None)
+    origin = np.array([0.07, 0.11, 0.11])
+    assert "deictic_near" in deixis.resolve(" pull it toward yourself ", scene, origin)[0]
+    assert "deictic_far" in deixis.resolve(" move it away from you ", scene, origin)[0]
+
+
+@pytest.mark.parametrize(
+    ("words", "wanted"),
+    [(" don't carry it so close to me ", " carry it further from me "),
+     (" don't flip it so far from me ", " flip it closer to me "),
+     (" don't make them so thin ", " make them thicker "),
+     (" don't put it so far to the right ", " put it further left "),
+     (" don't go up so much ", " lower "), (" not so close together ", " not so close together ")],
+)  # fmt: skip
+def test_a_negated_degree_a_few_words_after_its_cue_is_the_other_way(words, wanted):
+    assert " ".join(negation.degrees(words)[0].split()) == wanted.strip()
+
+
+def test_a_negated_nearness_to_the_person_goes_away_from_them(reasoner, scenes):
+    result = reasoner.reason("don't carry it so close to me", scenes("bowl_shelve"))
+    assert ("offset", "forward") in _keys(result) and ("offset", "backward") not in _keys(result)

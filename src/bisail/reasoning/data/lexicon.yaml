@@ -235,12 +235,15 @@ tasks:
         terms:
           - {kind: keep_away, point: knife.edge, obstacle: carrot2, margin: 0.02, weight: 2.0}
       - means: cut thinner slices
-        when: [thinner, thin slices, closer cuts]
+        when: [thinner, thin slices, closer cuts, slimmer, skinnier, wafer thin, finer slices, finer cuts]
         exclusive: true
         terms:
           - {kind: offset, point: knife.edge, direction: left, distance: 0.01, weight: 2.0}
       - means: cut thicker slices
-        when: [thicker slices, pieces bigger, wider slices, chunky, further apart]
+        # the slices said thicker ("cut them thicker", "thicker rounds"); "thicker" alone is the carrot's
+        when: [thicker slices, pieces bigger, wider slices, chunky, further apart, thicker pieces, thicker rounds,
+               thicker cuts, thicker chunks, cut thicker, cut them thicker, make them thicker, them thicker, fatter,
+               chunkier, bigger pieces, bigger slices, bigger chunks]
         exclusive: true
         terms:
           - {kind: offset, point: knife.edge, direction: right, distance: 0.01, weight: 2.0}

@@ -50,7 +50,10 @@ def resolve(text: str, scene: Scene, origin: np.ndarray) -> tuple[str, list[str]
     person = scene.keypoints.get(PERSON)
     if person is not None:  # "bring it closer": closer to the one who speaks
         text = BARE_CLOSER.sub(lambda m: f"{m.group(0)} to me", text)
-    referents = [(ME, MINE, person), (YOU, YOURS, ROBOT)]
+    # the robot is as wide as its arm bases (a line along y through the origin): "toward you" heads for
+    # the nearest point of it, straight back, not for the midpoint between the bases
+    body = np.array([ROBOT[0], origin[1], ROBOT[2]])
+    referents = [(ME, MINE, person), (YOU, YOURS, body)]
     said = []
     for words, own, where in referents:
         if where is None:

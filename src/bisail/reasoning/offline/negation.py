@@ -44,15 +44,22 @@ ANTONYMS = {
 DEGREE = re.compile(r"\b(?:not|n't|no|never)\s+(?:so|too|as|that)\s+(" + "|".join(ANTONYMS) + r")\b")
 # "less high": the degree's opposite; "not as far to the left": the other side
 LESS = re.compile(r"\bless\s+(" + "|".join(ANTONYMS) + r")\b")
-LESS_FAR = re.compile(
-    r"(?:\b(?:not|never|no)|n't)\s+(?:so|as|that|too)\s+far\s+(?:over\s+)?(?:to\s+|towards?\s+)?(?:the\s+)?(left|right)\b"
+NEG = r"\b(?:don't|do not|dont|didn't|never|not|no)\s+((?:[a-z']+\s+){0,3}?)"  # the cue, then up to 3 words kept
+LESS_FAR = re.compile(NEG + r"(?:so|as|that|too)\s+far\s+(?:over\s+)?(?:to\s+|towards?\s+)?(?:the\s+)?(left|right)\b")
+# a negated degree a few words after its cue: "don't flip it so far from me" -> "flip it closer to me",
+# "don't cut so near my fingers" -> "cut further from my fingers", "don't make them so thin" -> "thicker"
+NEG_DEGREE = re.compile(
+    NEG + r"(?:so|as|that|too)\s+(?:(far\s+(?:away\s+)?from)|((?:close|near)(?:\s+to)?)(?!\s+together)|("
+    + "|".join(a for a in ANTONYMS if a not in ("far", "much")) + r"))\b"
 )
 # "don't raise it that much", "never lift the pan so high": the verb's movement, less of it -> the other way
 VERB_DEGREE = re.compile(
-    r"\b(?:don't|do not|dont|never|not|no need to)\s+(raise|lift|lower|drop)\s+((?:it|them|this|that|the\s+[a-z]+)\s+)?"
+    r"\b(?:don't|do not|dont|never|not|no need to)\s+(raise|lift|lower|drop|go up|move up|come up|go down|come down)"
+    r"\s+((?:it|them|this|that|the\s+[a-z]+)\s+)?"
     r"(?:up\s+|down\s+)?(?:so|too|as|that|very)\s+(?:much|high|far|low|a lot)\b"
 )
-OTHER_WAY = {"raise": "lower", "lift": "lower", "lower": "higher", "drop": "higher"}
+OTHER_WAY = {"raise": "lower", "lift": "lower", "lower": "higher", "drop": "higher", "go up": "lower",
+             "move up": "lower", "come up": "lower", "go down": "higher", "come down": "higher"}
 # a level of the scene's places said after "the" ("never the lower board"): its complement, like a side
 LEVELS = {"lower": "upper", "upper": "lower", "top": "bottom", "bottom": "top", "higher": "lower", "highest": "lowest",
           "lowest": "highest", "uppermost": "lowest"}  # fmt: skip
@@ -119,28 +126,42 @@ def excess(text: str) -> tuple[str, list[str]]:
     return text, said
 
 
-def apply(text: str) -> Negated:
-    """Rewrite a normalised clause's negated sides and degrees (module docstring)."""
+def degrees(text: str) -> tuple[str, list[str]]:
+    """Rewrite a normalised clause's negated degrees as the way wanted ("not so high" -> "lower", "don't
+    carry it so close to me" -> "carry it further from me", "less high" -> "lower"); returns the text and
+    what changed. Before deixis, which then resolves "further from me"."""
     flipped = []
-
-    def less_far(m: re.Match[str]) -> str:
-        flipped.append(f"{m.group(0).strip()} -> further {SIDES[m.group(1)]}")
-        return f"further {SIDES[m.group(1)]}"
-
-    def degree(m: re.Match[str]) -> str:
-        flipped.append(f"{m.group(0).strip()} -> {ANTONYMS[m.group(1)]}")
-        return ANTONYMS[m.group(1)]
-
-    text = LESS_FAR.sub(less_far, text)
-    text = DEGREE.sub(degree, text)
-    text = LESS.sub(degree, text)
 
     def verb_degree(m: re.Match[str]) -> str:
         wanted = OTHER_WAY[m.group(1)]
         flipped.append(f"{m.group(0).strip()} -> {wanted}")
         return f" {wanted} "
 
+    def less_far(m: re.Match[str]) -> str:
+        wanted = f"{m.group(1)}further {SIDES[m.group(2)]}"
+        flipped.append(f"{m.group(0).strip()} -> {wanted}")
+        return wanted
+
+    def neg_degree(m: re.Match[str]) -> str:
+        way = "closer to" if m.group(2) else "further from" if m.group(3) else ANTONYMS[m.group(4)]
+        flipped.append(f"{m.group(0).strip()} -> {m.group(1)}{way}")
+        return f"{m.group(1)}{way}"
+
+    def degree(m: re.Match[str]) -> str:
+        flipped.append(f"{m.group(0).strip()} -> {ANTONYMS[m.group(1)]}")
+        return ANTONYMS[m.group(1)]
+
     text = VERB_DEGREE.sub(verb_degree, text)
+    text = LESS_FAR.sub(less_far, text)
+    text = NEG_DEGREE.sub(neg_degree, text)
+    text = DEGREE.sub(degree, text)
+    text = LESS.sub(degree, text)
+    return text, flipped
+
+
+def apply(text: str) -> Negated:
+    """Rewrite a normalised clause's negated sides and degrees (module docstring)."""
+    text, flipped = degrees(text)
     text = LEAVE_PART.sub("skip", LEAVE_ALONE.sub("avoid", text))
     spans = scopes(text)
     pieces, last, holes = [], 0, []

@@ -161,6 +161,7 @@ class OfflineReasoner:
             if context and aside is not None and aside.group(1) in things:
                 continue
             words, excess = negation.excess(words)  # "too far from me" -> "closer to me", "too high" -> "lower"
+            words, degrees = negation.degrees(words)  # "not so close to me" -> "further from me"
             raw = self._canonical(words)  # "the other hob" -> "the other burner", "a huge wok" -> "a big pan"
             text, said = deixis.resolve(raw, scene, origin)
             neg = negation.apply(text)
@@ -168,7 +169,7 @@ class OfflineReasoner:
             plain = negation.apply(deixis.resolve(words, scene, origin)[0]) if raw != words else neg
             clause = Clause(neg.text, negation.apply(raw).text, neg.scopes,
                             [a.metres for a in quantities.amounts(neg.text)], coordination.mover(neg.text, r, context),
-                            [*excess, *said, *neg.flipped], plain.text, plain.scopes)  # fmt: skip
+                            [*excess, *degrees, *said, *neg.flipped], plain.text, plain.scopes)  # fmt: skip
             out.append(clause)
         return out
 
