@@ -281,10 +281,10 @@ def test_leave_alone_ends_its_scope():
 
 
 def test_the_next_rounds_held_out_file_loads_unscored():
-    """Round 8 is kept for the next round of work: read (its names and patterns checked), never scored."""
+    """Round 9 is kept for the next round of work: read (its names and patterns checked), never scored."""
     from bisail.eval.bench_reasoning import PEOPLE
 
-    items = people_items(PEOPLE.with_name("heldout_people_r8.yaml"))
+    items = people_items(PEOPLE.with_name("heldout_people_r9.yaml"))
     assert len(items) == 96 and {it.task for it in items} == set(TASK_NAMES)
 
 
@@ -513,3 +513,17 @@ def test_a_negated_degree_a_few_words_after_its_cue_is_the_other_way(words, want
 def test_a_negated_nearness_to_the_person_goes_away_from_them(reasoner, scenes):
     result = reasoner.reason("don't carry it so close to me", scenes("bowl_shelve"))
     assert ("offset", "forward") in _keys(result) and ("offset", "backward") not in _keys(result)
+
+
+def test_it_after_a_clause_that_names_only_the_held_thing_is_that_thing(reasoner, scenes):
+    """ "Keep hold of the carrot but nudge it toward me": the first clause asks for nothing and says what
+    "it" is, so the left hand moves the carrot (asym_l) and no tool term is made up for it; "the pan's
+    too far away" (the 's joined) is the pan's state; "veg", "roll" are the carrot and a move."""
+    cases = [("vegetable_cutting", "keep hold of the carrot but nudge it toward me", "backward"),
+             ("stir_fry", "grab the pan and bring it closer", "backward"),
+             ("steak_flip", "the pan's too far away", "backward"),
+             ("vegetable_cutting", "roll the veg to the right", "right")]  # fmt: skip
+    _assert_the_holder_leads(reasoner, scenes, cases)
+    # a tool's work said before keeps "it" the tool's
+    cut = reasoner.reason("cut the carrot thinner, then move it left", scenes("vegetable_cutting"))
+    assert cut.objective.coordination == "uni_r"

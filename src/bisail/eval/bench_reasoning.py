@@ -31,13 +31,14 @@ HELDOUT = Path(__file__).parents[1] / "reasoning" / "data" / "heldout.yaml"
 PEOPLE = Path(__file__).parents[1] / "reasoning" / "data" / "heldout_people.yaml"
 # rounds 3 to 6, written blind (issue 14): round 3 scored first with the reasoner of d5247a5 and not
 # tuned on item by item since; round 4 first scored in session 29, after that session's work; round 5 first
-# scored in session 30 with the reasoner of 72bdadb; rounds 6 and 7 first scored in session 31, each after a
-# round of that session's work; round 8 (heldout_people_r8.yaml) waits unscored for the reasoner's next round
+# scored in session 30 with the reasoner of 72bdadb; rounds 6, 7 and 8 first scored in session 31, each after a
+# round of that session's work; round 9 (heldout_people_r9.yaml) waits unscored for the reasoner's next round
 PEOPLE_R3 = PEOPLE.with_name("heldout_people_r3.yaml")
 PEOPLE_R4 = PEOPLE.with_name("heldout_people_r4.yaml")
 PEOPLE_R5 = PEOPLE.with_name("heldout_people_r5.yaml")
 PEOPLE_R6 = PEOPLE.with_name("heldout_people_r6.yaml")
 PEOPLE_R7 = PEOPLE.with_name("heldout_people_r7.yaml")
+PEOPLE_R8 = PEOPLE.with_name("heldout_people_r8.yaml")
 PATTERNS = ("held_object", "deixis", "negation", "amount", "vocabulary", "language", "multi_clause")
 AMOUNT_TOLERANCE = 0.3  # a stated amount is met when every offset along the annotated direction is within 30%
 
@@ -204,6 +205,8 @@ def bench_reasoning(
                                                                progress("held-out, people, round 6"))  # fmt: skip
         rows["offline (held-out, people, round 7)"] = evaluate(people_items(PEOPLE_R7), reasoner.reason,
                                                                progress("held-out, people, round 7"))  # fmt: skip
+        rows["offline (held-out, people, round 8)"] = evaluate(people_items(PEOPLE_R8), reasoner.reason,
+                                                               progress("held-out, people, round 8"))  # fmt: skip
     if variants and backend is None:
         raise ConfigError("bench reasoning: prompt variants need an LLM backend")
     for variant in variants:

@@ -21,7 +21,7 @@ from bisail.reasoning.offline.lexicon import has
 
 MOVES = (
     "hold|holding|bring|slide|move|shift|lift|raise|lower|keep|pull|push|tilt|set|put|place|carry|drop|angle|turn|"
-    "rotate|nudge|draw|tip|hang|drag|shove|scoot|shuffle|swing|budge|ease|bump|reposition"
+    "rotate|nudge|draw|tip|hang|drag|shove|scoot|shuffle|swing|budge|ease|bump|reposition|roll|jiggle|inch|edge"
 )
 # the held thing said without its name: "shift what you're holding to the right"
 HELD = ("what you're holding", "what you are holding", "the thing you're holding", "the thing you are holding",
@@ -73,7 +73,10 @@ def roles(scene: Scene, task: dict[str, Any], synonyms: dict[str, list[str]]) ->
 
 # "the plate should be further left", "the pan is too far from me" (after the excess step: "closer to me"):
 # the held thing as the subject of where it is, with a way it should go and no part of it named
-STATE = r"\s+(?:is|'s|was|should|needs|must|has|could|can|ought|sits|stays|seems|looks|feels|goes|has to|come|comes)\b"
+STATE = (
+    r"(?:'s|\s+(?:is|'s|was|should|needs|must|has|could|can|ought|sits|stays|seems|looks|feels|goes|has to|"
+    r"come|comes))\b"
+)
 PARTICLE = r"(?:(?:up|down|over|back|in|out|forward|away|onto)\s+)?"  # "lift up the plate", "bring over the pan"
 # verbs that say what one wants of a thing rather than move it: "I'd like the plate nearer", "get the pan up"
 WISH = "get|have|let|want|like|need|prefer|make"

@@ -156,9 +156,13 @@ class OfflineReasoner:
         # "hold it nearer to me, the pan": a clause that only names a thing says what "it" is (the context)
         asides = [m.group(1) for m in map(ASIDE.fullmatch, utterance.clauses) if m is not None and m.group(1) in things]
         context = f" {' '.join(asides)} " if len(utterance.clauses) > 1 else ""
+        earlier = ""  # the clauses said before: "keep hold of the carrot but nudge it toward me"
         for words in utterance.clauses:
             aside = ASIDE.fullmatch(words)
             if context and aside is not None and aside.group(1) in things:
+                continue
+            if len(utterance.clauses) > 1 and r is not None and self._holds_only(words, r.holder_words):
+                earlier += words  # "keep hold of the carrot, but ...": asks for nothing, says what "it" is
                 continue
             words, excess = negation.excess(words)  # "too far from me" -> "closer to me", "too high" -> "lower"
             words, degrees = negation.degrees(words)  # "not so close to me" -> "further from me"
@@ -168,10 +172,23 @@ class OfflineReasoner:
             # the words as said, for a concept whose phrase uses one of the other words ("the higher board")
             plain = negation.apply(deixis.resolve(words, scene, origin)[0]) if raw != words else neg
             clause = Clause(neg.text, negation.apply(raw).text, neg.scopes,
-                            [a.metres for a in quantities.amounts(neg.text)], coordination.mover(neg.text, r, context),
+                            [a.metres for a in quantities.amounts(neg.text)],
+                            coordination.mover(neg.text, r, context + earlier),
                             [*excess, *degrees, *said, *neg.flipped], plain.text, plain.scopes)  # fmt: skip
             out.append(clause)
+            earlier += words
         return out
+
+    @staticmethod
+    def _holds_only(words: str, holder_words: tuple[str, ...]) -> bool:
+        """A clause that only says to go on holding the held thing ("keep hold of the carrot", "grab the
+        pan", "hold the plate steady")."""
+        things = "|".join(re.escape(w) for w in sorted(holder_words, key=len, reverse=True))
+        return bool(things) and re.fullmatch(
+            rf"\s*(?:keep\s+(?:a\s+)?hold\s+of|hold\s+on\s+to|keep\s+holding|grab|grip|take|pick\s+up|hold|keep)"
+            rf"\s+(?:the\s+|your\s+|that\s+|this\s+)?(?:{things})(?:\s+(?:still|steady|firmly|tight|tightly))?\s*",
+            words,
+        ) is not None
 
     def _work_point(self, scene: Scene, task: dict[str, Any]) -> np.ndarray:
         if "surface" in task:

@@ -27,7 +27,8 @@ LANGUAGE_NAMES = {
 # words that start a new clause after "and" / "then" (so "salt and pepper" stays one clause)
 VERBS = set(
     "put set place lift raise lower move bring slide push pull keep hold go stay stir wipe clean cut slice flip "
-    "turn carry avoid make use do shift press drop leave land aim work scrub mind watch stop take give tilt".split()
+    "turn carry avoid make use do shift press drop leave land aim work scrub mind watch stop take give tilt nudge "
+    "drag shove scoot roll".split()
 )
 # an adverb between "and" and its verb ("and only wipe the left half", "and just lower it")
 ADVERBS = set("only just also please now gently carefully slowly still simply then maybe try to".split())
