@@ -282,9 +282,9 @@ def test_leave_alone_ends_its_scope():
 
 def test_the_next_rounds_held_out_file_loads_unscored():
     """Round 9 is kept for the next round of work: read (its names and patterns checked), never scored."""
-    from bisail.eval.bench_reasoning import PEOPLE
+    from bisail.eval.bench_reasoning import people_round
 
-    items = people_items(PEOPLE.with_name("heldout_people_r9.yaml"))
+    items = people_items(people_round(9))
     assert len(items) == 96 and {it.task for it in items} == set(TASK_NAMES)
 
 

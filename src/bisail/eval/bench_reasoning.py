@@ -29,16 +29,18 @@ from bisail.reasoning.rewards import reward
 
 HELDOUT = Path(__file__).parents[1] / "reasoning" / "data" / "heldout.yaml"
 PEOPLE = Path(__file__).parents[1] / "reasoning" / "data" / "heldout_people.yaml"
-# rounds 3 to 6, written blind (issue 14): round 3 scored first with the reasoner of d5247a5 and not
+# rounds 3 to 8, written blind (issue 14): round 3 scored first with the reasoner of d5247a5 and not
 # tuned on item by item since; round 4 first scored in session 29, after that session's work; round 5 first
 # scored in session 30 with the reasoner of 72bdadb; rounds 6, 7 and 8 first scored in session 31, each after a
 # round of that session's work; round 9 (heldout_people_r9.yaml) waits unscored for the reasoner's next round
-PEOPLE_R3 = PEOPLE.with_name("heldout_people_r3.yaml")
-PEOPLE_R4 = PEOPLE.with_name("heldout_people_r4.yaml")
-PEOPLE_R5 = PEOPLE.with_name("heldout_people_r5.yaml")
-PEOPLE_R6 = PEOPLE.with_name("heldout_people_r6.yaml")
-PEOPLE_R7 = PEOPLE.with_name("heldout_people_r7.yaml")
-PEOPLE_R8 = PEOPLE.with_name("heldout_people_r8.yaml")
+SCORED_ROUNDS = (3, 4, 5, 6, 7, 8)
+
+
+def people_round(n: int) -> Path:
+    """The held-out people file of round ``n`` (3 and later)."""
+    return PEOPLE.with_name(f"heldout_people_r{n}.yaml")
+
+
 PATTERNS = ("held_object", "deixis", "negation", "amount", "vocabulary", "language", "multi_clause")
 AMOUNT_TOLERANCE = 0.3  # a stated amount is met when every offset along the annotated direction is within 30%
 
@@ -195,18 +197,9 @@ def bench_reasoning(
         rows["offline"] = evaluate(test, reasoner.reason, progress("offline"))
         rows["offline (held-out paraphrases)"] = evaluate(heldout_items(), reasoner.reason, progress("held-out"))
         rows["offline (held-out, people)"] = evaluate(people_items(), reasoner.reason, progress("held-out, people"))
-        rows["offline (held-out, people, round 3)"] = evaluate(people_items(PEOPLE_R3), reasoner.reason,
-                                                               progress("held-out, people, round 3"))  # fmt: skip
-        rows["offline (held-out, people, round 4)"] = evaluate(people_items(PEOPLE_R4), reasoner.reason,
-                                                               progress("held-out, people, round 4"))  # fmt: skip
-        rows["offline (held-out, people, round 5)"] = evaluate(people_items(PEOPLE_R5), reasoner.reason,
-                                                               progress("held-out, people, round 5"))  # fmt: skip
-        rows["offline (held-out, people, round 6)"] = evaluate(people_items(PEOPLE_R6), reasoner.reason,
-                                                               progress("held-out, people, round 6"))  # fmt: skip
-        rows["offline (held-out, people, round 7)"] = evaluate(people_items(PEOPLE_R7), reasoner.reason,
-                                                               progress("held-out, people, round 7"))  # fmt: skip
-        rows["offline (held-out, people, round 8)"] = evaluate(people_items(PEOPLE_R8), reasoner.reason,
-                                                               progress("held-out, people, round 8"))  # fmt: skip
+        for n in SCORED_ROUNDS:
+            name = f"held-out, people, round {n}"
+            rows[f"offline ({name})"] = evaluate(people_items(people_round(n)), reasoner.reason, progress(name))
     if variants and backend is None:
         raise ConfigError("bench reasoning: prompt variants need an LLM backend")
     for variant in variants:
