@@ -397,7 +397,7 @@ def test_a_negated_level_and_a_negated_verb_of_degree_are_the_other_way():
     """ "never the lower board" rules the lower board out (the other level is wanted); "don't raise it
     that much" is lower; "the lower board" is a place, not the direction "lower"."""
     assert negation.apply(" never the lower board ").text == " never the upper board "
-    assert negation.apply(" lower it ").text == " lower it "  # a level only as a place's adjective flips
+    assert negation.apply(" don't lower it ").text == " don't lower it "  # a level only as a place's adjective flips
     assert negation.apply(" don't hit the top of the shelf ").text == " don't hit the top of the shelf "
     assert "lower" in negation.apply(" don't raise it that much ").text.split()
     assert "higher" in negation.apply(" never drop the pot so low ").text.split()

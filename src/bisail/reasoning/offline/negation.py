@@ -93,6 +93,7 @@ class Negated:
     text: str  # the clause with its negated sides and degrees rewritten
     scopes: tuple[tuple[int, int], ...]  # character spans of ``text`` inside a negation
     flipped: tuple[str, ...]  # what was rewritten ("right -> left", "not so high -> lower")
+    level_ruled_out: bool = False  # a level of a place was negated ("anything but the top shelf")
 
 
 def scopes(text: str) -> list[tuple[int, int]]:
@@ -164,7 +165,7 @@ def apply(text: str) -> Negated:
     text, flipped = degrees(text)
     text = LEAVE_PART.sub("skip", LEAVE_ALONE.sub("avoid", text))
     spans = scopes(text)
-    pieces, last, holes = [], 0, []
+    pieces, last, holes, level = [], 0, [], False
     flips = {**LEVELS, **SIDES}
     for m in re.finditer(r"\b(" + "|".join(flips) + r")\b", text):
         side = m.group(1)
@@ -183,6 +184,7 @@ def apply(text: str) -> Negated:
         holes.append((at, at + len(flips[side])))
         last = m.end()
         flipped.append(f"not {side} -> {flips[side]}")
+        level |= side in LEVELS
     rewritten = "".join([*pieces, text[last:]])
     # a flipped side says what is wanted ("not the left burner" -> the right burner): outside the scope
     spans = []
@@ -191,4 +193,4 @@ def apply(text: str) -> Negated:
             spans.append((a, h0))
             a = h1
         spans.append((a, b))
-    return Negated(rewritten, tuple((a, b) for a, b in spans if b > a), tuple(flipped))
+    return Negated(rewritten, tuple((a, b) for a, b in spans if b > a), tuple(flipped), level)

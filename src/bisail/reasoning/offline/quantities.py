@@ -55,6 +55,13 @@ def _parser():
     return parser
 
 
+@cache
+def load() -> None:
+    """Load the quantity parser and the unit registry (their first use takes seconds), once."""
+    _parser().parse("1 cm")
+    _units()
+
+
 def spell_numbers(text: str) -> str:
     """Runs of number words as digits ("twenty five" -> "25"), with word2number."""
     from word2number import w2n

@@ -91,6 +91,7 @@ class Clause:
     # the clause as said, before other words for things and sizes became the concepts' words (``text``)
     plain: str = ""
     plain_scopes: tuple[tuple[int, int], ...] = ()
+    level_ruled_out: bool = False  # a level of a place negated ("never the lower board")
 
 
 class OfflineReasoner:
@@ -174,7 +175,8 @@ class OfflineReasoner:
             clause = Clause(neg.text, negation.apply(raw).text, neg.scopes,
                             [a.metres for a in quantities.amounts(neg.text)],
                             coordination.mover(neg.text, r, context + earlier),
-                            [*excess, *degrees, *said, *neg.flipped], plain.text, plain.scopes)  # fmt: skip
+                            [*excess, *degrees, *said, *neg.flipped], plain.text, plain.scopes,
+                            neg.level_ruled_out)  # fmt: skip
             out.append(clause)
             earlier += words
         return out
@@ -209,6 +211,7 @@ class OfflineReasoner:
         clauses = self.clauses(feedback, scene, task)
         if self.embeddings:
             embedding.encoder()  # loaded once, by the first phrase, so every later one is quick
+        quantities.load()  # the same for the quantity parser (a later phrase with a number would pay it)
         r = coordination.roles(scene, task, self.data["synonyms"])
         holder = [c for c in clauses if c.mover == "holder"]
         rest = [c for c in clauses if c.mover not in ("holder", "swap")]
@@ -335,7 +338,7 @@ class OfflineReasoner:
 
         # the task's concepts (a concept the words rule out keeps the task's own goal)
         exclusive, ruled_out = False, False
-        parts = self._parts(clauses) if len(clauses) > 1 or PARTS.search(text) else [text]
+        parts = self._parts(clauses)
         exclusive_parts: set[int] = set()
         before_deixis = normalise(" ".join(c.said for c in clauses))
         for concept in task.get("concepts", []):
@@ -451,7 +454,7 @@ class OfflineReasoner:
                 break
         terms += self._further_directions(clauses, terms, task, scene, nominal, understood, said)
         # "anything but the top shelf" said the other level: the task's own place, when no concept is that level
-        ruled_out |= any(n.startswith("not ") and n.split()[1] in negation.LEVELS for c in clauses for n in c.notes)
+        ruled_out |= any(c.level_ruled_out for c in clauses)
         if ruled_out and not terms:
             terms += task.get("nominal", [])
             said.append("the ruled-out place leaves the task's own goal")

@@ -141,12 +141,11 @@ def _langdetect(text: str) -> str | None:
         guesses = detect_langs(text)
     except LangDetectException:
         return None
-    if guesses[0].prob >= 0.7 and (guesses[0].lang in LANGUAGE_NAMES or guesses[0].lang == "en"):
-        return guesses[0].lang
-    named = [g for g in guesses if g.lang in LANGUAGE_NAMES or g.lang == "en"]
-    if guesses[0].prob >= 0.7 and named:  # sure of a language it cannot name: the nearest one named
-        return named[0].lang
-    return guesses[0].lang if guesses[0].prob >= 0.7 else None
+    if guesses[0].prob < 0.7:
+        return None
+    # sure of a language it cannot name ("et" for short Portuguese): the likeliest one named
+    named = [g.lang for g in guesses if g.lang in LANGUAGE_NAMES or g.lang == "en"]
+    return named[0] if named else guesses[0].lang
 
 
 # function words of English that are no word of the other languages a detector names for short Latin text
