@@ -42,7 +42,8 @@ def _keys(result):
     ("words", "metres"),
     [("lift it three inches higher", 3 * INCH), ("half a centimetre lower", 0.005), ("4 cm higher", 0.04),
      ("twelve centimetres back", 0.12), ("a few millimetres", 0.003), ("two and a half cm", 0.025),
-     ("about an inch", INCH), ("0.1 m", 0.1), ("a foot higher", 12 * INCH)],
+     ("about an inch", INCH), ("0.1 m", 0.1), ("a foot higher", 12 * INCH), ("three-ish centimetres", 0.03),
+     ("5ish cm", 0.05)],
 )  # fmt: skip
 def test_amounts_in_any_unit_and_in_words(words, metres):
     assert quantities.amount(words) == pytest.approx(metres, rel=1e-9)
@@ -527,3 +528,110 @@ def test_it_after_a_clause_that_names_only_the_held_thing_is_that_thing(reasoner
     # a tool's work said before keeps "it" the tool's
     cut = reasoner.reason("cut the carrot thinner, then move it left", scenes("vegetable_cutting"))
     assert cut.objective.coordination == "uni_r"
+
+
+def test_an_amount_said_with_a_concepts_own_direction_is_that_concepts(reasoner, scenes):
+    """SteakFlip's "further back" is the flip started nearer the person (its annotated small_pan and
+    big_steak Objectives: offset backward), not the general word's "back" (+x): "3 cm further back" is
+    one offset, backward, of 3 cm; PotPlace's "further back" is its concept's +x, by the amount said."""
+    flip = reasoner.reason(
+        "flip it three centimetres further back, the pan is small", scenes("steak_flip", "small_pan")
+    )
+    offsets = [t for t in flip.objective.terms if t.kind == "offset"]
+    assert [(str(t.direction), t.distance) for t in offsets] == [("backward", pytest.approx(0.03))]
+    pot = reasoner.reason("put it 5 cm further back on the burner", scenes("pot_place"))
+    assert [(str(t.direction), t.distance) for t in pot.objective.terms if t.kind == "offset"] == [
+        ("forward", pytest.approx(0.05))
+    ]
+
+
+def test_a_shorthand_never_says_the_other_end_of_a_comparative(reasoner, scenes):
+    """ "flip higher" is near "a small flip" in meaning and "keep the spatula low" is its opposite: the
+    plain direction stays (up), never the low region; "flip it lower" may be that region."""
+    high = reasoner.reason("keep the pan still and flip higher", scenes("steak_flip"))
+    assert ("offset", "up") in _keys(high) and ("stay_in_region", "pan.low") not in _keys(high)
+    assert ("stay_in_region", "pan.low") in _keys(reasoner.reason("flip it lower", scenes("steak_flip")))
+
+
+def test_a_clause_that_goes_on_with_the_task_asks_for_nothing(reasoner, scenes):
+    """ "lift the wok 2 cm, keep stirring": the held pan goes up 2 cm with the spatula following it
+    (asym_l) and "keep stirring" adds no term of its own (it is near "stir higher" in meaning)."""
+    result = reasoner.reason("lift the wok 2 cm, keep stirring", scenes("stir_fry"))
+    assert result.objective.coordination == "asym_l"
+    assert [(t.kind, t.point, str(t.direction), t.distance) for t in result.objective.terms] == [
+        ("offset", "left", "up", pytest.approx(0.02))
+    ]
+    wipe = reasoner.reason("carry on wiping, but stay off the right half", scenes("plate_wiping"))
+    assert ("stay_in_region", "plate.surface.left") in _keys(wipe)
+
+
+def test_two_sides_are_a_corner_together_and_both_halves_apart(reasoner, scenes):
+    """Hand-checked: "the far left part" is where the far and the left halves meet (a stay in each);
+    "the left half and then the far half" covers both, staying in neither alone; "the left and the near
+    side" is two sides, not a side and a move to the left; the opposite side is never a second one."""
+    corner = _keys(reasoner.reason("clean the far left part", scenes("plate_wiping")))
+    assert {("stay_in_region", "plate.surface.far"), ("stay_in_region", "plate.surface.left"),
+            ("coverage", "plate.surface.far"), ("coverage", "plate.surface.left")} <= corner  # fmt: skip
+    both = _keys(reasoner.reason("wipe the left half and then the far half", scenes("plate_wiping")))
+    assert {("coverage", "plate.surface.left"), ("coverage", "plate.surface.far")} <= both
+    assert not any(kind == "stay_in_region" for kind, _ in both)
+    stir = _keys(reasoner.reason("stir the left and the near side", scenes("stir_fry")))
+    assert {("coverage", "pan.surface.left"), ("coverage", "pan.surface.near")} <= stir
+    assert not any(kind == "offset" for kind, _ in stir)
+    one = _keys(reasoner.reason("wipe the left half, not the right", scenes("plate_wiping")))
+    assert ("coverage", "plate.surface.right") not in one and ("stay_in_region", "plate.surface.left") in one
+
+
+def test_a_side_of_another_place_moves_the_place_chosen_that_way(reasoner, scenes):
+    """ "the right side of the top shelf": the top board (the lower board's right half is no part of it)
+    and the side's move to the right."""
+    keys = _keys(reasoner.reason("put it on the right side of the top shelf", scenes("bowl_shelve")))
+    assert {("reach", "shelf.top.space"), ("offset", "right")} <= keys
+    assert ("reach", "shelf.lower.right") not in keys
+
+
+@pytest.mark.parametrize(
+    ("words", "language"),
+    [("dej ten hrnec na pravý hořák", "Czech"), ("dej to výš", "Slovak")],
+)  # fmt: skip
+def test_an_unsure_detector_is_settled_by_a_letter_and_every_guess_is_named(words, language):
+    """Hand-checked: 'ř' is written in Czech only of the languages named (the detector is unsure between
+    Slovak and Czech); a sure guess of a language outside the named set is named, never a bare code."""
+    with pytest.raises(ReasoningError, match=language):
+        tokenise(words)
+
+
+@pytest.mark.parametrize(
+    "words", ["left, like 7 or 8 cm", "ok so like the right burner", "can you put it on the right one"]
+)
+def test_short_english_with_units_and_function_words_is_english(words):
+    assert tokenise(words).clauses
+
+
+def test_the_held_thing_closer_to_the_other_hands_tool_goes_toward_that_hand(reasoner, scenes):
+    """Hand-checked against the layouts: the knife and the spatula start to the right (-y) of the hand
+    that holds the carrot or the pan, so "closer to the knife" is right and "away from" it left, by the
+    hand that holds (asym_l), by the amount said."""
+    cases = [("vegetable_cutting", "move the carrot so it's closer to the knife", "right"),
+             ("vegetable_cutting", "slide the carrot away from the knife a bit", "left"),
+             ("steak_flip", "bring the frying pan 4 cm closer to the spatula", "right")]  # fmt: skip
+    for task, words, way in cases:
+        scene = scenes(task)
+        assert scene.start.pos[1][1] < scene.start.pos[0][1]  # the tool's hand is to the right
+        result = reasoner.reason(words, scene)
+        assert result.objective.coordination == "asym_l"
+        assert ("offset", way) in _keys(result)
+    pan = reasoner.reason("bring the frying pan 4 cm closer to the spatula", scenes("steak_flip"))
+    assert [t.distance for t in pan.objective.terms if t.kind == "offset"] == [pytest.approx(0.04)]
+
+
+def test_a_negated_side_said_by_deixis_is_the_other_side(reasoner, scenes):
+    """The person stands behind the robot (-x), the plate lies ahead (+x): the half nearest them is the
+    near half, so staying off it is the far one; "near me" is deixis as "nearer to me" is."""
+    assert negation.apply(" stay off the half deictic_near ").text.split()[-1] == "deictic_far"
+    for words in ("stay off the half nearest me", "anywhere but my side"):
+        assert ("stay_in_region", "plate.surface.far") in _keys(reasoner.reason(words, scenes("plate_wiping")))
+    assert ("stay_in_region", "plate.surface.near") in _keys(
+        reasoner.reason("the half near me", scenes("plate_wiping"))
+    )
+    assert ("offset", "forward") in _keys(reasoner.reason("don't put it near me", scenes("pot_place")))

@@ -69,6 +69,7 @@ synonyms:
 tasks:
   bowl_shelve:
     context: both hands carry a bowl by its rim onto the lower board of a shelf (sym)
+    doing: [carrying, moving, going]  # "keep stirring", "carry on wiping": a clause that goes on with the task asks for nothing
     coordination: sym
     point: bowl.center
     goal: shelf.lower.center
@@ -126,6 +127,7 @@ tasks:
           - {kind: pass_above, point: bowl.center, height: 0.27, weight: 2.0}
   pot_place:
     context: both hands carry a pot by its handles onto the left burner of a stove (sym)
+    doing: [carrying, moving, going]  # "keep stirring", "carry on wiping": a clause that goes on with the task asks for nothing
     coordination: sym
     point: pot.center
     goal: burner.left
@@ -178,6 +180,7 @@ tasks:
           - {kind: pass_above, point: pot.center, height: 0.3, weight: 2.0}
   plate_wiping:
     context: the left hand holds a plate, the right wipes it with a sponge (asym; the wiping arm adapts)
+    doing: [wiping, cleaning, scrubbing, going]  # "keep stirring", "carry on wiping": a clause that goes on with the task asks for nothing
     coordination: uni_r
     point: sponge.bottom
     surface: plate.surface
@@ -220,6 +223,7 @@ tasks:
           - {kind: coverage, point: sponge.bottom, region: plate.surface, weight: 3.0}
   vegetable_cutting:
     context: the left hand holds a carrot on a board, the right cuts two slices (asym; the cutting arm adapts)
+    doing: [cutting, slicing, chopping, going]  # "keep stirring", "carry on wiping": a clause that goes on with the task asks for nothing
     coordination: uni_r
     point: knife.edge
     goal: carrot.center
@@ -271,6 +275,7 @@ tasks:
           - {kind: reach, point: knife.edge, target: carrot.tip, when: any}
   stir_fry:
     context: the left hand holds a pan by its handle, the right stirs with a spatula (asym; the stirring arm adapts)
+    doing: [stirring, mixing, frying, cooking, going]  # "keep stirring", "carry on wiping": a clause that goes on with the task asks for nothing
     coordination: uni_r
     point: spatula.tip
     surface: pan.surface
@@ -313,6 +318,7 @@ tasks:
           - {kind: coverage, point: spatula.tip, region: pan.surface, weight: 3.0}
   steak_flip:
     context: the left hand holds a pan, the right flips a steak with a spatula (asym; the flipping arm adapts)
+    doing: [flipping, turning, cooking, going]  # "keep stirring", "carry on wiping": a clause that goes on with the task asks for nothing
     coordination: uni_r
     point: right
     # where the skill acts, not where it ends: "more to the left" shifts the whole flip (an offset at every step)

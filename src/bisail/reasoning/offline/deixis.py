@@ -16,7 +16,7 @@ from bisail.core.scene import PERSON, Scene
 ROBOT = np.zeros(3)  # the world origin: midway between the arm bases, on the table top
 TOWARD = (
     r"(?:toward|towards|closer to|nearer to|nearer|close to|nearest to|nearest|closest to|closest|next to|by|facing|"
-    r"over to|up to|to)"
+    r"over to|up to|near to|near|to)"
 )
 AWAY = r"(?:away from|further from|farther from|furthest from|farthest from|facing away from|far from)"
 ME = r"(?:me|us|myself|where i(?:'m| am)(?: standing| sitting)?|where i stand|where i sit|my side|my position|my end)"

@@ -33,6 +33,7 @@ PHRASE_CUES = ("instead of", "rather than", "other than", "except", "apart from"
 WANTED = re.compile(r"\b(?:just|only|do|use|go|put|set|place|wipe|clean|scrub|cut|slice|stir|flip|move|keep|try|aim)\b")
 CUE = re.compile(r"\b(?:" + "|".join(re.escape(c) for c in sorted(CUES, key=len, reverse=True)) + r")\b")
 END = re.compile(r"\b(?:but|instead|rather|alone)\b")  # "leave the left half alone" ends at "alone"
+DEICTIC = ("left", "right", "near", "far")  # the sides deixis names (deixis.SIDE_OF)
 SIDES = {"left": "right", "right": "left", "near": "far", "far": "near", "front": "back", "back": "front"}
 # "not so high": the degree word's opposite, as a comparative the direction step knows
 ANTONYMS = {
@@ -166,7 +167,8 @@ def apply(text: str) -> Negated:
     text = LEAVE_PART.sub("skip", LEAVE_ALONE.sub("avoid", text))
     spans = scopes(text)
     pieces, last, holes, level = [], 0, [], False
-    flips = {**LEVELS, **SIDES}
+    # a side resolved from deixis too ("stay off the half nearest me" -> "... deictic_near" -> the far half)
+    flips = {**LEVELS, **SIDES, **{f"deictic_{a}": f"deictic_{b}" for a, b in SIDES.items() if a in DEICTIC}}
     for m in re.finditer(r"\b(" + "|".join(flips) + r")\b", text):
         side = m.group(1)
         if not negated(spans, m.start()):

@@ -110,6 +110,7 @@ def normalise(text: str) -> str:
     "½"), ranges as their middle ("5-6 cm", "two or three millimetres", "a centimetre or two"), a decimal
     comma ("1,5 cm"), abbreviations ("3 cms", "4 in.") and vague counts ("a few", "a dozen")."""
     text = " " + protect(text.lower()) + " "
+    text = re.sub(r"(?<=\d)-?ish\b|(?<=[a-z])-ish\b", "", text)  # "three-ish centimetres", "5ish cm": about that many
     text = re.sub(r"(?<=[a-z])-(?=[a-z])", " ", text)  # "twenty-five", "quarter-inch", "eight-centimetre"
     for pattern, repl in ABBREVIATIONS:
         text = re.sub(pattern, repl, text)

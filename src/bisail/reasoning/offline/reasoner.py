@@ -57,6 +57,16 @@ ROLE_SWAP_NOTE = (
 )
 
 
+def _opposed(said: str, other: str) -> bool:
+    """Whether ``other`` says the other end of a word ``said`` does, a comparative by its base too
+    ("flip higher" against "keep the spatula low")."""
+    words = set(said.split())
+    bases = words | {w[: -len(end)] for w in words for end in ("er", "est") if w.endswith(end)}
+    opposite = {OPPOSITES[w] for w in bases if w in OPPOSITES}
+    opposite |= {b for w in opposite for end in ("er", "est") if (b := w.removesuffix(end)) != w}
+    return bool(opposite & set(other.split()) - words)
+
+
 def _same(a: dict[str, Any], b: dict[str, Any]) -> bool:
     """Two terms that ask the same thing of the same point (the weights and margins aside)."""
     keys = ("kind", "point", "target", "obstacle", "region", "direction")
@@ -165,6 +175,8 @@ class OfflineReasoner:
             if len(utterance.clauses) > 1 and r is not None and self._holds_only(words, r.holder_words):
                 earlier += words  # "keep hold of the carrot, but ...": asks for nothing, says what "it" is
                 continue
+            if len(utterance.clauses) > 1 and self._goes_on(words, task):
+                continue  # "lift the wok 2 cm, keep stirring": going on with the task asks for nothing
             words, excess = negation.excess(words)  # "too far from me" -> "closer to me", "too high" -> "lower"
             words, degrees = negation.degrees(words)  # "not so close to me" -> "further from me"
             raw = self._canonical(words)  # "the other hob" -> "the other burner", "a huge wok" -> "a big pan"
@@ -191,6 +203,21 @@ class OfflineReasoner:
             rf"\s+(?:the\s+|your\s+|that\s+|this\s+)?(?:{things})(?:\s+(?:still|steady|firmly|tight|tightly))?\s*",
             words,
         ) is not None
+
+    @staticmethod
+    def _goes_on(words: str, task: dict[str, Any]) -> bool:
+        """A clause that only says to go on with the task ("keep stirring", "carry on wiping as before",
+        "and continue cutting")."""
+        doing = "|".join(re.escape(w) for w in task.get("doing", []))
+        return (
+            bool(doing)
+            and re.fullmatch(
+                rf"\s*(?:and\s+|but\s+|then\s+)?(?:just\s+)?(?:keep(?:\s+on)?|carry\s+on|go\s+on|continue|still)"
+                rf"\s+(?:{doing})(?:\s+(?:it|as\s+before|as\s+you\s+were|like\s+before|the\s+same))?\s*",
+                words,
+            )
+            is not None
+        )
 
     def _work_point(self, scene: Scene, task: dict[str, Any]) -> np.ndarray:
         if "surface" in task:
@@ -265,6 +292,20 @@ class OfflineReasoner:
         ungrounded = [w for w in text.split() if w not in STOP and not any(w in u.split() for u in understood)]
         return Reasoning(steps, objective, understood, ungrounded)
 
+    @staticmethod
+    def _toward_tool(text: str, scene: Scene, r: Any) -> tuple[str | None, str]:
+        """The way a held thing goes "closer to the knife" / "away from the spatula": toward (or from)
+        where the other hand starts, snapped to the dominant horizontal axis."""
+        things = "|".join(re.escape(w) for w in sorted(r.tool_words, key=len, reverse=True))
+        if not things:
+            return None, ""
+        m = re.search(rf"\b(?:(closer|nearer|toward|towards|over)(?:\s+to)?|(away\s+from|further\s+from|farther"
+                      rf"\s+from))\s+(?:the\s+|your\s+|that\s+)?(?:{things})\b", text)  # fmt: skip
+        if m is None:
+            return None, ""
+        way = deixis.direction_to(scene.start.pos[r.tool], scene.start.pos[r.holder])
+        return (way if m.group(1) else REVERSE[way]), m.group(0)
+
     def _held_move(self, c: Clause, scene: Scene, task: dict[str, Any], r: Any, nominal: list[str] | None) -> tuple:
         """Terms of a clause that moves the held object: keep it from an obstacle the clause names, or
         move it the way the clause says."""
@@ -275,7 +316,9 @@ class OfflineReasoner:
             understood.append(word)
             said.append(f"keep the held {point} away from the {obj.name}")
         if not terms:
-            direction, word = self._direction(c.text)
+            direction, word = self._toward_tool(c.text, scene, r)
+            if direction is None:
+                direction, word = self._direction(c.text)
             if direction is not None:
                 distance = c.amounts[0] if c.amounts else self.data["general"]["default_distance"]
                 terms.append({"kind": "offset", "point": point, "direction": direction, "distance": distance,
@@ -403,6 +446,21 @@ class OfflineReasoner:
             understood.append(side_word)
             said.append(f"work on the {side_word} side")
             keep_goal &= not task.get("side_changes_goal", False)
+            terms = self._second_side(text, scopes, task, sides, side_word, terms, understood, said)
+        elif (
+            side_word
+            and side_terms
+            and exclusive
+            and side_said
+            and not any(has(f" {hit} ", w) for hit in understood for w in general["sides"][side_word])
+        ):  # (not a side word of the concept's own phrase: "further back")
+            # "the right side of the top shelf": the place chosen, moved the way the side says
+            extra = [t for t in side_terms if t.get("kind") not in ("reach", "stay_in_region", "coverage")
+                     and not any(_same(t, u) for u in terms)]  # fmt: skip
+            if extra:
+                terms += extra
+                understood.append(side_word)
+                said.append(f"toward its {side_word} side")
 
         # a plain direction ("more to the left", "higher", "5 cm closer")
         stated = next((a for c in clauses for a in c.amounts), None)
@@ -427,7 +485,8 @@ class OfflineReasoner:
                 match = self._nearest_concept(c.text, task, news, opposites=False)
                 if match is not None and match.score >= embedding.STRONG and not negation.negated(c.scopes, 1):
                     concept = task["concepts"][int(match.key)]
-                    if self._direction(normalise(concept["means"]))[0] == REVERSE.get(direction or ""):
+                    if (self._direction(normalise(concept["means"]))[0] == REVERSE.get(direction or "")
+                            or _opposed(c.text, f"{concept['means']} {match.phrase}")):  # fmt: skip
                         continue  # near in meaning, the other way round ("lower" ~ "carry it higher"): no
                     if side_said and not self._about_side(concept, side_said.group(1)):
                         continue  # "the far end of the shelf" is no shorthand for a concept of no side
@@ -494,11 +553,18 @@ class OfflineReasoner:
         for part in parts:
             if negation.CUE.search(part):  # "not lower", "don't go left": what is not wanted is no offset
                 continue
-            hits = [h for c in task.get("concepts", []) if (h := self._concept_hit(part, c, [])) is not None]
-            if any(not self._measured_direction(part, h) for h in hits):
+            found_concepts = [
+                (c, h) for c in task.get("concepts", []) if (h := self._concept_hit(part, c, [])) is not None
+            ]
+            if any(not self._measured_direction(part, h) for _, h in found_concepts):
                 continue
+            if any(t.get("kind") == "offset" and any(_same(t, u) for u in terms)
+                   for c, _ in found_concepts for t in c["terms"]):  # fmt: skip
+                continue  # "3 cm further back": the concept chosen says which way the task means (its amount, above)
             if self._news(part, scene, nominal) or any(has(part, w) for w in general["side_nouns"]):
                 continue
+            if task.get("bare_sides", False) and any(s in understood for s in self._sides(part)):
+                continue  # "stir the left and the near side": the left is a side already worked on, not a way
             direction, word = self._direction(part)
             if direction is None or direction in have:
                 continue
@@ -617,6 +683,36 @@ class OfflineReasoner:
                 for m in re.finditer(r"\b" + re.escape(w) + r"\b", text):
                     found.append((m.start(), side))
         return [side for _, side in sorted(found)]
+
+    def _second_side(self, text: str, scopes: list[tuple[int, int]], task: dict[str, Any], sides: list[str],
+                     first: str, terms: list[dict[str, Any]], understood: list[str],
+                     said: list[str]) -> list[dict[str, Any]]:  # fmt: skip
+        """A second side, not the first's opposite: said beside it ("the far left corner") the work stays
+        where both are (each side's terms); said as a part of its own ("the left half and then the far
+        half") it covers both, staying in neither half alone."""
+        words = self.data["general"]["sides"]
+        nouns = "|".join(self.data["general"]["side_nouns"])
+        for side in dict.fromkeys(sides):
+            if side in (first, OPPOSITE[first]) or not task.get("sides", {}).get(side):
+                continue
+            for w in words[side]:
+                m = re.search(rf"\b{re.escape(w)}\b", text)
+                if m is None or negation.negated(scopes, m.start()):
+                    continue
+                beside = any(re.search(rf"\b{re.escape(a)}\s+{re.escape(b)}\b", text)
+                             for a, b in ((w, v) for v in words[first]))  # fmt: skip
+                beside |= any(re.search(rf"\b{re.escape(v)}\s+{re.escape(w)}\b", text) for v in words[first])
+                own = re.match(rf"(?:\s+\w+)?\s+(?:{nouns})\b", text[m.end() :]) is not None
+                if not beside and not own:
+                    continue
+                extra = [t for t in self._side_terms(task, side) if not any(_same(t, u) for u in terms)]
+                if not beside:  # both halves: a stay in either alone would leave the other unwiped
+                    terms = [t for t in terms if not (t.get("side") and t.get("kind") == "stay_in_region")]
+                    extra = [t for t in extra if t.get("kind") != "stay_in_region"]
+                understood.append(side)
+                said.append(f"{'and where it meets' if beside else 'and'} the {side} side")
+                return terms + extra
+        return terms
 
     def _side_terms(self, task: dict[str, Any], side: str) -> list[dict[str, Any]]:
         template = task.get("sides", {}).get(side)

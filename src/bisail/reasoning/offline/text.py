@@ -24,6 +24,14 @@ LANGUAGE_NAMES = {
     "zh-cn": "Chinese", "zh-tw": "Chinese", "ja": "Japanese", "ko": "Korean", "ar": "Arabic", "he": "Hebrew",
     "hi": "Hindi", "ca": "Catalan", "id": "Indonesian", "vi": "Vietnamese", "th": "Thai",
 }  # fmt: skip
+# the detector's other languages, by name only: a guess of one of these is taken only when it is sure and no
+# language above is among its guesses ("et" for short Portuguese is Portuguese; "sk" alone is Slovak)
+OTHER_NAMES = {
+    "af": "Afrikaans", "bg": "Bulgarian", "bn": "Bengali", "cy": "Welsh", "et": "Estonian", "fa": "Persian",
+    "gu": "Gujarati", "hr": "Croatian", "kn": "Kannada", "lt": "Lithuanian", "lv": "Latvian", "mk": "Macedonian",
+    "ml": "Malayalam", "mr": "Marathi", "ne": "Nepali", "pa": "Punjabi", "sk": "Slovak", "sl": "Slovenian",
+    "so": "Somali", "sq": "Albanian", "sw": "Swahili", "ta": "Tamil", "te": "Telugu", "tl": "Tagalog", "ur": "Urdu",
+}  # fmt: skip
 # words that start a new clause after "and" / "then" (so "salt and pepper" stays one clause)
 VERBS = set(
     "put set place lift raise lower move bring slide push pull keep hold go stay stir wipe clean cut slice flip "
@@ -97,10 +105,13 @@ def detect_language(text: str) -> str:
     if len(words) < 3:
         return "en"
     code = _langdetect(text)
+    # a letter only one of the languages named writes ("põe", "łyżka", "hořák"); else the detector's best
+    # named guess; a detector unsure between two ("pravý hořák": Slovak or Czech) is settled by such a letter
+    marked = {LETTERS[c] for c in text.lower() if c in LETTERS}
+    if code is None and len(marked) == 1:
+        code = next(iter(marked))
     if code is None or code == "en":
         return "en"
-    # a letter only one of the languages named writes ("põe", "łyżka"); else the detector's best named guess
-    marked = {LETTERS[c] for c in text.lower() if c in LETTERS}
     code = marked.pop() if len(marked) == 1 else code
     # Latin-script text: only refuse when English words are rare in it (names like "steak" are shared) and
     # no word that only English has is said ("mind the jar" is English whatever a detector guesses of 3 words)
@@ -167,6 +178,20 @@ def _english_words() -> set[str]:
             "side half top bottom higher lower put set move keep stay go make cut slice stir wipe flip lift hold "
             "bring slide away toward towards from into onto off around again too very".split()
         )
+        # more of English's function words: short requests are mostly these ("left, like 7 or 8 cm")
+        _ENGLISH.update(
+            "like or but if than then as by about some any all each both either few lot lots much many such "
+            "what which who where when why how can could will would should must may might shall let's we us "
+            "our they them their he she his her him was were been being has have had does did doing done yes "
+            "yeah okay ok oh hey well maybe really actually instead only also still even here those these "
+            "other another same own enough quite rather pretty kind sort way thing things get got try give "
+            "take need want think know see look mean say said".split()
+        )
+        # units are no language's evidence: "cm" is said in every one of them
+        _ENGLISH.update(
+            "cm mm m cms mms centimetre centimetres centimeter centimeters millimetre millimetres "
+            "inch inches in ft foot feet".split()
+        )
         _ENGLISH.update(w for w in re.findall(r"[a-z']+", str(lexicon())) if len(w) > 2)
     return _ENGLISH
 
@@ -183,7 +208,7 @@ def tokenise(feedback: object) -> Utterance:
         raise ReasoningError("feedback: expected some words (got only control characters)")
     code = detect_language(stripped)
     if code != "en":
-        name = LANGUAGE_NAMES.get(code, code)
+        name = LANGUAGE_NAMES.get(code) or OTHER_NAMES.get(code, code)
         raise ReasoningError(
             f"offline reasoning: the feedback looks {name} ({code}); the offline reasoner understands English "
             "only: say it in English, or use an LLM backend (--backend openai), which reads other languages"
