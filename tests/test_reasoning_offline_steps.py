@@ -10,8 +10,16 @@ import pytest
 
 from bisail.eval.bench_reasoning import people_items
 from bisail.reasoning.dataset import term_key
-from bisail.reasoning.offline import OfflineBackend, OfflineReasoner, ReasoningError, deixis, negation, quantities
-from bisail.reasoning.offline.text import normalise, split_clauses, tokenise
+from bisail.reasoning.offline import (
+    OfflineBackend,
+    OfflineReasoner,
+    ReasoningError,
+    deixis,
+    negation,
+    quantities,
+    repair,
+)
+from bisail.reasoning.offline.text import lexicon_words, normalise, split_clauses, tokenise
 from bisail.tasks import TASKS, get_task
 
 TASK_NAMES = tuple(TASKS)
@@ -635,3 +643,51 @@ def test_a_negated_side_said_by_deixis_is_the_other_side(reasoner, scenes):
         reasoner.reason("the half near me", scenes("plate_wiping"))
     )
     assert ("offset", "forward") in _keys(reasoner.reason("don't put it near me", scenes("pot_place")))
+
+
+@pytest.mark.parametrize(
+    ("a", "b", "cost"),
+    [("lfit", "lift", 1.0), ("rigth", "right", 1.0), ("thik", "thick", 1.0), ("thik", "thin", 1.5),
+     ("closr", "close", 1.0), ("sponje", "sponge", 1.5), ("vase", "vase", 0.0)],
+)  # fmt: skip
+def test_typo_distance_by_hand(a, b, cost):
+    """Hand-counted: a swap of two neighbours, a letter left out or added cost 1; a letter typed for
+    another 1 when the keys touch on QWERTY (r and e do), 1.5 when not (k and n, j and g do not)."""
+    assert repair._edits(a, b) == cost
+
+
+def test_typos_are_mended_to_the_lexicons_words_first():
+    words = lexicon_words()
+    mended, fixes = repair.spell("lfit it ovre the vsae plz, the spatual closr to u", words)
+    assert mended == "lift it over the vase please, the spatula closer to you"
+    assert "spatual -> spatula" in fixes  # not "spatial", English's likelier word one edit away
+    assert repair.spell("the carot is thik", words)[0] == "the carrot is thick"
+    garbage = " ".join(["qwpoeiruty zmxncbv"] * 60)  # no word near: left as said, the search bounded
+    assert repair.spell(garbage, words) == (garbage, [])
+    assert repair.spell("don't put it 5ish cm higher", words)[0] == "don't put it 5ish cm higher"
+
+
+@pytest.mark.parametrize(
+    ("said", "meant"),
+    [("move it left, no wait, right", "move it right"), ("higher, sorry I mean lower", "lower"),
+     ("lift it 5 cm, no make that 8 cm", "lift it 8 cm"), ("3 cm to the left, or rather 4", "4 cm to the left"),
+     ("cut thinner slices - wait, thicker", "cut thicker slices"),
+     ("put it on the right burner, no, the left one, further back", "put it on the left burner, further back"),
+     ("the top shelf. Actually no, keep it on the lower one", "keep it on the lower one"),
+     ("don't go left, no wait, go right", "go right"),
+     # no correction: an aside, an opening, an addition, a contrast after a negation, a lead-in
+     ("hold it nearer to me, the pan I mean", None), ("sorry, can you lift it higher", None),
+     ("lift it higher, actually also move it left", None), ("not the left half, I mean the right one", None),
+     ("put it over here, actually closer to me", None), ("no, the other burner", None)],
+)  # fmt: skip
+def test_a_self_correction_replaces_what_it_corrects(said, meant):
+    assert repair.corrections(said)[0] == (said if meant is None else meant)
+
+
+def test_the_reasoner_reads_what_was_meant(reasoner, scenes):
+    right = reasoner.reason("to the left... no, to the right!", scenes("bowl_shelve"))
+    assert ("reach", "shelf.lower.right") in _keys(right) and ("reach", "shelf.lower.left") not in _keys(right)
+    eight = reasoner.reason("lift it 5 cm, no make that 8 cm", scenes("bowl_shelve"))
+    assert [t.distance for t in eight.objective.terms if t.kind == "offset"] == [pytest.approx(0.08)]
+    vase = reasoner.reason("lfit it over the vsae", scenes("bowl_shelve", "vase_in_path"))
+    assert ("pass_above", "vase") in _keys(vase)

@@ -28,7 +28,7 @@ import numpy as np
 
 from bisail.core.scene import Scene
 from bisail.reasoning.objective import Objective
-from bisail.reasoning.offline import coordination, deixis, embedding, negation, quantities
+from bisail.reasoning.offline import coordination, deixis, embedding, negation, quantities, repair
 from bisail.reasoning.offline.lexicon import fill, find, has, lexicon
 from bisail.reasoning.offline.text import ReasoningError, normalise, tokenise
 
@@ -239,6 +239,7 @@ class OfflineReasoner:
         if self.embeddings:
             embedding.encoder()  # loaded once, by the first phrase, so every later one is quick
         quantities.load()  # the same for the quantity parser (a later phrase with a number would pay it)
+        repair.load()  # and the word list of the typo step
         r = coordination.roles(scene, task, self.data["synonyms"])
         holder = [c for c in clauses if c.mover == "holder"]
         rest = [c for c in clauses if c.mover not in ("holder", "swap")]

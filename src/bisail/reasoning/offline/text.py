@@ -9,12 +9,14 @@ same, one per clause, split at punctuation and at "and then" / "then" / "and" be
 
 from __future__ import annotations
 
+import functools
 import re
 import unicodedata
+from collections import Counter
 from dataclasses import dataclass
 
 from bisail.core.errors import ObjectiveError
-from bisail.reasoning.offline import quantities
+from bisail.reasoning.offline import quantities, repair
 
 MAX_CHARS = 2000
 LANGUAGE_NAMES = {
@@ -196,6 +198,16 @@ def _english_words() -> set[str]:
     return _ENGLISH
 
 
+@functools.cache
+def lexicon_words() -> Counter[str]:
+    """The words English and the lexicon use, with how often the lexicon uses them (for the typo step)."""
+    from bisail.reasoning.offline.lexicon import lexicon
+
+    counts = Counter(w for w in re.findall(r"[a-z]+", str(lexicon()).lower()) if len(w) > 1)
+    counts.update(dict.fromkeys((w for w in _english_words() if w not in counts), 0))
+    return counts
+
+
 def tokenise(feedback: object) -> Utterance:
     """Bound and clean ``feedback``; refuse it (``ReasoningError``, one line) when it is empty, too
     long, or in another language than English."""
@@ -213,6 +225,8 @@ def tokenise(feedback: object) -> Utterance:
             f"offline reasoning: the feedback looks {name} ({code}); the offline reasoner understands English "
             "only: say it in English, or use an LLM backend (--backend openai), which reads other languages"
         )
+    # typos mended, then what the person corrected themselves on ("left, no wait, right" -> "right")
+    stripped = repair.corrections(repair.spell(stripped, lexicon_words())[0])[0]
     # the words' own underscores are spaces (``deictic_<side>`` is the reasoner's own word only); amounts
     # the normalisation and the clause split would break ("½", "5-6 cm", "1,5 cm") as plain numbers
     stripped = quantities.protect(stripped.replace("_", " "))
