@@ -290,10 +290,10 @@ def test_leave_alone_ends_its_scope():
 
 
 def test_the_next_rounds_held_out_file_loads_unscored():
-    """Round 9 is kept for the next round of work: read (its names and patterns checked), never scored."""
+    """Round 10 is kept for the next round of work: read (its names and patterns checked), never scored."""
     from bisail.eval.bench_reasoning import people_round
 
-    items = people_items(people_round(9))
+    items = people_items(people_round(10))
     assert len(items) == 96 and {it.task for it in items} == set(TASK_NAMES)
 
 
