@@ -691,3 +691,16 @@ def test_the_reasoner_reads_what_was_meant(reasoner, scenes):
     assert [t.distance for t in eight.objective.terms if t.kind == "offset"] == [pytest.approx(0.08)]
     vase = reasoner.reason("lfit it over the vsae", scenes("bowl_shelve", "vase_in_path"))
     assert ("pass_above", "vase") in _keys(vase)
+
+
+def test_a_size_word_after_its_noun_says_the_same_as_before_it(reasoner, scenes):
+    """"make the slices 2 cm thicker" is "thicker slices" (the second cut further along, offset right
+    by the amount), not "this carrot is thicker" (cut down to the board); a joined clause is no noun's."""
+    keys = _keys(reasoner.reason("make the slices 2 cm thicker", scenes("vegetable_cutting", "thick_slices")))
+    assert ("offset", "right") in keys and ("keep_away", "board") not in keys
+    carrot = reasoner.reason("this carrot is thicker, cut through", scenes("vegetable_cutting"))
+    assert ("keep_away", "board") in _keys(carrot)
+    from bisail.reasoning.offline.reasoner import _predicative
+
+    assert _predicative(" the slices should be a bit thinner ", "thinner slices") is not None
+    assert _predicative(" cut the slices and then go thinner ", "thinner slices") is None

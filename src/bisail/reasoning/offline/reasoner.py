@@ -67,6 +67,23 @@ def _opposed(said: str, other: str) -> bool:
     return bool(opposite & set(other.split()) - words)
 
 
+# words of size and degree that say the same before a noun and after it ("thicker slices", "the slices a bit thicker")
+SIZE_WORDS = frozenset(
+    "thick thin thicker thinner big small bigger smaller tall short taller shorter deep shallow deeper shallower "
+    "wide narrow wider narrower long longer large larger tiny fat fatter slim slimmer chunky".split()
+)
+
+
+def _predicative(text: str, phrase: str) -> re.Match[str] | None:
+    """A two-word phrase of a size word and its noun said the other way round, the noun first and the
+    size word within four words after it ("make the slices 2 cm thicker" says "thicker slices")."""
+    words = phrase.split()
+    if len(words) != 2 or words[0] not in SIZE_WORDS or "*" in phrase:
+        return None
+    noun = re.escape(words[1].removesuffix("s"))
+    return re.search(rf"\b{noun}s?\b(?:\s+(?!and\b|but\b|then\b)\S+){{0,4}}?\s+{re.escape(words[0])}\b", text)
+
+
 def _same(a: dict[str, Any], b: dict[str, Any]) -> bool:
     """Two terms that ask the same thing of the same point (the weights and margins aside)."""
     keys = ("kind", "point", "target", "obstacle", "region", "direction")
@@ -588,7 +605,7 @@ class OfflineReasoner:
         itself), or None."""
         negated_hit = False
         for phrase in concept["when"]:
-            m = find(text, phrase)
+            m = find(text, phrase) or _predicative(text, phrase)
             if m is None:
                 continue
             if not concept.get("goal", False) or negation.CUE.search(phrase) or not negation.negated(scopes, m.start()):
