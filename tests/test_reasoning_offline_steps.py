@@ -704,3 +704,17 @@ def test_a_size_word_after_its_noun_says_the_same_as_before_it(reasoner, scenes)
 
     assert _predicative(" the slices should be a bit thinner ", "thinner slices") is not None
     assert _predicative(" cut the slices and then go thinner ", "thinner slices") is None
+
+
+def test_running_into_a_fixture_is_the_concept_of_hitting_it(reasoner, scenes):
+    """"crashing the bowl into the board", "slamming the pot into the burner", "banging into the board":
+    the set-down just on the board (or the cut down to it), as "it hits the shelf" is; a negated
+    collision keeps its own phrase ("don't hit the shelf", "don't slam it down")."""
+    bowl = scenes("bowl_shelve", "tall_bowl")
+    for words in ("you're crashing the bowl into the board", "it's banging the shelf", "don't hit the shelf"):
+        assert ("keep_away", "shelf.lower") in _keys(reasoner.reason(words, bowl)), words
+    pot = scenes("pot_place", "tall_pot")
+    for words in ("you're slamming the pot into the burner", "don't slam it down"):
+        assert ("keep_away", "burner.left") in _keys(reasoner.reason(words, pot)), words
+    knife = reasoner.reason("the knife is banging into the board", scenes("vegetable_cutting", "thin_carrot"))
+    assert ("keep_away", "board") in _keys(knife)

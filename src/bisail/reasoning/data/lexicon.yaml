@@ -30,6 +30,12 @@ general:
     sym: [both hands together, with both hands]
     uncoord_bi: [each hand independently, both hands independently, each arm on its own]
   taken: [taken, occupied, already a, empty, free burner, in the way]
+  # verbs of running into a thing, read as the one word the concepts use ("you're crashing it into the board")
+  collisions: [crashing into, crashes into, crashed into, crash into, banging into, bangs into, bang into, banging,
+               bangs, bang, bumping into, bumps into, bump into, bumping, knocking into, knocks into, knock into,
+               smashing into, smash into, slamming into, slam into, ramming into, ram into, running into, runs into,
+               colliding with, collides with, collide with, scraping, scrapes, scrape, hitting, hit, crashing, crashes,
+               crash, smashing, smashes, smash, slamming, slams, ramming, rams, knocking, knocks, bumps, bump]
   # sizes said in other words before a thing's name, read as the word the concepts use ("a huge wok" ->
   # "a big pan", with the synonyms below; the reasoner reads the request so rewritten, and matches the
   # concepts on the words as said too); no verbs among the synonyms ("cover the pan" is no lid)
@@ -112,7 +118,8 @@ tasks:
       - means: set the bowl's bottom down just on the board
         when: [deeper, taller, hangs lower, lower it less, shallow, flat bowl, shorter, all the way down, lower it onto,
                "don't drop", put it down lower, go lower before, still hanging, stop before it hits, "don't push it into",
-               set it down higher, gently]
+               set it down higher, gently, hits the shelf, hits the board,
+               "don't hit the shelf", "don't hit the board"]
         unless_news: true
         goal: true
         exclusive: true
@@ -159,7 +166,8 @@ tasks:
           - {kind: reach, point: pot.center, target: burner.left.back, when: end}
       - means: set the pot's bottom down just on the burner
         when: [taller, deep pot, hangs lower, deeper, lower it less, stock pot, shallow, "don't drop", lower it onto,
-               go lower before, hovering, flat pan, set it down lower, slam, gently]
+               go lower before, hovering, flat pan, set it down lower, slam, gently, hits the burner,
+               "don't hit the burner", "don't slam"]
         unless_news: true
         goal: true
         exclusive: true
@@ -204,6 +212,7 @@ tasks:
     concepts:
       - means: stay on the small plate
         when: [small plate, past the edge, smaller strokes, off the plate, sponge on the plate, tiny, just the plate,
+               wiping the table, the counter, off the edge,
                smaller circles, tighter strokes, tighter circles]
         unless_news: true
         exclusive: true
@@ -254,7 +263,7 @@ tasks:
       - means: cut down to the board and no further
         when: [thicker, all the way through, not cutting through, down to the board, further down, thick one,
                still attached, cut deeper, all the way down, fat, thin carrot, "don't hit the board", stop at the board,
-               cutting into it, not so deep, one is thin, cutting board, lighter cuts, carrot is thin]
+               cutting into it, not so deep, one is thin, cutting board, lighter cuts, carrot is thin, hits the board, into the board]
         exclusive: true
         terms:
           - {kind: reach, point: knife.edge, target: board.top, when: any, weight: 2.0}
@@ -347,7 +356,9 @@ tasks:
         terms:
           - {kind: offset, point: right, direction: backward, distance: 0.035, when: all, weight: 2.0}
       - means: lift the steak higher before turning it
-        when: [thick, room to turn, raise the spatula more, higher first, go higher, lift it higher]
+        when: [thick, room to turn, raise the spatula more, higher first, go higher, lift it higher, all the way over,
+               more lift, not turning, "doesn't turn", "isn't turning", not flipping, "doesn't flip", "won't flip",
+               half flipped, flip it fully]
         exclusive: true
         terms:
           - {kind: reach, point: spatula.center, target: pan.above, when: any, tolerance: 0.03, weight: 2.0}

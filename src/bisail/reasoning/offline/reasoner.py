@@ -160,6 +160,15 @@ class OfflineReasoner:
             out.append((re.compile(rf"\b(?:{alts})\b(?=\s+(?:[a-z']+\s+)?(?:{things})\b)"), size))
         return out
 
+    @functools.cached_property
+    def _collision(self) -> re.Pattern[str] | None:
+        """The lexicon's verbs of running into a thing, with "the bowl into" after them (not negated)."""
+        words = sorted(self.data["general"].get("collisions", []), key=len, reverse=True)
+        if not words:
+            return None
+        alts = "|".join(re.escape(w) for w in words)
+        return re.compile(rf"(?<!don't )(?<!not )\b(?:{alts})\b(?:\s+(?:the|it|this|that)\s+(?:[a-z]+\s+)?into)?")
+
     def _canonical(self, text: str) -> str:
         """``text`` with other words for the scene's things and sizes replaced by the words the concepts
         use ("this huge wok" -> "this big pan")."""
@@ -194,6 +203,8 @@ class OfflineReasoner:
                 continue
             if len(utterance.clauses) > 1 and self._goes_on(words, task):
                 continue  # "lift the wok 2 cm, keep stirring": going on with the task asks for nothing
+            if self._collision is not None:  # "crashing the bowl into the board" -> "hits the board"
+                words = self._collision.sub("hits", words)
             words, excess = negation.excess(words)  # "too far from me" -> "closer to me", "too high" -> "lower"
             words, degrees = negation.degrees(words)  # "not so close to me" -> "further from me"
             raw = self._canonical(words)  # "the other hob" -> "the other burner", "a huge wok" -> "a big pan"
