@@ -718,3 +718,16 @@ def test_running_into_a_fixture_is_the_concept_of_hitting_it(reasoner, scenes):
         assert ("keep_away", "burner.left") in _keys(reasoner.reason(words, pot)), words
     knife = reasoner.reason("the knife is banging into the board", scenes("vegetable_cutting", "thin_carrot"))
     assert ("keep_away", "board") in _keys(knife)
+
+
+def test_a_place_named_before_its_side_and_left_the_verb(reasoner, scenes):
+    """"the one on the right" is the right burner; "you left it hanging" has no side in it (the verb);
+    "the higher shelf" is the top board; an area or a section is a side's noun."""
+    right = reasoner.reason("it should go on the one on the right", scenes("pot_place"))
+    assert ("reach", "burner.right.space") in _keys(right)
+    hanging = _keys(reasoner.reason("you left it hanging over the burner", scenes("pot_place")))
+    assert ("offset", "left") not in hanging and ("keep_away", "burner.left") in hanging
+    top = reasoner.reason("I'd prefer it on the higher shelf", scenes("bowl_shelve"))
+    assert ("reach", "shelf.top.space") in _keys(top)
+    far = reasoner.reason("wipe the far section", scenes("plate_wiping"))
+    assert ("stay_in_region", "plate.surface.far") in _keys(far)

@@ -13,7 +13,7 @@ general:
     right: [right, deictic_right]
     near: [near, front, closest to me, closer to me, toward me, towards me, deictic_near]
     far: [far, back, rear, away from me, deictic_far]
-  side_nouns: [side, half, part, end]
+  side_nouns: [side, half, part, end, area, section]
   side_directions: {left: left, right: right, near: backward, far: forward}
   directions:
     left: [to the left, further left, more left, left, deictic_left]
@@ -109,7 +109,7 @@ tasks:
           - {kind: reach, point: bowl.bottom, target: shelf.top.center, when: end, tolerance: 0.02, weight: 2.0}
           - {kind: keep_away, point: ladle.tip, obstacle: shelf.top, margin: 0.02}
       - means: put the bowl on the top board
-        when: [top shelf, upper shelf, up top, higher board, top board, top one]
+        when: [top shelf, upper shelf, up top, higher board, top board, top one, higher shelf]
         goal: true
         exclusive: true
         terms:

@@ -74,6 +74,12 @@ SIZE_WORDS = frozenset(
 )
 
 
+# a place named, then its side: "the one on the right", "the burner on the left" (the concepts say "right one")
+PLACE_ON_SIDE = re.compile(
+    r"\b(one|burner|shelf|half|side|part|end)\s+on\s+(?:the\s+)?(left|right)\b(?!\s+(?:of|side)\b)"
+)
+
+
 def _predicative(text: str, phrase: str) -> re.Match[str] | None:
     """A two-word phrase of a size word and its noun said the other way round, the noun first and the
     size word within four words after it ("make the slices 2 cm thicker" says "thicker slices")."""
@@ -174,7 +180,7 @@ class OfflineReasoner:
         use ("this huge wok" -> "this big pan")."""
         for pattern, word in self._rewrites:
             text = pattern.sub(word, text)
-        return text
+        return PLACE_ON_SIDE.sub(r"\2 \1", text)  # "the one on the right" -> "the right one"
 
     def _names(self, name: str) -> list[str]:
         """Words that refer to scene object ``name``: its own words and the lexicon's synonyms."""
