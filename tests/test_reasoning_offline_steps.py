@@ -731,3 +731,15 @@ def test_a_place_named_before_its_side_and_left_the_verb(reasoner, scenes):
     assert ("reach", "shelf.top.space") in _keys(top)
     far = reasoner.reason("wipe the far section", scenes("plate_wiping"))
     assert ("stay_in_region", "plate.surface.far") in _keys(far)
+
+
+def test_a_concept_beside_a_thing_another_part_names_and_it_by_its_name(reasoner, scenes):
+    """"avoid the sauce and keep the spatula low": the sauce is kept away from, and "keep the spatula
+    low" says the lexicon's "keep it low" (the thing by its name for "it"), in a part of its own, so the
+    sauce named in the other part does not shadow it."""
+    keys = _keys(reasoner.reason("avoid the sauce and keep the spatula low", scenes("steak_flip", "sauce_spot")))
+    assert {("keep_away", "sauce"), ("stay_in_region", "pan.low")} <= keys
+    from bisail.reasoning.offline.reasoner import _it_named
+
+    assert _it_named(" keep the spatula low ", "keep it low") is not None
+    assert _it_named(" keep low ", "keep it low") is None

@@ -80,6 +80,15 @@ PLACE_ON_SIDE = re.compile(
 )
 
 
+def _it_named(text: str, phrase: str) -> re.Match[str] | None:
+    """A phrase with "it" said with the thing's name instead ("keep the spatula low" says "keep it low")."""
+    words = phrase.split()
+    if "it" not in words or len(words) < 2 or "*" in phrase:
+        return None
+    parts = [r"(?:the|this|that|your|my)\s+[a-z]+" if w == "it" else re.escape(w) for w in words]
+    return re.search(r"\b" + r"\s+".join(parts) + r"\b", text)
+
+
 def _predicative(text: str, phrase: str) -> re.Match[str] | None:
     """A two-word phrase of a size word and its noun said the other way round, the noun first and the
     size word within four words after it ("make the slices 2 cm thicker" says "thicker slices")."""
@@ -427,9 +436,11 @@ class OfflineReasoner:
             if hit == "negated":
                 ruled_out |= concept.get("goal", False)
                 continue
-            if concept.get("unless_news", False) and news:
-                continue
             part = next((i for i, p in enumerate(parts) if self._concept_hit(p, concept, []) is not None), -1)
+            if concept.get("unless_news", False) and news and (
+                len(parts) < 2 or part < 0 or self._news(parts[part], scene, nominal)
+            ):  # "keep it low" is shadowed by a thing named beside it, not by one another part names
+                continue
             if exclusive and (part in exclusive_parts or part < 0):
                 continue  # one exclusive concept a part ("the top shelf, clear of the ladle" shadows "the top shelf")
             new_terms = concept["terms"]
@@ -622,7 +633,7 @@ class OfflineReasoner:
         itself), or None."""
         negated_hit = False
         for phrase in concept["when"]:
-            m = find(text, phrase) or _predicative(text, phrase)
+            m = find(text, phrase) or _predicative(text, phrase) or _it_named(text, phrase)
             if m is None:
                 continue
             if not concept.get("goal", False) or negation.CUE.search(phrase) or not negation.negated(scopes, m.start()):
