@@ -29,11 +29,12 @@ from bisail.reasoning.rewards import reward
 
 HELDOUT = Path(__file__).parents[1] / "reasoning" / "data" / "heldout.yaml"
 PEOPLE = Path(__file__).parents[1] / "reasoning" / "data" / "heldout_people.yaml"
-# rounds 3 to 9, written blind (issue 14): round 3 scored first with the reasoner of d5247a5 and not
+# rounds 3 to 10, written blind (issue 14): round 3 scored first with the reasoner of d5247a5 and not
 # tuned on item by item since; round 4 first scored in session 29, after that session's work; round 5 first
 # scored in session 30 with the reasoner of 72bdadb; rounds 6, 7 and 8 first scored in session 31, each after a
-# round of that session's work; round 9 first scored in session 32 with the reasoner of 8b77ceb
-SCORED_ROUNDS = (3, 4, 5, 6, 7, 8, 9)
+# round of that session's work; rounds 9 and 10 first scored in session 32 with the reasoners of 8b77ceb and
+# 04730c8
+SCORED_ROUNDS = (3, 4, 5, 6, 7, 8, 9, 10)
 
 
 def people_round(n: int) -> Path:
