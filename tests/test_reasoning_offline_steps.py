@@ -290,10 +290,10 @@ def test_leave_alone_ends_its_scope():
 
 
 def test_the_next_rounds_held_out_file_loads_unscored():
-    """Round 10 is kept for the next round of work: read (its names and patterns checked), never scored."""
+    """Round 11 is kept for the next round of work: read (its names and patterns checked), never scored."""
     from bisail.eval.bench_reasoning import people_round
 
-    items = people_items(people_round(10))
+    items = people_items(people_round(11))
     assert len(items) == 96 and {it.task for it in items} == set(TASK_NAMES)
 
 
@@ -554,10 +554,12 @@ def test_an_amount_said_with_a_concepts_own_direction_is_that_concepts(reasoner,
 
 
 def test_a_shorthand_never_says_the_other_end_of_a_comparative(reasoner, scenes):
-    """ "flip higher" is near "a small flip" in meaning and "keep the spatula low" is its opposite: the
-    plain direction stays (up), never the low region; "flip it lower" may be that region."""
-    high = reasoner.reason("keep the pan still and flip higher", scenes("steak_flip"))
-    assert ("offset", "up") in _keys(high) and ("stay_in_region", "pan.low") not in _keys(high)
+    """ "flip higher" is near "a small flip" in meaning and "keep the spatula low" is its opposite: it
+    goes up (a plain offset, or the concept of lifting the steak higher), never the low region; "flip it
+    lower" may be that region."""
+    high = _keys(reasoner.reason("keep the pan still and flip higher", scenes("steak_flip")))
+    assert ("stay_in_region", "pan.low") not in high
+    assert ("offset", "up") in high or ("reach", "pan.above") in high
     assert ("stay_in_region", "pan.low") in _keys(reasoner.reason("flip it lower", scenes("steak_flip")))
 
 
