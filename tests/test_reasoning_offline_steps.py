@@ -667,6 +667,13 @@ def test_typos_are_mended_to_the_lexicons_words_first():
     garbage = " ".join(["qwpoeiruty zmxncbv"] * 60)  # no word near: left as said, the search bounded
     assert repair.spell(garbage, words) == (garbage, [])
     assert repair.spell("don't put it 5ish cm higher", words)[0] == "don't put it 5ish cm higher"
+    # the "not" of a contraction typed without its apostrophe, units, fillers, British spellings and a
+    # word after a hyphen are kept; English's nearer word beats the lexicon's further one
+    assert repair.spell("shouldnt hit, dont go left", words)[0] == "shouldn't hit, don't go left"
+    for kept in ("lift it one metre", "three-ish centimetres", "realise the centre colour", "erm left", "U-shaped"):
+        assert repair.spell(kept, words)[0] == kept
+    assert repair.spell("hafway", words)[0] == "halfway"
+    assert tokenise("lift it three-ish centimetres higher, dont go left").text.split()[-3:] == ["don't", "go", "left"]
 
 
 @pytest.mark.parametrize(
@@ -680,7 +687,12 @@ def test_typos_are_mended_to_the_lexicons_words_first():
      # no correction: an aside, an opening, an addition, a contrast after a negation, a lead-in
      ("hold it nearer to me, the pan I mean", None), ("sorry, can you lift it higher", None),
      ("lift it higher, actually also move it left", None), ("not the left half, I mean the right one", None),
-     ("put it over here, actually closer to me", None), ("no, the other burner", None)],
+     ("put it over here, actually closer to me", None), ("no, the other burner", None),
+     # in the order said, each marker up to the next; a way of another kind stands beside; no request dropped
+     ("lower it 2 cm, no, 3, no, 4", "lower it 4 cm"), ("top shelf, no, the bottom one, no wait, the top", "top shelf"),
+     ("left, no, right, no, left", "left"), ("move it 2 cm left, no, 3 cm right", "move it 3 cm right"),
+     ("move it 2 cm left, no, 3 cm higher", "move it 2 cm left, 3 cm higher"),
+     ("move it left, I mean, it's in the way of the ladle", None), ("move the pan left, no wait, the spatula", None)],
 )  # fmt: skip
 def test_a_self_correction_replaces_what_it_corrects(said, meant):
     assert repair.corrections(said)[0] == (said if meant is None else meant)

@@ -23,7 +23,22 @@ from bisail.reasoning.offline import quantities
 
 # chat shorthand that no edit distance reaches
 SHORTHAND = {"plz": "please", "pls": "please", "plse": "please", "u": "you", "ur": "your", "thx": "thanks",
-             "abt": "about", "cuz": "because", "bc": "because", "w/": "with", "tho": "though"}  # fmt: skip
+             "abt": "about", "cuz": "because", "bc": "because", "tho": "though",
+             # contractions typed without their apostrophe: "shouldnt" is no "should" (the "not" is the point)
+             "dont": "don't", "doesnt": "doesn't", "didnt": "didn't", "cant": "can't", "wont": "won't",
+             "shouldnt": "shouldn't", "couldnt": "couldn't", "wouldnt": "wouldn't", "isnt": "isn't",
+             "arent": "aren't", "wasnt": "wasn't", "werent": "weren't", "mustnt": "mustn't", "havent": "haven't",
+             "hasnt": "hasn't", "youre": "you're", "ive": "i've", "im": "i'm", "thats": "that's",
+             "theres": "there's", "whats": "what's", "itll": "it'll", "youll": "you'll"}  # fmt: skip
+# words no edit should touch: units, fillers, and what a word list of American English lacks
+KEEP = frozenset(
+    "metre metres meter meters centimetre centimetres centimeter centimeters millimetre millimetres millimeter "
+    "millimeters cm cms mm mms inch inches um umm erm er uh uhh hmm hm mm ok okay".split()
+)
+# British spellings: kept when their American form is a word ("realise", "centre", "colour", "metre")
+BRITISH = (("ise", "ize"), ("ised", "ized"), ("ising", "izing"), ("isation", "ization"), ("our", "or"),
+           ("tre", "ter"), ("tres", "ters"), ("bre", "ber"), ("yse", "yze"), ("ogue", "og"), ("lled", "led"),
+           ("lling", "ling"))  # fmt: skip
 # what starts a correction of what was just said; "no" only on its own between pauses ("no, the right")
 MARKER = re.compile(
     r"(?:\b(?:no\s+wait|wait\s+no|no\s+sorry|sorry\s+no|no\s+no|i\s+mean|i\s+meant|or\s+rather|rather(?!\s+than)|"
@@ -39,9 +54,9 @@ TRAILING = re.compile(r"(?:[\s,.;:!?…—–-]*\b(?:no|nope|nah|wait|sorry|um+|
 MAX_TRIES, MAX_LETTERS = 12, 14  # unknown words searched a phrase, and the longest searched
 # markers that also just lead into more ("actually, closer to me"): a correction only of a thing of its kind
 WEAK = re.compile(r"actually|sorry|wait|rather|oops|whoops", re.I)
-NEGATION = re.compile(r"\b(?:not|no|never|don't|do not|dont|isn't|without|except|but|instead|avoid|anywhere)\b", re.I)
+NEGATION = re.compile(r"\b(?:not|never|don't|do not|dont|isn't|without|except|but|instead|avoid|anywhere)\b", re.I)
 ADDING = re.compile(r"\s*(?:also|and|plus|too|as\s+well)\b", re.I)
-AXES = (("left", "right"), ("higher", "lower", "up", "down", "raise", "lift"), ("near", "far", "front", "back",
+AXES = (("left", "right"), ("higher", "lower", "up", "down"), ("near", "far", "front", "back",
         "closer", "further", "farther", "forward", "backward", "nearer"), ("thinner", "thicker", "thin", "thick"),
         ("bigger", "smaller", "wider", "narrower", "larger", "big", "small", "wide", "narrow"),
         ("top", "bottom", "upper", "lowest", "highest"))  # fmt: skip
@@ -78,20 +93,23 @@ def spell(text: str, vocabulary: Mapping[str, int]) -> tuple[str, list[str]]:
         if low in SHORTHAND:
             fixes.append(f"{word} -> {SHORTHAND[low]}")
             return SHORTHAND[low]
-        if len(low) < 3 or len(low) > MAX_LETTERS or low in domain or low in checker or tries[0] <= 0:
+        if len(low) < 3 or len(low) > MAX_LETTERS or low in domain or low in checker or low in KEEP or tries[0] <= 0:
+            return word
+        if any(low.endswith(gb) and low[: -len(gb)] + us in checker for gb, us in BRITISH):
             return word
         tries[0] -= 1  # garbage is not searched word by word without end
         near = [(_edits(low, c), c) for c in domain if abs(len(c) - len(low)) <= 2 and len(c) > 2]
         ours = [c for cost, c in near if cost <= (1.0 if len(low) <= 4 else 2.0)]
         best = max(ours, key=lambda c: (-_edits(low, c), domain[c], checker.word_usage_frequency(c), c), default=None)
-        if best is None:
-            best = checker.correction(low)
+        english = checker.correction(low)  # English's likeliest word one edit away, when the lexicon's is further
+        if best is None or (english and english != low and _edits(low, english) < _edits(low, best)):
+            best = english
         if not best or best == low:
             return word
         fixes.append(f"{word} -> {best}")
         return best
 
-    return re.sub(r"(?<![\w'])[A-Za-z]+(?![\w'])", mend, text), fixes
+    return re.sub(r"(?<![\w'-])[A-Za-z]+(?![\w'-])", mend, text), fixes
 
 
 # where each letter sits on a QWERTY keyboard (rows staggered): a slip hits a neighbouring key
@@ -120,61 +138,81 @@ def _edits(a: str, b: str) -> float:
 
 
 def corrections(text: str) -> tuple[str, list[str]]:
-    """``text`` with each self-correction applied (module docstring) and what was corrected."""
+    """``text`` with each self-correction applied (module docstring) and what was corrected, in the
+    order said ("lower it 2 cm, no, 3, no, 4" is 4 cm): each marker corrects what came before it with
+    what it is followed by, up to the next marker."""
     said: list[str] = []
     done = 0  # markers before this offset were weighed and are no correction
     while True:
-        marks = [m for m in MARKER.finditer(text) if text[: m.start()].strip(" ,.;:!?…—–-") and m.start() >= done]
+        marks = [m for m in MARKER.finditer(text) if text[: m.start()].strip(" ,.;:!?…—–-")]
         # a marker with nothing after it ("the pan I mean") is an aside, not a correction
         marks = [m for m in marks if FILLER.sub("", text[m.end() :]).strip(" ,.;:!?…—–-")]
         # "lift it higher, actually also to the left": an addition, not a correction
         marks = [m for m in marks if not ADDING.match(FILLER.sub("", text[m.end() :]))]
+        runs = _runs(text, marks)
         mended = None
-        while marks and mended is None:
-            m, start = marks.pop(), None
-            start = m.start()
-            for prev in reversed(marks):  # "sorry, I mean", "no wait, actually": one marker
-                if text[prev.end() : start].strip(" ,.;:!?…—–-"):
-                    break
-                start = prev.start()
-            strong = not WEAK.fullmatch(text[start : m.end()].strip(" ,.;:!?…—–-"))
+        for k, (start, end, strong) in enumerate(runs):
+            if start < done:
+                continue
+            stop = runs[k + 1][0] if k + 1 < len(runs) else len(text)
             before = TRAILING.sub("", text[:start]).rstrip(" ,.;:!?…—–-")
-            after = FILLER.sub("", text[m.end() :]).strip(" ,.;:!?…—–-")
+            after = FILLER.sub("", text[end:stop]).strip(" ,.;:!?…—–-")
             mended = _replace(before, after, strong)
-            if mended is None:
-                done = max(done, m.end())
+            if mended is not None:
+                rest = text[stop:]
+                text, done = mended + (" " + rest.lstrip() if rest.strip() else ""), 0
+                said.append(f"{before!r} corrected by {after!r}")
+                break
+            done = end
         if mended is None:
-            return text, said
-        said.append(f"{text.strip()!r} -> {mended.strip()!r}")
-        text = mended
+            return text.strip(), said
+
+
+def _runs(text: str, marks: list[re.Match[str]]) -> list[tuple[int, int, bool]]:
+    """The markers as runs (start, end, strong): "sorry, I mean" and "no wait, actually" are one; a run
+    of only weak markers ("actually") is weak."""
+    runs: list[tuple[int, int, bool]] = []
+    for m in marks:
+        strong = not WEAK.fullmatch(m.group(0).strip(" ,.;:!?…—–-"))
+        if runs and not text[runs[-1][1] : m.start()].strip(" ,.;:!?…—–-"):
+            runs[-1] = (runs[-1][0], m.end(), runs[-1][2] or strong)
+        else:
+            runs.append((m.start(), m.end(), strong))
+    return runs
 
 
 def _replace(before: str, after: str, whole: bool) -> str | None:
-    """What ``after`` makes of ``before``: a fragment takes the place of its kind, else (``whole``: a
-    marker that only corrects, "no wait", not "actually") it replaces all; None: no correction. A
-    fragment after a negation says what is wanted instead ("not the left half, I mean the right one"):
-    no correction."""
-    words = after.lower().split()
-    fragment = len(words) <= 5 and VERB_START.search(after.lower()) is None
+    """What ``after`` makes of ``before``: a fragment takes the place of the last thing of its kind;
+    a request of its own (a verb in it) replaces all when the marker only corrects (``whole``: "no
+    wait", not "actually"); None: no correction (a fragment after a negation says what is wanted
+    instead, "not the left half, I mean the right one"; an explanation, "I mean, it's in the way")."""
+    words = re.findall(r"[a-z']+", after.lower())
+    request = VERB_START.search(after.lower()) is not None
+    fragment = len(words) <= 5 and len(after) <= 60 and not request
     if fragment and NEGATION.search(before):
         return None
     span = _last(before, _amount_spans)
     if fragment and span is not None and re.fullmatch(rf"(?:about\s+|like\s+)?{NUMBER}", after.strip(), re.I):
         unit = re.search(rf"{UNIT}$", before[span[0] : span[1]], re.I)  # "3 cm, or rather 4": 4 of the same unit
         return before[: span[0]] + f"{after.strip()} {unit.group(0) if unit else ''}".strip() + before[span[1] :]
-    if fragment and quantities.amounts(after) and not SIDE_WORDS & set(words):
-        return before[: span[0]] + after + before[span[1] :] if span is not None else f"{before} {after}"
     way = next((w for w in words if w in SIDE_WORDS), None)
+    if fragment and way is None and quantities.amounts(after):
+        return before[: span[0]] + after + before[span[1] :] if span is not None else f"{before} {after}"
     if fragment and way is not None:
         axis = next(a for a in AXES if way in a)
-        at = _last(before, lambda t: _word_spans(t, axis)) or _last(before, lambda t: _word_spans(t, SIDE_WORDS))
-        if at is not None:
-            # "..., no, the left one, further back": the way said takes the place of the other; the rest is added
-            rest = re.sub(rf"^(?:(?:to|on|at)\s+)?(?:the\s+)?(?:{re.escape(way)})(?:\s+(?:one|side|half|part|end))?\b",
-                          "", after.strip(), flags=re.I).strip(" ,.;:!?…—–-")  # fmt: skip
-            mended = before[: at[0]] + way + before[at[1] :]
-            return f"{mended}, {rest}" if rest else mended
-    return after if whole else None
+        at = _last(before, lambda t: _word_spans(t, axis))
+        if at is None:  # "move it left, no, higher": nothing of that kind said before; both stand
+            return f"{before}, {after}" if whole else None
+        # "..., no, the left one, further back": the way said takes the place of the other; the rest is added
+        rest = re.sub(rf"(?:\b(?:to|on|at)\s+)?(?:\bthe\s+)?\b{re.escape(way)}\b(?:\s+(?:one|side|half|part|end)\b)?",
+                      "", after.strip(), count=1, flags=re.I).strip(" ,.;:!?…—–-")  # fmt: skip
+        mended = before[: at[0]] + way + before[at[1] :]
+        if rest and quantities.amounts(rest) and _last(before, _amount_spans):  # "2 cm left, no, 3 cm right"
+            amount = _last(mended, _amount_spans)
+            if amount is not None:
+                return mended[: amount[0]] + rest + mended[amount[1] :]
+        return f"{mended}, {rest}" if rest else mended
+    return after if whole and request else None
 
 
 def _last(text: str, spans: Callable[[str], list[tuple[int, int]]]) -> tuple[int, int] | None:
@@ -188,7 +226,7 @@ def _word_spans(text: str, words: Iterable[str]) -> list[tuple[int, int]]:
 
 
 NUMBER = r"(?:\d+(?:[.,]\d+)?|a|an|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|fifteen|twenty|half)"
-UNIT = r"(?:cm|mm|m|cms|mms|centimet(?:er|re)s?|millimet(?:er|re)s?|inch(?:es)?|in|ft|foot|feet|metres?|meters?)"
+UNIT = r"(?:cm|mm|m|cms|mms|centimet(?:er|re)s?|millimet(?:er|re)s?|inch(?:es)?|ft|foot|feet|metres?|meters?)"
 
 
 def _amount_spans(text: str) -> list[tuple[int, int]]:

@@ -56,8 +56,8 @@ NOT_A_SIDE = re.compile(
     # "near" as a preposition ("stay near the middle"), not the near side ("the near side", "near me" stay)
     r"|(?<!\bthe\s)\bnear(?=\s+(?:the|a|an|its|this|that|where)\b)"
     # "left" as the verb after who did it ("you left it hanging", "you've left the edge dirty")
-    r"|(?:(?<=\byou\s)|(?<=\bi\s)|(?<=\bwe\s)|(?<=\bve\s)|(?<=\bhas\s)|(?<=\bhad\s)|(?<=\bjust\s))"
-    r"left(?=\s+(?:it|the|that|this|them|a|some|its|your|my|part|bits?|stuff|food)\b)"
+    r"|(?:(?<=\byou\s)|(?<=\bi\s)|(?<=\bwe\s)|(?<=\bve\s)|(?<=\bhas\s)|(?<=\bhad\s))"
+    r"left(?=\s+(?:it|the|that|this|them|some|its|your|my|part|bits?|stuff|food)\b)"
 )
 
 
