@@ -757,3 +757,14 @@ def test_a_concept_beside_a_thing_another_part_names_and_it_by_its_name(reasoner
 
     assert _it_named(" keep the spatula low ", "keep it low") is not None
     assert _it_named(" keep low ", "keep it low") is None
+
+
+def test_every_word_english_is_english_and_corners_are_the_whole_surface(reasoner, scenes):
+    """"mind my fingers" is three English words (a detector guessed Danish): no refusal naming a
+    language, whatever the grounding says; the other languages' requests are still refused; the corners
+    of the pan are the whole pan."""
+    assert tokenise("mind my fingers").clauses
+    for words, language in (("zet de pan op de rechter pit", "Dutch"), ("leg den til venstre", "Norwegian")):
+        with pytest.raises(ReasoningError, match=language):
+            tokenise(words)
+    assert ("coverage", "pan.surface") in _keys(reasoner.reason("get into the corners", scenes("stir_fry")))

@@ -226,7 +226,7 @@ tasks:
           - {kind: coverage, point: sponge.bottom, region: plate.surface, weight: 3.0}
       - means: wipe all of the bigger plate
         when: [bigger, wider strokes, whole plate, further out, edges, large, all of it, rim, outer, whole thing,
-               everything, all over, every part, the middle too, border]
+               everything, all over, every part, the middle too, border, corners]
         exclusive: true
         terms:
           - {kind: coverage, point: sponge.bottom, region: plate.surface, weight: 3.0}
@@ -321,7 +321,7 @@ tasks:
           - {kind: stay_in_region, point: spatula.tip, region: pan.surface, weight: 2.0}
           - {kind: coverage, point: spatula.tip, region: pan.surface, weight: 3.0}
       - means: stir all of the big pan
-        when: [big pan, wider circles, further out, whole pan, bigger circles, larger, wide pan, edges]
+        when: [big pan, wider circles, further out, whole pan, bigger circles, larger, wide pan, edges, corners]
         exclusive: true
         terms:
           - {kind: coverage, point: spatula.tip, region: pan.surface, weight: 3.0}

@@ -79,6 +79,11 @@ def load() -> None:
     _checker()
 
 
+def is_english(word: str) -> bool:
+    """Whether ``word`` is in English's word list (lower case)."""
+    return word.lower() in _checker()
+
+
 def spell(text: str, vocabulary: Mapping[str, int]) -> tuple[str, list[str]]:
     """``text`` with its typos mended and what was mended ("lfit -> lift"); ``vocabulary``: the
     lexicon's words with how often it uses them (its likelier word first among equally near ones)."""

@@ -117,12 +117,14 @@ def detect_language(text: str) -> str:
         code = next(iter(marked))
     if code is None or code == "en":
         return "en"
-    code = marked.pop() if len(marked) == 1 else code
+    code = next(iter(marked)) if len(marked) == 1 else code
     # Latin-script text: only refuse when English words are rare in it (names like "steak" are shared) and
     # no word that only English has is said ("mind the jar" is English whatever a detector guesses of 3 words)
     lower = [w.lower() for w in words]
     if any(w in ENGLISH_ONLY for w in lower):
         return "en"
+    if not marked and all(w in _english_words() or repair.is_english(w) for w in lower):
+        return "en"  # every word an English one ("mind my fingers" was guessed Danish): no other language's text
     english = sum(w in _english_words() for w in lower)
     return code if english <= len(words) / 3 else "en"
 
