@@ -28,7 +28,7 @@ import numpy as np
 
 from bisail.core.scene import Scene
 from bisail.reasoning.objective import Objective
-from bisail.reasoning.offline import coordination, deixis, embedding, negation, quantities, repair
+from bisail.reasoning.offline import coordination, deixis, embedding, negation, quantities
 from bisail.reasoning.offline.lexicon import fill, find, has, lexicon
 from bisail.reasoning.offline.text import ReasoningError, normalise, tokenise
 
@@ -57,14 +57,20 @@ ROLE_SWAP_NOTE = (
 )
 
 
+def _opposite_words(words: set[str], bases: bool = False) -> set[str]:
+    """The other ends of ``words`` (``OPPOSITES``), not themselves; with ``bases`` a comparative's by
+    its base too ("higher" -> "lower" and "low")."""
+    said = words | {w[: -len(end)] for w in words for end in ("er", "est") if w.endswith(end)} if bases else words
+    opposite = {OPPOSITES[w] for w in said if w in OPPOSITES}
+    if bases:
+        opposite |= {b for w in opposite for end in ("er", "est") if (b := w.removesuffix(end)) != w}
+    return opposite - words
+
+
 def _opposed(said: str, other: str) -> bool:
     """Whether ``other`` says the other end of a word ``said`` does, a comparative by its base too
     ("flip higher" against "keep the spatula low")."""
-    words = set(said.split())
-    bases = words | {w[: -len(end)] for w in words for end in ("er", "est") if w.endswith(end)}
-    opposite = {OPPOSITES[w] for w in bases if w in OPPOSITES}
-    opposite |= {b for w in opposite for end in ("er", "est") if (b := w.removesuffix(end)) != w}
-    return bool(opposite & set(other.split()) - words)
+    return bool(_opposite_words(set(said.split()), bases=True) & set(other.split()))
 
 
 # words of size and degree that say the same before a noun and after it ("thicker slices", "the slices a bit thicker")
@@ -282,7 +288,6 @@ class OfflineReasoner:
         if self.embeddings:
             embedding.encoder()  # loaded once, by the first phrase, so every later one is quick
         quantities.load()  # the same for the quantity parser (a later phrase with a number would pay it)
-        repair.load()  # and the word list of the typo step
         r = coordination.roles(scene, task, self.data["synonyms"])
         holder = [c for c in clauses if c.mover == "holder"]
         rest = [c for c in clauses if c.mover not in ("holder", "swap")]
@@ -647,7 +652,7 @@ class OfflineReasoner:
         """The concept nearest in meaning to ``text``; with ``opposites``, never one that says the other
         end of a word said ("the bottom shelf" is near "the top shelf" in meaning, and its opposite)."""
         said = set(text.split())
-        opposite = {OPPOSITES[w] for w in said if w in OPPOSITES} - said if opposites else set()
+        opposite = _opposite_words(said) if opposites else set()
 
         def fits(phrase: str) -> bool:
             return not opposite & set(phrase.split())

@@ -6,10 +6,10 @@ mid-sentence; this step mends both before anything reads the words.
   "burnr" -> "burner", "spatual" -> "spatula", not "spatial"); chat shorthand ("plz", "u") by its word.
   A word with no candidate stays as said (the embedding layer and the refusal see it).
 - **Self-corrections** (``corrections``): "move it left, no wait, right", "lift it 5 cm, make that
-  8 cm", "the top shelf. Actually no, keep it on the lower one": what follows the last marker
-  replaces what it corrects. A fragment (a side, a direction, an amount, a few words with no verb)
-  takes the place of the last thing of its kind said before it; a whole request replaces what came
-  before the marker.
+  8 cm", "the top shelf. Actually no, keep it on the lower one": in the order said, what follows a
+  marker (up to the next) corrects what came before it. A fragment (a side, a direction, an amount, a
+  few words with no verb) takes the place of the last thing of its kind said before it; a request of
+  its own replaces what came before a marker that only corrects.
 """
 
 from __future__ import annotations
@@ -30,11 +30,8 @@ SHORTHAND = {"plz": "please", "pls": "please", "plse": "please", "u": "you", "ur
              "arent": "aren't", "wasnt": "wasn't", "werent": "weren't", "mustnt": "mustn't", "havent": "haven't",
              "hasnt": "hasn't", "youre": "you're", "ive": "i've", "im": "i'm", "thats": "that's",
              "theres": "there's", "whats": "what's", "itll": "it'll", "youll": "you'll"}  # fmt: skip
-# words no edit should touch: units, fillers, and what a word list of American English lacks
-KEEP = frozenset(
-    "metre metres meter meters centimetre centimetres centimeter centimeters millimetre millimetres millimeter "
-    "millimeters cm cms mm mms inch inches um umm erm er uh uhh hmm hm mm ok okay".split()
-)
+# words no edit should touch (and units, ``quantities.UNIT``): fillers a word list of English lacks
+KEEP = frozenset("um umm erm er uh uhh hmm hm ok okay".split())
 # British spellings: kept when their American form is a word ("realise", "centre", "colour", "metre")
 BRITISH = (("ise", "ize"), ("ised", "ized"), ("ising", "izing"), ("isation", "ization"), ("our", "or"),
            ("tre", "ter"), ("tres", "ters"), ("bre", "ber"), ("yse", "yze"), ("ogue", "og"), ("lled", "led"),
@@ -74,11 +71,6 @@ def _checker() -> Any:
     return SpellChecker(distance=1)  # English's words one edit away; the lexicon's (few) two away, below
 
 
-def load() -> None:
-    """Load the word list now (the first phrase would otherwise pay for it)."""
-    _checker()
-
-
 def is_english(word: str) -> bool:
     """Whether ``word`` is in English's word list (lower case)."""
     return word.lower() in _checker()
@@ -100,14 +92,17 @@ def spell(text: str, vocabulary: Mapping[str, int]) -> tuple[str, list[str]]:
             return SHORTHAND[low]
         if len(low) < 3 or len(low) > MAX_LETTERS or low in domain or low in checker or low in KEEP or tries[0] <= 0:
             return word
+        if re.fullmatch(quantities.UNIT, low):
+            return word
         if any(low.endswith(gb) and low[: -len(gb)] + us in checker for gb, us in BRITISH):
             return word
         tries[0] -= 1  # garbage is not searched word by word without end
-        near = [(_edits(low, c), c) for c in domain if abs(len(c) - len(low)) <= 2 and len(c) > 2]
-        ours = [c for cost, c in near if cost <= (1.0 if len(low) <= 4 else 2.0)]
-        best = max(ours, key=lambda c: (-_edits(low, c), domain[c], checker.word_usage_frequency(c), c), default=None)
+        bound = 1.0 if len(low) <= 4 else 2.0
+        close = (c for c in domain if abs(len(c) - len(low)) <= 2 and len(c) > 2)
+        near = {c: cost for c in close if (cost := _edits(low, c)) <= bound}
+        best = max(near, key=lambda c: (-near[c], domain[c], checker.word_usage_frequency(c), c), default=None)
         english = checker.correction(low)  # English's likeliest word one edit away, when the lexicon's is further
-        if best is None or (english and english != low and _edits(low, english) < _edits(low, best)):
+        if best is None or (english and english != low and _edits(low, english) < near[best]):
             best = english
         if not best or best == low:
             return word
@@ -230,8 +225,8 @@ def _word_spans(text: str, words: Iterable[str]) -> list[tuple[int, int]]:
     return [m.span() for m in re.finditer(pattern, text, re.I)]
 
 
-NUMBER = r"(?:\d+(?:[.,]\d+)?|a|an|one|two|three|four|five|six|seven|eight|nine|ten|eleven|twelve|fifteen|twenty|half)"
-UNIT = r"(?:cm|mm|m|cms|mms|centimet(?:er|re)s?|millimet(?:er|re)s?|inch(?:es)?|ft|foot|feet|metres?|meters?)"
+NUMBER = rf"(?:\d+(?:[.,]\d+)?|a|an|half|{'|'.join(sorted(quantities.NUMBER_WORDS, key=len, reverse=True))})"
+UNIT = quantities.UNIT
 
 
 def _amount_spans(text: str) -> list[tuple[int, int]]:

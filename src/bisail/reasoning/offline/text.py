@@ -123,9 +123,9 @@ def detect_language(text: str) -> str:
     lower = [w.lower() for w in words]
     if any(w in ENGLISH_ONLY for w in lower):
         return "en"
-    if not marked and all(w in _english_words() or repair.is_english(w) for w in lower):
+    if not marked and all(_english(w) or repair.is_english(w) for w in lower):
         return "en"  # every word an English one ("mind my fingers" was guessed Danish): no other language's text
-    english = sum(w in _english_words() for w in lower)
+    english = sum(_english(w) for w in lower)
     return code if english <= len(words) / 3 else "en"
 
 
@@ -194,13 +194,13 @@ def _english_words() -> set[str]:
             "other another same own enough quite rather pretty kind sort way thing things get got try give "
             "take need want think know see look mean say said".split()
         )
-        # units are no language's evidence: "cm" is said in every one of them
-        _ENGLISH.update(
-            "cm mm m cms mms centimetre centimetres centimeter centimeters millimetre millimetres "
-            "inch inches in ft foot feet".split()
-        )
         _ENGLISH.update(w for w in re.findall(r"[a-z']+", str(lexicon())) if len(w) > 2)
     return _ENGLISH
+
+
+def _english(word: str) -> bool:
+    """A word of ``_english_words`` or a length unit (no language's evidence: "cm" is said in all of them)."""
+    return word in _english_words() or re.fullmatch(quantities.UNIT, word) is not None
 
 
 @functools.cache
