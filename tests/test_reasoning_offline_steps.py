@@ -768,3 +768,114 @@ def test_every_word_english_is_english_and_corners_are_the_whole_surface(reasone
         with pytest.raises(ReasoningError, match=language):
             tokenise(words)
     assert ("coverage", "pan.surface") in _keys(reasoner.reason("get into the corners", scenes("stir_fry")))
+
+
+def _offsets(result):
+    return {(t.point, t.direction, round(t.distance, 4)) for t in result.objective.terms if t.kind == "offset"}
+
+
+def test_a_things_own_name_is_not_rewritten_and_a_concept_names_only_what_is_there(reasoner, scenes):
+    """The cutting board is a board (the shelf's synonym "board" is not the scene's own board); on the
+    shelf a board is still a shelf's board; a concept whose terms name a thing the scene lacks (the other
+    carrot) is no candidate by meaning."""
+    veg = reasoner.reason("stop just above the board", scenes("vegetable_cutting", "thin_carrot"))
+    assert {("reach", "board.top"), ("keep_away", "board")} <= _keys(veg)
+    assert ("reach", "shelf.top.space") in _keys(reasoner.reason("the top board please", scenes("bowl_shelve")))
+    task = reasoner.data["tasks"]["vegetable_cutting"]
+    other = next(i for i, c in enumerate(task["concepts"]) if "carrot2" in str(c["terms"]))
+    words = " keep the blade off the other carrot "
+    there = reasoner._nearest_concept(words, task, scenes("vegetable_cutting", "second_carrot"), [])
+    assert there is not None and there.key == str(other)
+    absent = reasoner._nearest_concept(words, task, scenes("vegetable_cutting"), [])
+    assert absent is None or absent.key != str(other)
+
+
+def test_parts_together_mean_a_concept_and_the_last_resort_is_said_as_a_guess(reasoner, scenes):
+    """No part alone of "you're flipping it out of the pan, gentler" is near a concept; the two together
+    are (keep the spatula low); what is no request stays refused."""
+    low = reasoner.reason("you're flipping it out of the pan, gentler", scenes("steak_flip", "small_pan"))
+    assert ("stay_in_region", "pan.low") in _keys(low)
+    with pytest.raises(ReasoningError, match="could not ground"):
+        reasoner.reason("hello there, who are you", scenes("plate_wiping"))
+
+
+def test_further_alone_farther_and_the_ways_in_out_up_and_deeper(reasoner, scenes):
+    """"farther" is "further" (the steak's concept of flipping from further back); "further" with no way
+    beside it is away from the robot, "further down" still down; in (or toward the wall behind the shelf)
+    is away, out toward the person; "upward" is up; "deeper" is down when nothing else means it."""
+    steak = scenes("steak_flip")
+    assert _offsets(reasoner.reason("toss it farther back", steak)) == _offsets(
+        reasoner.reason("toss it further back", steak)
+    )
+    assert _offsets(reasoner.reason("flip it 3 cm further", steak)) == {("right", "forward", 0.03)}
+    bowl = scenes("bowl_shelve")
+    for words, way, metres in (("2 cm further in", "forward", 0.02), ("an inch further out", "backward", INCH),
+                               ("place it 5 cm upward", "up", 0.05),
+                               ("slide it 3 cm toward the wall", "forward", 0.03),
+                               ("put it 2 cm further down", "down", 0.02)):  # fmt: skip
+        assert ("bowl.center", way, round(metres, 4)) in _offsets(reasoner.reason(words, bowl)), words
+    assert _offsets(reasoner.reason("stir 1 cm deeper", scenes("stir_fry"))) == {("spatula.tip", "down", 0.01)}
+
+
+def test_a_concept_whose_phrase_says_another_way_is_no_shorthand(reasoner, scenes):
+    """"set it down further back" is near "set it down higher" in meaning, but says another way: the bowl
+    goes further back; "stir slower and lower" is no "stir higher"; "ending up" is no way up."""
+    back = reasoner.reason("set it down further back on the shelf", scenes("bowl_shelve"))
+    assert ("bowl.center", "forward", 0.05) in _offsets(back) and ("keep_away", "shelf.lower") not in _keys(back)
+    assert _offsets(reasoner.reason("stir slower and lower", scenes("stir_fry"))) == {("spatula.tip", "down", 0.05)}
+    edge = reasoner.reason("the steak is ending up too close to the edge", scenes("steak_flip"))
+    assert all(t.direction != "up" for t in edge.objective.terms if t.kind == "offset")
+
+
+def test_toward_a_thing_of_the_scene_is_the_way_to_it(reasoner, scenes):
+    """The stove is in front of the pot (x 0.39 m against 0.07 m): "toward the stove" is forward; the
+    pan's handle is on the left-hand side of the pan (the left hand holds it): "toward the handle" is
+    left, for the flip and for the held pan alike."""
+    pot = reasoner.reason("bring the pot 3 cm toward the stove", scenes("pot_place"))
+    assert ("pot.center", "forward", 0.03) in _offsets(pot)
+    flip = reasoner.reason("flip 2 cm more toward the handle", scenes("steak_flip"))
+    assert _offsets(flip) == {("right", "left", 0.02)}
+
+
+def test_a_slice_said_by_its_own_measure_is_the_change_from_the_skills_3_cm(reasoner, scenes):
+    """The skill's cuts are 3 cm apart (CUTS in tasks/vegetable_cutting.py): 1.5 cm slices move the
+    second cut 1.5 cm toward the first (left), 2 cm pieces 1 cm, half-inch slices 3 - 1.27 = 1.73 cm,
+    cuts 5 cm apart 2 cm the other way; "2 cm thinner" is a change, not a measure."""
+    veg = scenes("vegetable_cutting")
+    for words, way, metres in (("1.5 cm slices", "left", 0.015), ("cut it into 2 cm pieces", "left", 0.01),
+                               ("slices about half an inch thick", "left", 0.03 - INCH / 2),
+                               ("cuts 5 cm apart please", "right", 0.02),
+                               ("make the slices 2 cm thinner", "left", 0.02)):  # fmt: skip
+        assert _offsets(reasoner.reason(words, veg)) == {("knife.edge", way, round(metres, 4))}, words
+    assert quantities.amount("2 cm pieces") == pytest.approx(0.02)
+
+
+def test_a_role_swap_of_the_steak_flip_keeps_its_goal_and_says_it_cannot(reasoner, scenes):
+    swap = reasoner.reason("hold the pan with the right hand instead", scenes("steak_flip"))
+    assert swap.objective.coordination == "asym_r" and "cannot" in swap.objective.rationale
+    assert ("reach", "steak.start") in _keys(swap)
+
+
+def test_a_negated_request_near_a_constraint_in_meaning_is_that_constraint(reasoner, scenes):
+    """"never cut the board" is near "don't hit the board" (negated both), "don't go near the rim" near
+    "past the rim" (a constraint: its phrases say what is unwanted either way), as the lexicon's own
+    phrases are read; a negated place to go is still ruled out ("not the top shelf" stays below)."""
+    board = reasoner.reason("never cut the board", scenes("vegetable_cutting"))
+    assert {("reach", "board.top"), ("keep_away", "board")} <= _keys(board)
+    rim = reasoner.reason("don't go near the rim", scenes("stir_fry"))
+    assert ("stay_in_region", "pan.surface") in _keys(rim)
+    assert ("reach", "shelf.top.space") not in _keys(reasoner.reason("not the top shelf", scenes("bowl_shelve")))
+
+
+def test_a_thing_kept_clear_of_by_name_and_the_holding_hand(reasoner, scenes):
+    """"never touch the handle": the spatula keeps clear of the pan's handle; "touch the handle" asks for
+    no such thing; "mind my fingers" is the holding hand's keypoint (hand.left, where the left hand holds
+    the carrot), and "further from my hand" moves the cut away from it: right, toward the tip."""
+    handle = reasoner.reason("never touch the handle", scenes("stir_fry"))
+    assert ("keep_away", "pan.handle") in _keys(handle)
+    with pytest.raises(ReasoningError, match="could not ground"):
+        reasoner.reason("touch the handle", scenes("stir_fry"))
+    veg = scenes("vegetable_cutting")
+    assert ("keep_away", "hand.left") in _keys(reasoner.reason("mind my fingers", veg))
+    for words in ("cut further from my hand", "cut further from the holding hand"):  # (the latter: by the tip)
+        assert {(p, d) for p, d, _ in _offsets(reasoner.reason(words, veg))} == {("knife.edge", "right")}, words

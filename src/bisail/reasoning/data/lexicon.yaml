@@ -18,12 +18,14 @@ general:
   directions:
     left: [to the left, further left, more left, left, deictic_left]
     right: [to the right, further right, more right, right, deictic_right]
-    up: [higher, up, raise, lift]
-    down: [lower, down]
+    up: [higher, up, raise, lift, upward, upwards]
+    down: [lower, down, downward, downwards, deeper]
+    # out of a shelf or off a stove is toward the person; in, toward the wall behind it, away
     backward: [closer to me, toward me, towards me, nearer, deictic_near, the front, to the front, backwards,
-               backward, in reverse]
+               backward, in reverse, further out, outward, outwards]
     forward: [further away, further from me, away from me, further back, to the back, toward the back,
-              towards the back, deictic_far, back, rear, to the rear, forwards, forward, ahead]
+              towards the back, deictic_far, back, rear, to the rear, forwards, forward, ahead, further in, inward,
+              inwards, toward the wall, towards the wall, to the wall, against the wall]
   arms:
     uni_l: [use your left hand, with your left hand, only your left, left hand only, just the left arm]
     uni_r: [use your right hand, with your right hand, only your right, right hand only, just the right arm]
@@ -72,6 +74,7 @@ synonyms:
   tongs: [tongs]
   shaker: [shaker, salt, pepper, salt cellar, grinder]
   sauce: [sauce, puddle]
+  hand: [hand, fingers, fingertips]
 tasks:
   bowl_shelve:
     context: both hands carry a bowl by its rim onto the lower board of a shelf (sym)
@@ -127,7 +130,7 @@ tasks:
           - {kind: reach, point: bowl.bottom, target: shelf.lower.center, when: end, tolerance: 0.01, weight: 2.0}
           - {kind: keep_away, point: bowl.bottom, obstacle: shelf.lower, margin: 0.004}
       - means: carry the bowl higher
-        when: [higher, raise, lift * up, up more, more on the way]
+        when: [higher, raise, lift * up, up more, more on the way, up high, carry * high]
         unless_news: true
         exclusive: true
         terms:
@@ -181,7 +184,7 @@ tasks:
         terms:
           - {kind: stay_in_region, point: pot.center, region: low_band, weight: 2.0}
       - means: carry the pot higher
-        when: [higher, raise, lift * up, up more]
+        when: [higher, raise, lift * up, up more, up high, carry * high]
         unless_news: true
         exclusive: true
         terms:
@@ -225,7 +228,7 @@ tasks:
         terms:
           - {kind: coverage, point: sponge.bottom, region: plate.surface, weight: 3.0}
       - means: wipe all of the bigger plate
-        when: [bigger, wider strokes, whole plate, further out, edges, large, all of it, rim, outer, whole thing,
+        when: [bigger, wider strokes, whole plate, further out, edges, large, all of it, rim, outer, outside, whole thing,
                everything, all over, every part, the middle too, border, corners]
         exclusive: true
         terms:
@@ -238,6 +241,14 @@ tasks:
     goal: carrot.center
     nominal:
       - {kind: reach, point: knife.edge, target: board.top, when: any}
+    # a slice said by its own measure ("1.5 cm slices", "cuts 5 cm apart"): the skill's cuts are 3 cm apart
+    # (tasks/vegetable_cutting.py, CUTS); a thinner slice moves the second cut left, toward the first
+    measure:
+      nominal: 0.03
+      smaller: left
+      larger: right
+      nouns: [slice, slices, piece, pieces, chunk, chunks, round, rounds, coin, coins, disc, discs, cuts, bits]
+      words: [thick, wide, apart, across, each]
     obstacle:
       - {kind: keep_away, point: knife.edge, obstacle: "{obstacle}", margin: 0.02, weight: 2.0}
       - {kind: offset, point: knife.edge, direction: right, distance: 0.03}
@@ -321,7 +332,7 @@ tasks:
           - {kind: stay_in_region, point: spatula.tip, region: pan.surface, weight: 2.0}
           - {kind: coverage, point: spatula.tip, region: pan.surface, weight: 3.0}
       - means: stir all of the big pan
-        when: [big pan, wider circles, further out, whole pan, bigger circles, larger, wide pan, edges, corners]
+        when: [big pan, wider circles, further out, whole pan, bigger circles, larger, wide pan, edges, corners, outer, outside]
         exclusive: true
         terms:
           - {kind: coverage, point: spatula.tip, region: pan.surface, weight: 3.0}
@@ -334,6 +345,8 @@ tasks:
     offset_when: all
     surface: pan.surface
     nominal: []
+    goal_terms:  # the blade gets under the steak where it lies (the nominal flip meets it)
+      - {kind: reach, point: spatula.edge, target: steak.start, when: any, tolerance: 0.03}
     obstacle_above:
       - {kind: keep_away, point: spatula.center, obstacle: "{obstacle}", margin: 0.06, weight: 2.0}
       - {kind: keep_away, point: right, obstacle: "{obstacle}", margin: 0.06}

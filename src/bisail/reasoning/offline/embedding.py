@@ -20,6 +20,7 @@ import numpy as np
 from bisail.reasoning.offline.text import ReasoningError
 
 CONCEPT_THRESHOLD = 0.55  # clause vs a concept's phrases (calibrated on the variation dataset, see tests)
+GUESS = 0.45  # the whole request vs a concept, the last resort before a refusal (what is no request stays below)
 STRONG = 0.65  # a concept this near outweighs a bare direction word ("lower, it's dropping from too high")
 MARGIN = 0.02  # two candidates nearer than this to each other: ambiguous, no match
 OBJECT_THRESHOLD = 0.55  # a word vs an object's names

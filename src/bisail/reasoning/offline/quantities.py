@@ -146,7 +146,9 @@ def amounts(text: str) -> list[Amount]:
     found = []
     for q in _parser().parse(text):
         unit = q.unit.name.removeprefix("per ").strip()  # "0.5 centimetre" may come back as "per centimetre"
-        if q.unit.entity.name != "length" and not q.unit.name.startswith("per "):
+        pieces = unit.endswith(" set")  # "2 cm pieces" comes back as "centimetre set": a length of each piece
+        unit = unit.removesuffix(" set")
+        if q.unit.entity.name != "length" and not q.unit.name.startswith("per ") and not pieces:
             continue
         if unit == "inch" and "inch" not in q.surface and '"' not in q.surface:
             continue  # "the left one in the middle": "in" is a preposition

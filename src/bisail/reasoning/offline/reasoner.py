@@ -67,6 +67,12 @@ def _opposite_words(words: set[str], bases: bool = False) -> set[str]:
     return opposite - words
 
 
+def _in_scene(concept: dict[str, Any], names: set[str]) -> bool:
+    """Whether every thing a concept's terms name (an obstacle, a target, a region) is in the scene."""
+    return all(t[k] in names for t in concept["terms"] for k in ("obstacle", "target", "region")
+               if t.get(k) is not None and "{" not in str(t[k]))  # fmt: skip
+
+
 def _opposed(said: str, other: str) -> bool:
     """Whether ``other`` says the other end of a word ``said`` does, a comparative by its base too
     ("flip higher" against "keep the spatula low")."""
@@ -169,16 +175,17 @@ class OfflineReasoner:
         return out
 
     @functools.cached_property
-    def _rewrites(self) -> list[tuple[re.Pattern[str], str]]:
-        """The lexicon's other words for things (longest first), then for sizes before a thing's name."""
+    def _rewrites(self) -> list[tuple[re.Pattern[str], str, str]]:
+        """(pattern, the concepts' word, the word said): the lexicon's other words for things (longest
+        first), then for sizes before a thing's name."""
         synonyms = self.data["synonyms"]
         pairs = sorted(((w, name) for name, words in synonyms.items() for w in words if w != name),
                        key=lambda p: -len(p[0]))  # fmt: skip
-        out = [(re.compile(rf"\b{re.escape(word)}\b"), name) for word, name in pairs]
+        out = [(re.compile(rf"\b{re.escape(word)}\b"), name, word) for word, name in pairs]
         things = "|".join(sorted({re.escape(n) for n in synonyms}, key=len, reverse=True))
         for size, words in self.data["general"].get("sizes", {}).items():
             alts = "|".join(re.escape(w) for w in sorted(words, key=len, reverse=True))
-            out.append((re.compile(rf"\b(?:{alts})\b(?=\s+(?:[a-z']+\s+)?(?:{things})\b)"), size))
+            out.append((re.compile(rf"\b(?:{alts})\b(?=\s+(?:[a-z']+\s+)?(?:{things})\b)"), size, ""))
         return out
 
     @functools.cached_property
@@ -190,16 +197,22 @@ class OfflineReasoner:
         alts = "|".join(re.escape(w) for w in words)
         return re.compile(rf"(?<!don't )(?<!not )\b(?:{alts})\b(?:\s+(?:the|it|this|that)\s+(?:[a-z]+\s+)?into)?")
 
-    def _canonical(self, text: str) -> str:
+    def _canonical(self, text: str, scene: Scene | None = None) -> str:
         """``text`` with other words for the scene's things and sizes replaced by the words the concepts
-        use ("this huge wok" -> "this big pan")."""
-        for pattern, word in self._rewrites:
-            text = pattern.sub(word, text)
+        use ("this huge wok" -> "this big pan"); a word that is the name of one of the scene's own things
+        stays that thing (a cutting board is no shelf's board)."""
+        own = {name.split(".")[0].split("_")[0] for name in scene.objects} if scene is not None else set()
+        for pattern, word, said in self._rewrites:
+            if said not in own:
+                text = pattern.sub(word, text)
         return PLACE_ON_SIDE.sub(r"\2 \1", text)  # "the one on the right" -> "the right one"
 
     def _names(self, name: str) -> list[str]:
-        """Words that refer to scene object ``name``: its own words and the lexicon's synonyms."""
+        """Words that refer to scene object ``name``: its own words and the lexicon's synonyms (and for
+        the holding hand's keypoint, ``hand.<side>``, what it does: "the holding hand")."""
         words = [name.replace(".", " ").replace("_", " "), name.split(".")[0]]
+        if name.startswith("hand."):
+            words += ["holding hand", "hand holding it", "hand that holds it"]
         return words + list(self.data["synonyms"].get(name.split(".")[0], []))
 
     # -- the steps before grounding ----------------------------------------------------------------
@@ -228,7 +241,7 @@ class OfflineReasoner:
                 words = self._collision.sub("hits", words)
             words, excess = negation.excess(words)  # "too far from me" -> "closer to me", "too high" -> "lower"
             words, degrees = negation.degrees(words)  # "not so close to me" -> "further from me"
-            raw = self._canonical(words)  # "the other hob" -> "the other burner", "a huge wok" -> "a big pan"
+            raw = self._canonical(words, scene)  # "the other hob" -> "the other burner", "a huge wok" -> "a big pan"
             text, said = deixis.resolve(raw, scene, origin)
             neg = negation.apply(text)
             # the words as said, for a concept whose phrase uses one of the other words ("the higher board")
@@ -271,7 +284,11 @@ class OfflineReasoner:
     def _work_point(self, scene: Scene, task: dict[str, Any]) -> np.ndarray:
         if "surface" in task:
             return np.asarray(scene.regions[task["surface"]]).mean(axis=0)
-        point = task["point"]
+        return self._point_start(scene, task["point"])
+
+    @staticmethod
+    def _point_start(scene: Scene, point: str) -> np.ndarray:
+        """Where a reward point (a held thing's point, or a hand) is at the start."""
         if point in scene.held_points:
             return scene.held_start(point)
         return scene.start.pos[0 if point == "left" else 1]
@@ -355,6 +372,74 @@ class OfflineReasoner:
         way = deixis.direction_to(scene.start.pos[r.tool], scene.start.pos[r.holder])
         return (way if m.group(1) else REVERSE[way]), m.group(0)
 
+    @staticmethod
+    def _measure(text: str, task: dict[str, Any]) -> tuple[str, float, str] | None:
+        """(direction, distance, the words) when ``text`` gives a size the task measures by its own
+        measure ("1.5 cm slices", "cut it into 2 cm pieces", "slices half an inch thick", "cuts 5 cm
+        apart"), against the skill's own (``measure.nominal``); None for a change said ("2 cm thinner")
+        and for the skill's own size."""
+        spec = task.get("measure")
+        if not spec:
+            return None
+        nouns = "|".join(re.escape(w) for w in spec["nouns"])
+        words = "|".join(re.escape(w) for w in spec["words"])
+        text = quantities.normalise(text)  # the words as the amounts were read from them ("half an" -> "0.5")
+        for a in quantities.amounts(text):
+            at = text.find(a.surface)
+            if at < 0:
+                continue
+            before, after = text[:at], text[at + len(a.surface):]
+            if re.match(r"\s*(?:thinner|thicker|wider|narrower|bigger|smaller|more|less|further|farther|closer|"
+                        r"nearer|longer|shorter|to|toward|towards|from|left|right|up|down)\b", after):
+                continue  # a change, or a place: not a size
+            if (re.search(rf"\b(?:{nouns})$", a.surface) or re.match(rf"\s*(?:(?:{words})\s+)?(?:{nouns})\b", after)
+                    or re.match(rf"\s*(?:{words})\b", after)
+                    or re.search(rf"\b(?:{nouns})\s+(?:(?:of|about|around|roughly|approximately|like|at|that are|to be|"
+                                 rf"are|be|is|each|maybe|say)\s+)*$", before)):  # fmt: skip
+                delta = a.metres - spec["nominal"]
+                if abs(delta) < 0.002:
+                    return None
+                return (spec["larger"] if delta > 0 else spec["smaller"]), round(abs(delta), 4), a.surface
+        return None
+
+    def _kept_clear(self, text: str, scene: Scene, point: str) -> tuple[str, str] | None:
+        """(the thing, the words) when ``text`` asks to keep clear of one of the scene's things by name
+        ("never touch the handle", "mind my fingers", "careful of the lid"); not the thing ``point`` is on."""
+        own = point.split(".")[0]
+        for name in [*scene.objects, *(k for k in scene.keypoints if k != deixis.PERSON)]:
+            if name.split(".")[0] == own:
+                continue
+            names = {*self._names(name), *(name.split(".")[1:2])}
+            words = "|".join(re.escape(w) for w in sorted(names, key=len, reverse=True))
+            m = re.search(rf"\b(?:mind|avoid|watch|careful\s+(?:of|with|around)|touch|hit|bump|knock|clear\s+of|"
+                          rf"keep\s+off|stay\s+off|miss)\s+(?:out\s+for\s+)?(?:the\s+|your\s+|my\s+|that\s+|its\s+)?"
+                          rf"(?:{words})\b", text)  # fmt: skip
+            if m is not None and (m.group(0).split()[0] not in ("touch", "hit", "bump", "knock")
+                                  or negation.CUE.search(text[: m.start()])):  # fmt: skip
+                return name, m.group(0)  # ("touch the handle" only when said not to)
+        return None
+
+    def _toward_thing(self, text: str, scene: Scene, point: str, origin: np.ndarray) -> tuple[str | None, str]:
+        """The way "toward the handle" / "closer to the tap" / "away from the lid" says: from ``origin``,
+        where ``point`` works, to one of the scene's things, snapped to the dominant horizontal axis
+        (none for the thing ``point`` is on or a thing already where it works)."""
+        own = point.split(".")[0]
+        best: tuple[int, str, str] | None = None
+        places = {name: np.asarray(obj.pos) for name, obj in scene.objects.items()}
+        places |= {name: np.asarray(at) for name, at in scene.keypoints.items() if name != deixis.PERSON}
+        for name, pos in places.items():
+            if name.split(".")[0] == own or np.linalg.norm(pos[:2] - origin[:2]) < 0.03:
+                continue
+            names = {*self._names(name), *(name.split(".")[1:2])}  # a part by its own name ("the handle")
+            words = "|".join(re.escape(w) for w in sorted(names, key=len, reverse=True))
+            m = re.search(rf"\b(?:(toward|towards|closer\s+to|nearer\s+to|nearer|over\s+to|in\s+the\s+direction\s+of)"
+                          rf"|(away\s+from|further\s+from))\s+(?:the\s+|your\s+|my\s+|that\s+|its\s+)?(?:{words})\b",
+                          text)  # fmt: skip
+            if m is not None and (best is None or m.start() < best[0]):
+                way = deixis.direction_to(pos, origin)
+                best = (m.start(), way if m.group(1) else REVERSE[way], m.group(0))
+        return (best[1], best[2]) if best is not None else (None, "")
+
     def _held_move(self, c: Clause, scene: Scene, task: dict[str, Any], r: Any, nominal: list[str] | None) -> tuple:
         """Terms of a clause that moves the held object: keep it from an obstacle the clause names, or
         move it the way the clause says."""
@@ -368,6 +453,8 @@ class OfflineReasoner:
             direction, word = self._toward_tool(c.text, scene, r)
             if direction is None:
                 direction, word = self._direction(c.text)
+            if direction is None:  # "slide the plate toward the tap"
+                direction, word = self._toward_thing(c.text, scene, point, self._point_start(scene, point))
             if direction is not None:
                 distance = c.amounts[0] if c.amounts else self.data["general"]["default_distance"]
                 terms.append({"kind": "offset", "point": point, "direction": direction, "distance": distance,
@@ -409,6 +496,8 @@ class OfflineReasoner:
             for m in self._side_noun.finditer(text):
                 side = next(s for s, words in self.data["general"]["sides"].items() if m.group(1) in words)
                 hits.append((m.start(), -len(m.group(1)), self.data["general"]["side_directions"][side], m.group(0)))
+        if not hits and (m := re.search(r"\bfurther\b(?!\s+(?:from|than|to|down|up|in|into|along)\b)", text)):
+            hits.append((m.start(), 0, "forward", "further"))  # no way said with it: further on, away from the robot
         if not hits:
             return None, ""
         _, _, direction, word = min(hits)
@@ -513,11 +602,24 @@ class OfflineReasoner:
                 understood.append(side_word)
                 said.append(f"toward its {side_word} side")
 
+        # a size said by its own measure ("1.5 cm slices"): the change from the skill's own size
+        measured = self._measure(text, task)
+        if measured is not None:
+            way, by, surface = measured
+            terms = [t for t in terms if not (t.get("kind") == "offset" and t.get("point") == task["point"])]
+            terms.append({"kind": "offset", "point": task["point"], "direction": way, "distance": by,
+                          "weight": 2.0, OWN: True})  # fmt: skip
+            understood.append(surface)
+            said.append(f"{surface} against the skill's {task['measure']['nominal'] * 100:.3g} cm: "
+                        f"move {by * 100:.3g} cm {way}")
+
         # a plain direction ("more to the left", "higher", "5 cm closer")
         stated = next((a for c in clauses for a in c.amounts), None)
         plain = False
         if not terms or (stated is not None and not any(t.get("kind") == "offset" for t in terms)):
             direction, word = self._direction(text)
+            if direction is None:
+                direction, word = self._toward_thing(text, scene, task["point"], self._work_point(scene, task))
             if direction is not None:
                 distance = stated or general["default_distance"]
                 understood.append(word)
@@ -533,12 +635,15 @@ class OfflineReasoner:
         if bare and self.embeddings:
             for c in clauses:
                 # (the opposite is judged below: near in meaning and the other way round is no shorthand)
-                match = self._nearest_concept(c.text, task, news, opposites=False)
+                match = self._nearest_concept(c.text, task, scene, news, opposites=False)
                 if match is not None and match.score >= embedding.STRONG and not negation.negated(c.scopes, 1):
                     concept = task["concepts"][int(match.key)]
                     if (self._direction(normalise(concept["means"]))[0] == REVERSE.get(direction or "")
                             or _opposed(c.text, f"{concept['means']} {match.phrase}")):  # fmt: skip
                         continue  # near in meaning, the other way round ("lower" ~ "carry it higher"): no
+                    if self._direction(normalise(match.phrase))[0] not in (None, direction):
+                        continue  # the phrase says another way: near for the other words ("set it down further
+                        # back" ~ "set it down higher")
                     if side_said and not self._about_side(concept, side_said.group(1)):
                         continue  # "the far end of the shelf" is no shorthand for a concept of no side
                     terms = list(concept["terms"])
@@ -550,18 +655,40 @@ class OfflineReasoner:
         # what the lexicon does not know: the nearest concept in meaning, above the threshold
         if not terms and self.embeddings:
             for c in clauses:
-                match = self._nearest_concept(c.text, task, news)
+                match = self._nearest_concept(c.text, task, scene, news)
                 if match is None:
                     continue
                 concept = task["concepts"][int(match.key)]
-                if negation.negated(c.scopes, 1):  # "anywhere but the upper board": ruled out
-                    ruled_out |= concept.get("goal", False)
+                if negation.negated(c.scopes, 1) and not self._same_polarity(match.phrase, concept):
+                    ruled_out |= concept.get("goal", False)  # "anywhere but the upper board": ruled out
                     continue
                 terms += concept["terms"]
                 understood.append(f"{c.text.strip()} ~ {match.phrase} ({match.score:.2f})")
                 said.append(concept["means"])
                 keep_goal &= not concept.get("goal", False)
                 break
+        if not terms and self.embeddings and not any(c.scopes for c in clauses):
+            # no part means a concept alone: the parts together may ("you're flipping it out of the pan,
+            # gentler"); and as the last resort before a refusal, the nearest concept at a lower threshold,
+            # said as a guess (nothing that is no request comes that near: "sing me a song", "hello")
+            whole_text = " ".join(c.text.strip() for c in clauses)
+            match = self._nearest_concept(f" {whole_text} ", task, scene, news) if len(clauses) > 1 else None
+            guess = match is None
+            if guess:
+                match = self._nearest_concept(f" {whole_text} ", task, scene, news, threshold=embedding.GUESS)
+            if match is not None:
+                concept = task["concepts"][int(match.key)]
+                terms += concept["terms"]
+                understood.append(f"{whole_text} ~ {match.phrase} ({match.score:.2f})")
+                said.append(f"{concept['means']} (a guess: say it more plainly if not)" if guess else concept["means"])
+                keep_goal &= not concept.get("goal", False)
+        if not terms:  # "never touch the handle", "mind my fingers": a thing of the scene kept clear of
+            kept = self._kept_clear(text, scene, task["point"])
+            if kept is not None:
+                terms.append({"kind": "keep_away", "point": task["point"], "obstacle": kept[0],
+                              "margin": general.get("keep_margin", 0.03), "weight": 2.0})  # fmt: skip
+                understood.append(kept[1])
+                said.append(f"keep the {task['point']} clear of the {kept[0]}")
         terms += self._further_directions(clauses, terms, task, scene, nominal, understood, said)
         # "anything but the top shelf" said the other level: the task's own place, when no concept is that level
         ruled_out |= any(c.level_ruled_out for c in clauses)
@@ -646,13 +773,24 @@ class OfflineReasoner:
             negated_hit = True
         return "negated" if negated_hit else None
 
+    @staticmethod
+    def _same_polarity(phrase: str, concept: dict[str, Any]) -> bool:
+        """Whether a negated request means what a concept means, matched by meaning: its phrase is
+        negated too ("never cut the board" ~ "don't hit the board"), or the concept is no place to go but
+        a constraint, whose phrases say what is unwanted either way ("don't go near the rim" ~ "past the
+        rim": stay inside), as the lexicon's own phrases are read (``_concept_hit``)."""
+        return bool(negation.CUE.search(f" {phrase} ")) or not concept.get("goal", False)
+
     def _nearest_concept(
-        self, text: str, task: dict[str, Any], news: list, opposites: bool = True
+        self, text: str, task: dict[str, Any], scene: Scene, news: list, opposites: bool = True,
+        threshold: float = embedding.CONCEPT_THRESHOLD,
     ) -> embedding.Match | None:
-        """The concept nearest in meaning to ``text``; with ``opposites``, never one that says the other
-        end of a word said ("the bottom shelf" is near "the top shelf" in meaning, and its opposite)."""
+        """The concept nearest in meaning to ``text``, of those whose terms name only things in ``scene``
+        (no other carrot to keep off where there is none); with ``opposites``, never one that says the
+        other end of a word said ("the bottom shelf" is near "the top shelf" in meaning, and its opposite)."""
         said = set(text.split())
         opposite = _opposite_words(said) if opposites else set()
+        names = set(scene.target_names())
 
         def fits(phrase: str) -> bool:
             return not opposite & set(phrase.split())
@@ -660,9 +798,9 @@ class OfflineReasoner:
         candidates = {
             str(i): [p for p in [c["means"], *c["when"]] if fits(p)]
             for i, c in enumerate(task.get("concepts", []))
-            if not (c.get("unless_news", False) and news) and fits(c["means"])
+            if not (c.get("unless_news", False) and news) and fits(c["means"]) and _in_scene(c, names)
         }
-        return embedding.nearest([text.strip()], candidates, embedding.CONCEPT_THRESHOLD, embedding.MARGIN)
+        return embedding.nearest([text.strip()], candidates, threshold, embedding.MARGIN)
 
     def _news(self, text: str, scene: Scene, nominal: list[str] | None) -> list[tuple[Any, str]]:
         """The objects the skill did not know (obstacles) that the words name, with the word; an

@@ -30,6 +30,8 @@ SHORTHAND = {"plz": "please", "pls": "please", "plse": "please", "u": "you", "ur
              "arent": "aren't", "wasnt": "wasn't", "werent": "weren't", "mustnt": "mustn't", "havent": "haven't",
              "hasnt": "hasn't", "youre": "you're", "ive": "i've", "im": "i'm", "thats": "that's",
              "theres": "there's", "whats": "what's", "itll": "it'll", "youll": "you'll"}  # fmt: skip
+# one word spelt two ways, read as the spelling the lexicon uses ("farther back" is "further back")
+SPELLINGS = {"farther": "further", "farthest": "furthest"}
 # words no edit should touch (and units, ``quantities.UNIT``): fillers a word list of English lacks
 KEEP = frozenset("um umm erm er uh uhh hmm hm ok okay".split())
 # British spellings: kept when their American form is a word ("realise", "centre", "colour", "metre")
@@ -87,9 +89,9 @@ def spell(text: str, vocabulary: Mapping[str, int]) -> tuple[str, list[str]]:
     def mend(m: re.Match[str]) -> str:
         word = m.group(0)
         low = word.lower()
-        if low in SHORTHAND:
-            fixes.append(f"{word} -> {SHORTHAND[low]}")
-            return SHORTHAND[low]
+        if low in SHORTHAND or low in SPELLINGS:
+            fixes.append(f"{word} -> {SHORTHAND.get(low) or SPELLINGS[low]}")
+            return SHORTHAND.get(low) or SPELLINGS[low]
         if len(low) < 3 or len(low) > MAX_LETTERS or low in domain or low in checker or low in KEEP or tries[0] <= 0:
             return word
         if re.fullmatch(quantities.UNIT, low):

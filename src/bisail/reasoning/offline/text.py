@@ -78,8 +78,13 @@ def normalise(text: str) -> str:
     return " " + re.sub(r"\s+", " ", text).strip() + " "
 
 
+# "up" of a phrasal verb, no way ("it's ending up on the edge", "speed up", "wipe up the sauce")
+NOT_A_WAY = re.compile(r"\b(end|ends|ended|ending|speed|speeds|hurry|clean|cleans|cleaning|wipe|wiping|mop|mopping|"
+                       r"mix|mixing|mixed|mess|messing|messed|finish|finishes|finishing|finished)\s+up\b")
+
+
 def _clean_side_words(clause: str) -> str:
-    return normalise(NOT_A_SIDE.sub(" ", clause))
+    return normalise(NOT_A_WAY.sub(r"\1", NOT_A_SIDE.sub(" ", clause)))
 
 
 def split_clauses(text: str) -> list[str]:
