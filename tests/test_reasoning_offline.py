@@ -153,6 +153,7 @@ def test_reason_and_bench_commands(tmp_path, capsys):
         "offline (held-out, people, round 8)",
         "offline (held-out, people, round 9)",
         "offline (held-out, people, round 10)",
+        "offline (held-out, people, round 11)",
     }
     assert rows["offline"]["RA"] >= 90 and rows["offline"]["ER"] == 100
 

@@ -290,10 +290,11 @@ def test_leave_alone_ends_its_scope():
 
 
 def test_the_next_rounds_held_out_file_loads_unscored():
-    """Round 11 is kept for the next round of work: read (its names and patterns checked), never scored."""
-    from bisail.eval.bench_reasoning import people_round
+    """Round 12 is kept for the next round of work: read (its names and patterns checked), never scored."""
+    from bisail.eval.bench_reasoning import SCORED_ROUNDS, people_round
 
-    items = people_items(people_round(11))
+    assert 12 not in SCORED_ROUNDS
+    items = people_items(people_round(12))
     assert len(items) == 96 and {it.task for it in items} == set(TASK_NAMES)
 
 
@@ -856,15 +857,15 @@ def test_a_role_swap_of_the_steak_flip_keeps_its_goal_and_says_it_cannot(reasone
     assert ("reach", "steak.start") in _keys(swap)
 
 
-def test_a_negated_request_near_a_constraint_in_meaning_is_that_constraint(reasoner, scenes):
-    """"never cut the board" is near "don't hit the board" (negated both), "don't go near the rim" near
-    "past the rim" (a constraint: its phrases say what is unwanted either way), as the lexicon's own
-    phrases are read; a negated place to go is still ruled out ("not the top shelf" stays below)."""
+def test_a_negated_request_near_a_negated_phrase_in_meaning_is_that_concept(reasoner, scenes):
+    """"never cut the board" is near "don't hit the board", negated both: that concept; a negated
+    request near a phrase that is not negated stays ruled out ("not the top shelf" stays below; "don't
+    hug the pan surface" is no "keep it low")."""
     board = reasoner.reason("never cut the board", scenes("vegetable_cutting"))
     assert {("reach", "board.top"), ("keep_away", "board")} <= _keys(board)
-    rim = reasoner.reason("don't go near the rim", scenes("stir_fry"))
-    assert ("stay_in_region", "pan.surface") in _keys(rim)
     assert ("reach", "shelf.top.space") not in _keys(reasoner.reason("not the top shelf", scenes("bowl_shelve")))
+    with pytest.raises(ReasoningError, match="could not ground"):
+        reasoner.reason("don't hug the pan surface", scenes("steak_flip"))
 
 
 def test_a_thing_kept_clear_of_by_name_and_the_holding_hand(reasoner, scenes):
@@ -879,3 +880,30 @@ def test_a_thing_kept_clear_of_by_name_and_the_holding_hand(reasoner, scenes):
     assert ("keep_away", "hand.left") in _keys(reasoner.reason("mind my fingers", veg))
     for words in ("cut further from my hand", "cut further from the holding hand"):  # (the latter: by the tip)
         assert {(p, d) for p, d, _ in _offsets(reasoner.reason(words, veg))} == {("knife.edge", "right")}, words
+
+
+def test_mends_of_the_review_of_session_33s_first_round(reasoner, scenes):
+    """Found by a review, each hand-checked: "no further" moves nothing further; in and out in a pan or
+    on a plate are the middle and the rim, not ways; a keypoint's place word ("shelf.top") names no
+    thing to go toward; toward and away from the handle are two ways, not one concept; a thing named
+    with a negation is kept clear of ("don't touch my hand"), and a thing the task works on is not
+    ("mind the stove", "careful with the pan"); "never mind" minds nothing; a guess shares a word with
+    what it guesses ("faster" is refused); the skill's own size changes nothing, and a size said with
+    "should be" is a size."""
+    bowl = scenes("bowl_shelve")
+    assert not any(t.kind == "offset" and t.direction == "forward"
+                   for t in reasoner.reason("don't push it any further", bowl).objective.terms)  # fmt: skip
+    assert ("coverage", "pan.surface") in _keys(reasoner.reason("stir outward", scenes("stir_fry")))
+    assert ("stay_in_region", "plate.surface") in _keys(reasoner.reason("wipe further in", scenes("plate_wiping")))
+    assert ("reach", "shelf.top.space") in _keys(reasoner.reason("move it toward the top", bowl))
+    steak = scenes("steak_flip")
+    assert _offsets(reasoner.reason("flip it toward the handle", steak)) == {("right", "left", 0.05)}
+    assert _offsets(reasoner.reason("flip away from the handle", steak)) == {("right", "right", 0.05)}
+    veg = scenes("vegetable_cutting")
+    assert ("keep_away", "hand.left") in _keys(reasoner.reason("don't touch my hand", veg))
+    for words, scene in (("mind the stove", scenes("pot_place")), ("careful with the pan", scenes("stir_fry")),
+                         ("never mind the handle", scenes("stir_fry")), ("faster", steak), ("faster", veg)):
+        with pytest.raises(ReasoningError, match="could not ground"):
+            reasoner.reason(words, scene)
+    assert _offsets(reasoner.reason("3 cm slices", veg)) == set()
+    assert _offsets(reasoner.reason("slices should be 2 cm", veg)) == {("knife.edge", "left", 0.01)}

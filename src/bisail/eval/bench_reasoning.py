@@ -34,7 +34,7 @@ PEOPLE = Path(__file__).parents[1] / "reasoning" / "data" / "heldout_people.yaml
 # scored in session 30 with the reasoner of 72bdadb; rounds 6, 7 and 8 first scored in session 31, each after a
 # round of that session's work; rounds 9 and 10 first scored in session 32 with the reasoners of 8b77ceb and
 # 04730c8
-SCORED_ROUNDS = (3, 4, 5, 6, 7, 8, 9, 10)
+SCORED_ROUNDS = (3, 4, 5, 6, 7, 8, 9, 10, 11)
 
 
 def people_round(n: int) -> Path:

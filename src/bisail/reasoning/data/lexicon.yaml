@@ -214,7 +214,7 @@ tasks:
       far: *plate_side
     concepts:
       - means: stay on the small plate
-        when: [small plate, past the edge, smaller strokes, off the plate, sponge on the plate, tiny, just the plate,
+        when: [small plate, past the edge, smaller strokes, off the plate, further in, inward, inwards, sponge on the plate, tiny, just the plate,
                wiping the table, the counter, off the edge,
                smaller circles, tighter strokes, tighter circles]
         unless_news: true
@@ -228,7 +228,7 @@ tasks:
         terms:
           - {kind: coverage, point: sponge.bottom, region: plate.surface, weight: 3.0}
       - means: wipe all of the bigger plate
-        when: [bigger, wider strokes, whole plate, further out, edges, large, all of it, rim, outer, outside, whole thing,
+        when: [bigger, wider strokes, whole plate, further out, edges, large, all of it, rim, outer, outside, outward, outwards, whole thing,
                everything, all over, every part, the middle too, border, corners]
         exclusive: true
         terms:
@@ -247,7 +247,7 @@ tasks:
       nominal: 0.03
       smaller: left
       larger: right
-      nouns: [slice, slices, piece, pieces, chunk, chunks, round, rounds, coin, coins, disc, discs, cuts, bits]
+      nouns: [slice, slices, piece, pieces, chunk, chunks, round, rounds, coin, coins, disc, discs]
       words: [thick, wide, apart, across, each]
     obstacle:
       - {kind: keep_away, point: knife.edge, obstacle: "{obstacle}", margin: 0.02, weight: 2.0}
@@ -259,11 +259,13 @@ tasks:
         terms:
           - {kind: keep_away, point: knife.edge, obstacle: carrot2, margin: 0.02, weight: 2.0}
       - means: cut thinner slices
+        size: true  # a slice said by its own measure ("2 cm slices") says the size in its place
         when: [thinner, thin slices, closer cuts, slimmer, skinnier, wafer thin, finer slices, finer cuts]
         exclusive: true
         terms:
           - {kind: offset, point: knife.edge, direction: left, distance: 0.01, weight: 2.0}
       - means: cut thicker slices
+        size: true
         # the slices said thicker ("cut them thicker", "thicker rounds"); "thicker" alone is the carrot's
         when: [thicker slices, pieces bigger, wider slices, chunky, further apart, thicker pieces, thicker rounds,
                thicker cuts, thicker chunks, cut thicker, cut them thicker, make them thicker, them thicker, fatter,
@@ -325,14 +327,15 @@ tasks:
           - {kind: offset, point: spatula.tip, direction: up, distance: 0.02, weight: 2.0, when: all}
           - {kind: coverage, point: spatula.tip, region: pan.surface, weight: 3.0}
       - means: stay inside the small pan
-        when: [small pan, smaller circles, over the edge, in the pan, tiny, just the middle, past the rim, tighter]
+        when: [small pan, smaller circles, over the edge, in the pan, tiny, just the middle, past the rim, tighter,
+               further in, inward, inwards]
         unless_news: true
         exclusive: true
         terms:
           - {kind: stay_in_region, point: spatula.tip, region: pan.surface, weight: 2.0}
           - {kind: coverage, point: spatula.tip, region: pan.surface, weight: 3.0}
       - means: stir all of the big pan
-        when: [big pan, wider circles, further out, whole pan, bigger circles, larger, wide pan, edges, corners, outer, outside]
+        when: [big pan, wider circles, further out, whole pan, bigger circles, larger, wide pan, edges, corners, outer, outside, outward, outwards]
         exclusive: true
         terms:
           - {kind: coverage, point: spatula.tip, region: pan.surface, weight: 3.0}

@@ -50,6 +50,9 @@ REVERSE = {"left": "right", "right": "left", "up": "down", "down": "up", "forwar
 # the parts of one request; not the "and" of a number ("two and a half centimetres")
 PARTS = re.compile(r"\b(?:and also|and then|and(?!\s+an?\s+(?:half|quarter|third)\b)|also|then|plus|as well as)\b|[,;]")
 ASIDE = re.compile(r"\s*(?:the|that|this|your|my)?\s*([\w ]+?)\s*(?:i mean|please)?\s*")  # "..., the pan I mean"
+# the last part of a scene name that says where on a thing, not what ("shelf.top", "pan.low", "hand.left")
+GENERIC_PARTS = frozenset("left right near far top bottom lower upper center centre space above below low high "
+                          "body start surface edge front back middle".split())
 OWN = "_own_amount"  # an offset that carries its own part's amount (not the request's first one)
 ROLE_SWAP_NOTE = (
     "the hands' roles would swap, which modulation cannot do online (each hand keeps its grasp): "
@@ -373,47 +376,74 @@ class OfflineReasoner:
         return (way if m.group(1) else REVERSE[way]), m.group(0)
 
     @staticmethod
-    def _measure(text: str, task: dict[str, Any]) -> tuple[str, float, str] | None:
+    def _measure(text: str, task: dict[str, Any]) -> tuple[str | None, float, str] | None:
         """(direction, distance, the words) when ``text`` gives a size the task measures by its own
         measure ("1.5 cm slices", "cut it into 2 cm pieces", "slices half an inch thick", "cuts 5 cm
-        apart"), against the skill's own (``measure.nominal``); None for a change said ("2 cm thinner")
-        and for the skill's own size."""
+        apart"), against the skill's own (``measure.nominal``); the direction None for the skill's own
+        size ("3 cm slices": no change); None for a change said ("2 cm thinner", "a centimetre too fat")."""
         spec = task.get("measure")
         if not spec:
             return None
         nouns = "|".join(re.escape(w) for w in spec["nouns"])
         words = "|".join(re.escape(w) for w in spec["words"])
+        linking = (r"of|about|around|roughly|approximately|like|at|that are|to be|are|be|is|each|maybe|say|should be|"
+                   r"must be|needs? to be|ha(?:ve|s) to be|ought to be|want(?:ed)?|please")  # fmt: skip
         text = quantities.normalise(text)  # the words as the amounts were read from them ("half an" -> "0.5")
+        cursor = 0
         for a in quantities.amounts(text):
-            at = text.find(a.surface)
+            at = text.find(a.surface, cursor)
             if at < 0:
                 continue
-            before, after = text[:at], text[at + len(a.surface):]
-            if re.match(r"\s*(?:thinner|thicker|wider|narrower|bigger|smaller|more|less|further|farther|closer|"
-                        r"nearer|longer|shorter|to|toward|towards|from|left|right|up|down)\b", after):
+            cursor = at + len(a.surface)
+            before, after = text[:at], text[cursor:]
+            if re.match(r"\s*(?:too|thinner|thicker|wider|narrower|bigger|smaller|more|less|further|closer|nearer|"
+                        r"longer|shorter|to|toward|towards|from|left|right|up|down|over)\b", after):
                 continue  # a change, or a place: not a size
             if (re.search(rf"\b(?:{nouns})$", a.surface) or re.match(rf"\s*(?:(?:{words})\s+)?(?:{nouns})\b", after)
                     or re.match(rf"\s*(?:{words})\b", after)
-                    or re.search(rf"\b(?:{nouns})\s+(?:(?:of|about|around|roughly|approximately|like|at|that are|to be|"
-                                 rf"are|be|is|each|maybe|say)\s+)*$", before)):  # fmt: skip
+                    or re.search(rf"\b(?:{nouns})\s+(?:(?:{linking})\s+)*$", before)):  # fmt: skip
                 delta = a.metres - spec["nominal"]
                 if abs(delta) < 0.002:
-                    return None
+                    return None, 0.0, a.surface
                 return (spec["larger"] if delta > 0 else spec["smaller"]), round(abs(delta), 4), a.surface
         return None
 
-    def _kept_clear(self, text: str, scene: Scene, point: str) -> tuple[str, str] | None:
+    def _thing_names(self, name: str) -> set[str]:
+        """Words for a scene thing or keypoint said by name: ``_names``, and a part by its own name ("the
+        handle" of ``pan.handle``) when that names no side, level or place of something else."""
+        names = set(self._names(name))
+        parts = name.split(".")
+        if len(parts) == 2 and parts[1] not in GENERIC_PARTS:
+            names.add(parts[1])
+        return names
+
+    def _kept_clear(self, text: str, scene: Scene, task: dict[str, Any]) -> tuple[str, str] | None:
         """(the thing, the words) when ``text`` asks to keep clear of one of the scene's things by name
-        ("never touch the handle", "mind my fingers", "careful of the lid"); not the thing ``point`` is on."""
-        own = point.split(".")[0]
+        ("never touch the handle", "mind my fingers", "careful of the lid"); never a thing the task works
+        on or with (its point's thing, its surface, its goal, what its nominal terms reach, or a thing
+        under any of those: "careful with the pan", "mind the stove")."""
+        said_names = [task.get("surface"), task.get("goal"),
+                      *(t.get(k) for t in [*task.get("nominal", []), *task.get("goal_terms", [])]
+                        for k in ("target", "region"))]  # fmt: skip
+        named = [str(n) for n in said_names if n]
+        spots = [np.asarray(scene.keypoints[n]) if n in scene.keypoints else np.asarray(scene.regions[n]).mean(axis=0)
+                 for n in named if n in scene.keypoints or n in scene.regions]  # fmt: skip
+        work = {name for name, obj in scene.objects.items()
+                if any(n == name or n.startswith(f"{name}.") for n in named)
+                or any(obj.distance(np.array([p[0], p[1], obj.pos[2]]))[()] == 0 for p in spots)}  # fmt: skip
+        tool = task["point"].split(".")[0]
         for name in [*scene.objects, *(k for k in scene.keypoints if k != deixis.PERSON)]:
-            if name.split(".")[0] == own:
-                continue
-            names = {*self._names(name), *(name.split(".")[1:2])}
+            if name.split(".")[0] == tool or name in work or (
+                name in scene.keypoints and any(name.startswith(f"{w}.") for w in work)
+            ):
+                continue  # (a keypoint of a thing worked on is that thing: "stove.top.center")
+            names = self._thing_names(name)
+            if name.split(".")[0] in work:  # a part of a thing worked on by its own name ("the handle", not "the pan")
+                names -= set(self._names(name.split(".")[0]))
             words = "|".join(re.escape(w) for w in sorted(names, key=len, reverse=True))
-            m = re.search(rf"\b(?:mind|avoid|watch|careful\s+(?:of|with|around)|touch|hit|bump|knock|clear\s+of|"
-                          rf"keep\s+off|stay\s+off|miss)\s+(?:out\s+for\s+)?(?:the\s+|your\s+|my\s+|that\s+|its\s+)?"
-                          rf"(?:{words})\b", text)  # fmt: skip
+            m = re.search(rf"\b(?:(?<!never )mind|avoid|watch|careful\s+(?:of|with|around)|touch|hit|bump|knock|"
+                          rf"clear\s+of|keep\s+off|stay\s+off|miss)\s+(?:out\s+for\s+)?"
+                          rf"(?:the\s+|your\s+|my\s+|that\s+|its\s+)?(?:{words})\b", text)  # fmt: skip
             if m is not None and (m.group(0).split()[0] not in ("touch", "hit", "bump", "knock")
                                   or negation.CUE.search(text[: m.start()])):  # fmt: skip
                 return name, m.group(0)  # ("touch the handle" only when said not to)
@@ -430,8 +460,9 @@ class OfflineReasoner:
         for name, pos in places.items():
             if name.split(".")[0] == own or np.linalg.norm(pos[:2] - origin[:2]) < 0.03:
                 continue
-            names = {*self._names(name), *(name.split(".")[1:2])}  # a part by its own name ("the handle")
-            words = "|".join(re.escape(w) for w in sorted(names, key=len, reverse=True))
+            if abs(pos[2] - origin[2]) > np.linalg.norm(pos[:2] - origin[:2]):
+                continue  # a thing mostly above or below: no way along the table to it
+            words = "|".join(re.escape(w) for w in sorted(self._thing_names(name), key=len, reverse=True))
             m = re.search(rf"\b(?:(toward|towards|closer\s+to|nearer\s+to|nearer|over\s+to|in\s+the\s+direction\s+of)"
                           rf"|(away\s+from|further\s+from))\s+(?:the\s+|your\s+|my\s+|that\s+|its\s+)?(?:{words})\b",
                           text)  # fmt: skip
@@ -496,8 +527,10 @@ class OfflineReasoner:
             for m in self._side_noun.finditer(text):
                 side = next(s for s, words in self.data["general"]["sides"].items() if m.group(1) in words)
                 hits.append((m.start(), -len(m.group(1)), self.data["general"]["side_directions"][side], m.group(0)))
-        if not hits and (m := re.search(r"\bfurther\b(?!\s+(?:from|than|to|down|up|in|into|along)\b)", text)):
+        m = re.search(r"\bfurther\b(?!\s+(?:from|than|to|down|up|into|along)\b)", text)
+        if not hits and m and not re.search(r"\b(?:no|not|any|never|don't|stop|enough)\b", text[: m.start()]):
             hits.append((m.start(), 0, "forward", "further"))  # no way said with it: further on, away from the robot
+            # ("no further", "don't push it any further": no way at all)
         if not hits:
             return None, ""
         _, _, direction, word = min(hits)
@@ -604,20 +637,26 @@ class OfflineReasoner:
 
         # a size said by its own measure ("1.5 cm slices"): the change from the skill's own size
         measured = self._measure(text, task)
-        if measured is not None:
+        if measured is not None:  # (in place of a concept of the size: "thinner slices, 1.5 cm")
             way, by, surface = measured
-            terms = [t for t in terms if not (t.get("kind") == "offset" and t.get("point") == task["point"])]
-            terms.append({"kind": "offset", "point": task["point"], "direction": way, "distance": by,
-                          "weight": 2.0, OWN: True})  # fmt: skip
+            sizes = [t for c in task.get("concepts", []) if c.get("size", False) for t in c["terms"]]
+            terms = [t for t in terms if t not in sizes]
             understood.append(surface)
-            said.append(f"{surface} against the skill's {task['measure']['nominal'] * 100:.3g} cm: "
-                        f"move {by * 100:.3g} cm {way}")
+            if way is None:  # the skill's own size: nothing changes
+                terms += [t for t in task.get("nominal", []) if t not in terms]
+                said.append(f"{surface}: the skill's own size")
+            else:
+                terms.append({"kind": "offset", "point": task["point"], "direction": way, "distance": by,
+                              "weight": 2.0, OWN: True})  # fmt: skip
+                said.append(f"{surface} against the skill's {task['measure']['nominal'] * 100:.3g} cm: "
+                            f"move {by * 100:.3g} cm {way}")
 
         # a plain direction ("more to the left", "higher", "5 cm closer")
         stated = next((a for c in clauses for a in c.amounts), None)
-        plain = False
+        plain, toward = False, False
         if not terms or (stated is not None and not any(t.get("kind") == "offset" for t in terms)):
             direction, word = self._direction(text)
+            toward = direction is None  # a way to a thing named: no shorthand for a concept of another way
             if direction is None:
                 direction, word = self._toward_thing(text, scene, task["point"], self._work_point(scene, task))
             if direction is not None:
@@ -641,6 +680,9 @@ class OfflineReasoner:
                     if (self._direction(normalise(concept["means"]))[0] == REVERSE.get(direction or "")
                             or _opposed(c.text, f"{concept['means']} {match.phrase}")):  # fmt: skip
                         continue  # near in meaning, the other way round ("lower" ~ "carry it higher"): no
+                    if toward and any(t.get("kind") == "offset" and t.get("direction") != direction
+                                      for t in concept["terms"]):  # fmt: skip
+                        continue  # the way to a thing named is precise: a concept moving another way is none
                     if self._direction(normalise(match.phrase))[0] not in (None, direction):
                         continue  # the phrase says another way: near for the other words ("set it down further
                         # back" ~ "set it down higher")
@@ -652,6 +694,14 @@ class OfflineReasoner:
                     keep_goal &= not concept.get("goal", False)
                     break
 
+        if not terms:  # "never touch the handle", "mind my fingers": a thing of the scene kept clear of
+            kept = self._kept_clear(text, scene, task)
+            if kept is not None:
+                terms.append({"kind": "keep_away", "point": task["point"], "obstacle": kept[0],
+                              "margin": general.get("keep_margin", 0.03), "weight": 2.0})  # fmt: skip
+                understood.append(kept[1])
+                said.append(f"keep the {task['point']} clear of the {kept[0]}")
+
         # what the lexicon does not know: the nearest concept in meaning, above the threshold
         if not terms and self.embeddings:
             for c in clauses:
@@ -659,7 +709,7 @@ class OfflineReasoner:
                 if match is None:
                     continue
                 concept = task["concepts"][int(match.key)]
-                if negation.negated(c.scopes, 1) and not self._same_polarity(match.phrase, concept):
+                if negation.negated(c.scopes, 1) and not self._same_polarity(match.phrase):
                     ruled_out |= concept.get("goal", False)  # "anywhere but the upper board": ruled out
                     continue
                 terms += concept["terms"]
@@ -676,19 +726,16 @@ class OfflineReasoner:
             guess = match is None
             if guess:
                 match = self._nearest_concept(f" {whole_text} ", task, scene, news, threshold=embedding.GUESS)
+                if match is not None and not embedding.shares_a_word(
+                    whole_text, f"{match.phrase} {task['concepts'][int(match.key)]['means']}"
+                ):
+                    match = None  # a guess shares a word with what it guesses ("faster" is near no concept's words)
             if match is not None:
                 concept = task["concepts"][int(match.key)]
                 terms += concept["terms"]
                 understood.append(f"{whole_text} ~ {match.phrase} ({match.score:.2f})")
                 said.append(f"{concept['means']} (a guess: say it more plainly if not)" if guess else concept["means"])
                 keep_goal &= not concept.get("goal", False)
-        if not terms:  # "never touch the handle", "mind my fingers": a thing of the scene kept clear of
-            kept = self._kept_clear(text, scene, task["point"])
-            if kept is not None:
-                terms.append({"kind": "keep_away", "point": task["point"], "obstacle": kept[0],
-                              "margin": general.get("keep_margin", 0.03), "weight": 2.0})  # fmt: skip
-                understood.append(kept[1])
-                said.append(f"keep the {task['point']} clear of the {kept[0]}")
         terms += self._further_directions(clauses, terms, task, scene, nominal, understood, said)
         # "anything but the top shelf" said the other level: the task's own place, when no concept is that level
         ruled_out |= any(c.level_ruled_out for c in clauses)
@@ -774,12 +821,11 @@ class OfflineReasoner:
         return "negated" if negated_hit else None
 
     @staticmethod
-    def _same_polarity(phrase: str, concept: dict[str, Any]) -> bool:
+    def _same_polarity(phrase: str) -> bool:
         """Whether a negated request means what a concept means, matched by meaning: its phrase is
-        negated too ("never cut the board" ~ "don't hit the board"), or the concept is no place to go but
-        a constraint, whose phrases say what is unwanted either way ("don't go near the rim" ~ "past the
-        rim": stay inside), as the lexicon's own phrases are read (``_concept_hit``)."""
-        return bool(negation.CUE.search(f" {phrase} ")) or not concept.get("goal", False)
+        negated too ("never cut the board" ~ "don't hit the board"). (Not every constraint: a phrase may
+        say the unwanted thing, "past the rim", or the wanted one, "keep it low", and meaning cannot tell.)"""
+        return bool(negation.CUE.search(f" {phrase} "))
 
     def _nearest_concept(
         self, text: str, task: dict[str, Any], scene: Scene, news: list, opposites: bool = True,
