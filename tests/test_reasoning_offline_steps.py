@@ -907,3 +907,9 @@ def test_mends_of_the_review_of_session_33s_first_round(reasoner, scenes):
             reasoner.reason(words, scene)
     assert _offsets(reasoner.reason("3 cm slices", veg)) == set()
     assert _offsets(reasoner.reason("slices should be 2 cm", veg)) == {("knife.edge", "left", 0.01)}
+    cutting = reasoner.data["tasks"]["vegetable_cutting"]
+    assert reasoner._measure(" slices are 1 cm too fat ", cutting) is None  # a change, not a size
+    second = reasoner._measure(" move 2 cm left and make 2 cm slices ", cutting)  # the second "2 cm"
+    assert second is not None and second[:2] == ("left", 0.01)
+    jar = reasoner.reason("watch the jar, 2 cm slices", scenes("vegetable_cutting", "jar_beside"))
+    assert ("keep_away", "jar") in _keys(jar) and ("knife.edge", "right") in {(p, d) for p, d, _ in _offsets(jar)}

@@ -7,6 +7,7 @@
 version: 1
 general:
   default_distance: 0.05
+  keep_margin: 0.03  # how far a thing said to be kept clear of is kept ("never touch the handle")
   # deictic_<side>: "toward me", "away from you" ... resolved against the person's / robot's position
   sides:
     left: [left, deictic_left]

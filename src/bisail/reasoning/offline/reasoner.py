@@ -200,11 +200,11 @@ class OfflineReasoner:
         alts = "|".join(re.escape(w) for w in words)
         return re.compile(rf"(?<!don't )(?<!not )\b(?:{alts})\b(?:\s+(?:the|it|this|that)\s+(?:[a-z]+\s+)?into)?")
 
-    def _canonical(self, text: str, scene: Scene | None = None) -> str:
+    def _canonical(self, text: str, scene: Scene) -> str:
         """``text`` with other words for the scene's things and sizes replaced by the words the concepts
         use ("this huge wok" -> "this big pan"); a word that is the name of one of the scene's own things
         stays that thing (a cutting board is no shelf's board)."""
-        own = {name.split(".")[0].split("_")[0] for name in scene.objects} if scene is not None else set()
+        own = {name.split(".")[0].split("_")[0] for name in scene.objects}
         for pattern, word, said in self._rewrites:
             if said not in own:
                 text = pattern.sub(word, text)
@@ -656,9 +656,9 @@ class OfflineReasoner:
         plain, toward = False, False
         if not terms or (stated is not None and not any(t.get("kind") == "offset" for t in terms)):
             direction, word = self._direction(text)
-            toward = direction is None  # a way to a thing named: no shorthand for a concept of another way
             if direction is None:
                 direction, word = self._toward_thing(text, scene, task["point"], self._work_point(scene, task))
+                toward = direction is not None  # a way to a thing named: no shorthand for a concept of another way
             if direction is not None:
                 distance = stated or general["default_distance"]
                 understood.append(word)
@@ -698,7 +698,7 @@ class OfflineReasoner:
             kept = self._kept_clear(text, scene, task)
             if kept is not None:
                 terms.append({"kind": "keep_away", "point": task["point"], "obstacle": kept[0],
-                              "margin": general.get("keep_margin", 0.03), "weight": 2.0})  # fmt: skip
+                              "margin": general["keep_margin"], "weight": 2.0})  # fmt: skip
                 understood.append(kept[1])
                 said.append(f"keep the {task['point']} clear of the {kept[0]}")
 

@@ -89,9 +89,10 @@ def spell(text: str, vocabulary: Mapping[str, int]) -> tuple[str, list[str]]:
     def mend(m: re.Match[str]) -> str:
         word = m.group(0)
         low = word.lower()
-        if low in SHORTHAND or low in SPELLINGS:
-            fixes.append(f"{word} -> {SHORTHAND.get(low) or SPELLINGS[low]}")
-            return SHORTHAND.get(low) or SPELLINGS[low]
+        meant = SHORTHAND.get(low) or SPELLINGS.get(low)
+        if meant is not None:
+            fixes.append(f"{word} -> {meant}")
+            return meant
         if len(low) < 3 or len(low) > MAX_LETTERS or low in domain or low in checker or low in KEEP or tries[0] <= 0:
             return word
         if re.fullmatch(quantities.UNIT, low):
