@@ -98,3 +98,16 @@ def test_normalizer_errors(tmp_path):
     (tmp_path / "old.json").write_text(json.dumps({"schema_version": 99, "kind": "minmax"}))
     with pytest.raises(ConfigError, match="schema_version"):
         MotionNormalizer.load(tmp_path / "old.json")
+
+
+def test_the_normaliser_covers_exactly_the_motions_within_its_bounds():
+    """Hand-checked: bounds on a scaled channel (0, a position) decide; an unscaled one (3, a rotation
+    entry) never does."""
+    from bisail.core.normalizer import MotionNormalizer
+
+    low, high = torch.full((20,), -1.0), torch.full((20,), 1.0)
+    norm = MotionNormalizer(low, high)
+    x = torch.zeros(3, 16, 20)
+    x[1, 5, 0] = 1.5  # a position beyond the bound
+    x[2, 5, 3] = 7.0  # an unscaled channel beyond it
+    assert norm.covers(x).tolist() == [True, False, True]

@@ -8,7 +8,7 @@ import pytest
 import torch
 from scipy.spatial import cKDTree
 
-from bisail.core import decode
+from bisail.core import ConfigError, decode
 from bisail.core.motion import min_jerk
 from bisail.datagen import DatagenConfig, DexterityConfig, MotionStore, build_dexterity_map, run_datagen
 from bisail.datagen.dexterity import DexterityMap
@@ -151,6 +151,84 @@ def test_via_point_motions_are_two_quintics_at_rest_at_a_via_pose_and_reach_furt
     grip = np.asarray(store.array("data/motion")[:])[..., [9, 19]]
     assert aloha.within_limits(q.reshape(-1, aloha.nq)).all()
     assert not aloha.in_collision_qpos(aloha.full_qpos(q.reshape(-1, aloha.nq), grip.reshape(-1, 2))).any()
+
+
+def test_a_trajectory_through_poses_rests_at_each_hand_checked(aloha, aloha_map):
+    """Three poses after the start, reached at 0.25, 0.5 and 1: halfway through each segment the value
+    is halfway between its ends (min_jerk(0.5) = 0.5), at each knot it is the pose, and a pose reached
+    at 1.0 before the last (an unused via slot) changes nothing."""
+    from bisail.datagen.pipeline import ChunkGenerator
+
+    gen = ChunkGenerator(aloha, DexterityMap.load(aloha_map), SMALL)
+    gen.times = np.array([0.0, 0.125, 0.25, 0.375, 0.5, 0.75, 1.0])
+    qs = np.array([[[0.0], [1.0], [0.0], [2.0], [2.0]]])
+    knots = np.array([[0.0, 0.25, 0.5, 1.0, 1.0]])
+    np.testing.assert_allclose(gen._trajectory(qs, knots)[0, :, 0], [0.0, 0.5, 1.0, 0.5, 0.0, 1.0, 2.0], atol=1e-12)
+    point_to_point = gen._trajectory(np.array([[[0.0], [2.0], [2.0]]]), np.array([[0.0, 1.0, 1.0]]))
+    np.testing.assert_allclose(point_to_point[0, :, 0], 2.0 * min_jerk(gen.times), atol=1e-12)
+
+
+def _interior_rests(pos: np.ndarray) -> np.ndarray:
+    """Per motion ``(M, N, 3)``: whether its hand's speed between steps dips inside the motion to less
+    than half of the fastest step before and after the dip (a rest at a via pose; a quintic's speed
+    rises and falls once)."""
+    speed = np.linalg.norm(np.diff(pos, axis=1), axis=2)
+    rests = np.zeros(len(pos), dtype=bool)
+    for i in range(1, speed.shape[1] - 1):
+        before, after = speed[:, :i].max(axis=1), speed[:, i + 1 :].max(axis=1)
+        rests |= speed[:, i] < 0.5 * np.minimum(before, after)
+    return rests
+
+
+def test_multi_via_motions_pass_through_several_rests_in_short_steps(aloha, aloha_map, small_dataset, tmp_path):
+    cfg = replace(SMALL, via_fraction=1.0, vias=4, via_radius=(0.02, 0.06))
+    out = tmp_path / "multi.zarr"
+    run_datagen("aloha", out, 40, cfg, workers=1, map_path=aloha_map)
+    store = MotionStore.open(out)
+    assert store.config.vias == 4 and store.config.via_radius == (0.02, 0.06)
+    motion = np.asarray(store.array("data/motion")[:]).astype(np.float64)
+    plain = np.asarray(MotionStore.open(small_dataset).array("data/motion")[:]).astype(np.float64)
+    # positions relative to the start (channels 0-2, the left hand): rests inside the motion
+    multi_rests, plain_rests = _interior_rests(motion[..., 0:3]), _interior_rests(plain[..., 0:3])
+    assert multi_rests.mean() > 0.5 and plain_rests.mean() < 0.05
+    # short steps: the hand stays nearer the start than the point-to-point data's goals (5-30 cm)
+    reach = np.linalg.norm(motion[..., 0:3], axis=2).max(axis=1)
+    assert np.median(reach) < np.median(np.linalg.norm(plain[:, -1, 0:3], axis=1))
+    assert reach.max() < 5 * 0.06  # at most five steps of at most 6 cm (joint-space segments bend a little)
+    q = np.asarray(store.array("data/q")[:]).astype(np.float64)
+    grip = motion[..., [9, 19]]
+    assert aloha.within_limits(q.reshape(-1, aloha.nq)).all()
+    assert not aloha.in_collision_qpos(aloha.full_qpos(q.reshape(-1, aloha.nq), grip.reshape(-1, 2))).any()
+    with pytest.raises(ConfigError, match="vias 9"):
+        replace(SMALL, vias=9).validate()
+    with pytest.raises(ConfigError, match="via_radius"):
+        replace(SMALL, via_radius=(0.1, 0.05)).validate()
+
+
+def test_fine_tuning_the_shipped_prior_keeps_its_normaliser(small_dataset, tmp_path, capsys):
+    from bisail.diffusion import MotionPrior
+    from clitools import assert_one_line_error, run_main
+
+    out = tmp_path / "tuned"
+    proc = run_main(
+        capsys, "train", "prior", "--data", str(small_dataset), "--out", str(out), "--init", "models/aloha-prior",
+        "--steps", "2", "--batch", "8", "--val-every", "1", "--checkpoint-every", "1",
+    )  # fmt: skip
+    assert proc.returncode == 0, proc.stderr
+    shipped, tuned = MotionPrior.load("models/aloha-prior"), MotionPrior.load(out)
+    assert tuned.normalizer.to_dict() == shipped.normalizer.to_dict() and tuned.config == shipped.config
+    assert tuned.meta["init"] == "models/aloha-prior"
+    # two steps at a warm-up learning rate: the weights moved, but only a little from the shipped ones
+    a, b = shipped.network.state_dict(), tuned.network.state_dict()
+    moved = max((a[k] - b[k]).abs().max().item() for k in a)
+    assert 0 < moved < 1e-3
+    # the small dataset's motions are all within the shipped normaliser's range (5-30 cm goals)
+    assert "0 of" in proc.stdout
+    assert_one_line_error(
+        run_main(capsys, "train", "prior", "--data", str(small_dataset), "--out", str(tmp_path / "o"),
+                 "--init", str(tmp_path / "nothing")),
+        "nothing",
+    )  # fmt: skip
 
 
 def test_resume_after_a_failure_gives_the_uninterrupted_dataset(aloha_map, small_dataset, tmp_path):

@@ -22,7 +22,7 @@ from bisail.cli.common import (
     train_app,
     write_json,
 )
-from bisail.core.errors import CheckpointError
+from bisail.core.errors import CheckpointError, ConfigError
 from bisail.core.files import check_output, write_atomic
 
 
@@ -196,9 +196,17 @@ def train_prior_cmd(
     resume: Annotated[
         bool, typer.Option(help="Continue the run in OUT exactly where it stopped (at step 0 if before a checkpoint).")
     ] = False,
+    init: Annotated[
+        Path | None,
+        typer.Option(
+            help="Fine-tune this prior: start from its weights, keep its network, schedule and normaliser (so the "
+            "task policies trained with it still compose with the result); motions outside its normaliser's "
+            "range are left out."
+        ),
+    ] = None,
 ) -> None:
     """Train the Bimanual Motion Prior (L_diff + lambda1 L_diversity + lambda2 L_smooth) with EMA weights."""
-    from bisail.diffusion import BMPConfig
+    from bisail.diffusion import BMPConfig, MotionPrior
     from bisail.diffusion.data import load_motions
     from bisail.diffusion.train import DenoiserTrainer, TrainConfig
 
@@ -207,6 +215,20 @@ def train_prior_cmd(
         raise CheckpointError(f"{out}: already holds a run; pass --resume to continue it, or choose another --out")
     motions = load_motions(data, limit=limit)
     net = BMPConfig(width=width, layers=layers, heads=heads)
+    start = None
+    train, val = motions.train, motions.val
+    if init is not None:
+        start = MotionPrior.load(init)
+        if start.embodiment != motions.embodiment:
+            raise ConfigError(f"--init {init}: a prior of {start.embodiment}, the data are {motions.embodiment}'s")
+        net = start.config
+        train, val = (m[start.normalizer.covers(m)] for m in (motions.train, motions.val))
+        console.print(
+            f"fine-tuning {init} (its network, schedule and normaliser): {len(motions.train) - len(train)} of "
+            f"{len(motions.train)} training motions outside its range left out"
+        )
+        if len(train) < 2 or len(val) < 1:
+            raise ConfigError(f"--init {init}: no motions of {data} within its normaliser's range")
     cfg = TrainConfig(
         steps=steps,
         batch=batch,
@@ -217,7 +239,21 @@ def train_prior_cmd(
         val_every=val_every,
         seed=seed,
     )
-    trainer = DenoiserTrainer(motions.train, motions.val, motions.embodiment, out, net, cfg)
+    if start is None:
+        trainer = DenoiserTrainer(train, val, motions.embodiment, out, net, cfg)
+    else:
+        trainer = DenoiserTrainer(
+            train,
+            val,
+            motions.embodiment,
+            out,
+            net,
+            cfg,
+            schedule=start.schedule,
+            normalizer=start.normalizer,
+            init=start.network.state_dict(),
+            meta={"init": str(init)},
+        )
     if resume and not trainer.load_state(missing_ok=True):
         console.print(f"{out}: no checkpoint saved yet (stopped before the first), starting at step 0")
     console.print(

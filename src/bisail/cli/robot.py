@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Annotated
 
@@ -136,6 +137,17 @@ def datagen_map(
         console.print(f"wrote {plot_dexterity(dex, plot)}")
 
 
+def _band(text: str, flag: str) -> tuple[float, float]:
+    """``MIN,MAX`` as two finite positive floats, or a ``UsageError`` that names ``flag``."""
+    try:
+        low, high = (float(part) for part in text.split(","))
+    except ValueError:
+        raise typer.BadParameter(f"'{text}': expected MIN,MAX in metres, as 0.02,0.15", param_hint=flag) from None
+    if not (math.isfinite(low) and math.isfinite(high) and 0 < low <= high):
+        raise typer.BadParameter(f"'{text}': expected 0 < MIN <= MAX, both finite", param_hint=flag)
+    return low, high
+
+
 @datagen_app.command("run")
 def datagen_run(
     robot: Annotated[str, typer.Option("--robot", help="Embodiment name or robot description file.")] = "aloha",
@@ -161,6 +173,18 @@ def datagen_run(
             help="Share of motions through a via pose (two quintics, reaching up to twice as far).",
         ),
     ] = 0.0,
+    vias: Annotated[
+        int,
+        typer.Option(
+            min=1, max=5, help="Most via poses of a via motion (each passes through 1..VIAS, at rest at each)."
+        ),
+    ] = 1,
+    via_radius: Annotated[
+        str | None,
+        typer.Option(
+            help="MIN,MAX: the length of each step of a via motion (m), as '0.02,0.15' (default: the goal radii).",
+        ),
+    ] = None,
 ) -> None:
     """Generate the motion-prior dataset: dexterity map, initial and goal poses, quintics, filter."""
     from bisail.datagen import DatagenConfig, DexterityConfig, run_datagen
@@ -171,6 +195,8 @@ def datagen_run(
         chunk_size=chunk_size,
         radius_max=radius_max,
         via_fraction=via_fraction,
+        vias=vias,
+        via_radius=None if via_radius is None else _band(via_radius, "--via-radius"),
         dexterity=DexterityConfig(voxel=voxel),
     ).validate()
     fields = "rejected {task.fields[rejected]:.1%}  {task.fields[rate]:.0f} motions/s"

@@ -70,6 +70,15 @@ class MotionNormalizer:
         scale, offset = self._affine(x)
         return (x - offset) / scale
 
+    def covers(self, motions: torch.Tensor, tol: float = 1e-6) -> torch.Tensor:
+        """Which motions ``(M, N, 20)`` lie within the bounds on every scaled channel ``(M,)`` bool: those
+        a model trained with this normaliser saw the like of (its samples are clipped to that range)."""
+        mask = torch.zeros(MOTION_DIM, dtype=torch.bool)
+        mask[list(SCALED_CHANNELS)] = True
+        x = motions.to(torch.float64)
+        inside = (x >= self.low - tol) & (x <= self.high + tol)
+        return (inside | ~mask).flatten(1).all(dim=1)
+
     def to_dict(self) -> dict[str, Any]:
         return {
             "schema_version": SCHEMA_VERSION,

@@ -57,6 +57,12 @@ class DatagenConfig:
     # they reach up to twice as far and bend (an arc over something). 0 keeps point-to-point data only.
     via_fraction: float = 0.0
     via_time: tuple[float, float] = (0.3, 0.7)  # the via pose's time, uniform in this share of the motion
+    # Multi-via motions: a via motion passes through 1..vias poses (uniform), at rest at each, the
+    # segments' durations drawn uniformly in [1, 2] and normalised (one via: at via_time). Each pose
+    # is a step from the one before, its length in via_radius (m; None: the goal radii), so a motion
+    # can go down, up, across and down again (a cut, a dab, a stroke and back) within one chunk.
+    vias: int = 1
+    via_radius: tuple[float, float] | None = None
     pairing: tuple[float, float, float] = (1 / 3, 1 / 3, 1 / 3)  # symmetric, mirrored, independent
     gripper: tuple[float, float, float, float] = (0.25, 0.25, 0.25, 0.25)  # open, closed, open->close, close->open
     substeps: int = 2  # collision checks per interval between steps (2: the steps and the midpoints)
@@ -72,6 +78,10 @@ class DatagenConfig:
             raise ConfigError(f"via_fraction {self.via_fraction}: expected in [0, 1]")
         if not 0.0 < self.via_time[0] <= self.via_time[1] < 1.0:
             raise ConfigError(f"via_time {self.via_time}: expected 0 < first <= second < 1")
+        if not 1 <= self.vias <= self.steps // 3:
+            raise ConfigError(f"vias {self.vias}: expected between 1 and {self.steps // 3} (a third of the steps)")
+        if self.via_radius is not None and not 0 < self.via_radius[0] <= self.via_radius[1]:
+            raise ConfigError(f"via_radius {self.via_radius} m: expected 0 < min <= max")
         if not 0 < self.top_fraction <= 1:
             raise ConfigError(f"top_fraction {self.top_fraction}: expected in (0, 1]")
         for name in ("pairing", "gripper"):
@@ -89,8 +99,8 @@ class DatagenConfig:
         data = dict(data)
         try:
             dex = DexterityConfig(**data.pop("dexterity", {}))
-            for key in ("pairing", "gripper", "via_time"):
-                if key in data:
+            for key in ("pairing", "gripper", "via_time", "via_radius"):
+                if data.get(key) is not None:
                     data[key] = tuple(data[key])
             return cls(**data, dexterity=dex).validate()
         except TypeError as exc:

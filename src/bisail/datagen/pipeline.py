@@ -17,7 +17,7 @@ from bisail.core.errors import ConfigError, DatasetError
 from bisail.core.motion import BimanualPoses, encode, min_jerk
 from bisail.datagen.config import DatagenConfig
 from bisail.datagen.dexterity import DexterityMap
-from bisail.datagen.sampling import fibonacci_sphere, quintic_trajectory, random_rotations
+from bisail.datagen.sampling import fibonacci_sphere, random_rotations
 from bisail.embodiment import DualArm, IKSettings
 from bisail.embodiment.ik import solve_arm
 
@@ -64,14 +64,15 @@ class _Batch:
 
 @dataclass(frozen=True)
 class _Goals:
-    """Per arm, goal (and via) positions ``(k, 3)`` and rotations ``(k, 3, 3)``; which candidates go
-    through a via pose, and when."""
+    """Per arm, goal positions ``(k, 3)`` and rotations ``(k, 3, 3)``; per via slot ``j`` (``cfg.vias``
+    of them) the via poses likewise; how many via poses each candidate passes through ``(k,)`` (0:
+    point-to-point; its unused slots hold the goal) and when ``(k, vias)`` (1.0 in the unused slots)."""
 
     goal_pos: list[np.ndarray]
     goal_rot: list[np.ndarray]
-    via_pos: list[np.ndarray]
-    via_rot: list[np.ndarray]
-    via: np.ndarray
+    via_pos: list[list[np.ndarray]]
+    via_rot: list[list[np.ndarray]]
+    vias: np.ndarray
     via_time: np.ndarray
 
 
@@ -114,11 +115,17 @@ class ChunkGenerator:
             halves.append(np.clip(arm_map.q[vox, ori].astype(np.float64), arm.lower, arm.upper))
         return np.concatenate(halves, axis=1)
 
-    def _displacements(self, k: int, rng: np.random.Generator, lattice: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Goal offsets ``(k, 3)`` on Fibonacci spheres and orientation perturbations ``(k, 3, 3)``."""
-        radius = self.radii[rng.integers(0, len(self.radii), k)]
-        if self.cfg.radius_jitter:
-            radius = radius + rng.uniform(-self.band / 2, self.band / 2, k)
+    def _displacements(
+        self, k: int, rng: np.random.Generator, lattice: np.ndarray, band: tuple[float, float] | None = None
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Goal offsets ``(k, 3)`` on Fibonacci spheres and orientation perturbations ``(k, 3, 3)``; with
+        ``band`` the offsets' lengths are uniform in it instead of on the goal spheres."""
+        if band is not None:
+            radius = rng.uniform(*band, k)
+        else:
+            radius = self.radii[rng.integers(0, len(self.radii), k)]
+            if self.cfg.radius_jitter:
+                radius = radius + rng.uniform(-self.band / 2, self.band / 2, k)
         offsets = radius[:, None] * lattice[rng.integers(0, len(lattice), k)]
         return offsets, random_rotations(k, np.deg2rad(self.cfg.max_rotation_deg), rng)
 
@@ -128,12 +135,13 @@ class ChunkGenerator:
         pairing: np.ndarray,
         rng: np.random.Generator,
         lattice: np.ndarray,
+        band: tuple[float, float] | None = None,
     ) -> tuple[list[np.ndarray], list[np.ndarray]]:
         """Goal positions and rotations per arm around ``starts`` (per arm ``(k, 3)``, ``(k, 3, 3)``): the
         right arm's offset equals the left's (symmetric), mirrors it (mirrored) or is its own (independent)."""
         k = len(pairing)
-        d_left, r_left = self._displacements(k, rng, lattice)
-        d_right, r_right = self._displacements(k, rng, lattice)
+        d_left, r_left = self._displacements(k, rng, lattice, band)
+        d_right, r_right = self._displacements(k, rng, lattice, band)
         sym, mir = pairing == 0, pairing == 1
         d_right[sym], r_right[sym] = d_left[sym], r_left[sym]
         d_right[mir], r_right[mir] = d_left[mir] @ _MIRROR, _MIRROR @ r_left[mir] @ _MIRROR
@@ -158,22 +166,17 @@ class ChunkGenerator:
             failed[idx[~res.success]] = True
         return failed
 
-    def _trajectory(
-        self, q0: np.ndarray, qv: np.ndarray, q1: np.ndarray, via: np.ndarray, via_time: np.ndarray
-    ) -> np.ndarray:
-        """Joint trajectories ``(k, T, nq)`` at the check times: one quintic ``q0 -> q1``, or where ``via``
-        two, ``q0 -> qv`` until ``via_time`` and ``qv -> q1`` after it (at rest at the via pose)."""
-        single = quintic_trajectory(q0, q1, self.times)
-        if not via.any():
-            return single
-        t, tv = self.times[None, :], np.where(via, via_time, 0.5)[:, None]
-        s1, s2 = np.clip(t / tv, 0.0, 1.0), np.clip((t - tv) / (1.0 - tv), 0.0, 1.0)
-        two = np.where(
-            (t <= tv)[..., None],
-            q0[:, None] + (qv - q0)[:, None] * min_jerk(s1)[..., None],
-            qv[:, None] + (q1 - qv)[:, None] * min_jerk(s2)[..., None],
-        )
-        return np.where(via[:, None, None], two, single)
+    def _trajectory(self, qs: np.ndarray, times: np.ndarray) -> np.ndarray:
+        """Joint trajectories ``(k, T, nq)`` at the check times through the poses ``qs (k, P, nq)`` (the
+        start first, the goal last), reached at ``times (k, P)`` (0 first, 1 last, non-decreasing): a
+        quintic between each two, at rest at each pose; a pose reached at 1.0 before the last is the goal."""
+        t = self.times[None, :]
+        seg = (t[:, :, None] > times[:, None, 1:-1]).sum(axis=2)  # (k, T): the segment each check time is in
+        rows = np.arange(len(qs))[:, None]
+        t0, t1 = times[rows, seg], times[rows, seg + 1]
+        s = np.clip((t - t0) / np.maximum(t1 - t0, 1e-12), 0.0, 1.0)
+        a, b = qs[rows, seg], qs[rows, seg + 1]
+        return a + (b - a) * min_jerk(s)[..., None]
 
     def _gripper(self, patterns: np.ndarray, rng: np.random.Generator) -> np.ndarray:
         """Gripper values at the collision-check times ``(k, T, 2)`` for each pattern ``(k,)``."""
@@ -272,10 +275,10 @@ class ChunkGenerator:
         b.reject(hit, "start_collision")
         t3 = time.perf_counter()
         timings["initial"] += t3 - t2
-        qv, q1 = self._goal_ik(b, goals, rng)
+        qs = self._goal_ik(b, goals, rng)
         t4 = time.perf_counter()
         timings["ik"] += t4 - t3
-        self._interpolate(b, qv, q1, goals.via, goals.via_time)
+        self._interpolate(b, qs, goals.via_time)
         t5 = time.perf_counter()
         timings["interpolation"] += t5 - t4
         for i in np.flatnonzero(b.reason < 0):
@@ -287,49 +290,95 @@ class ChunkGenerator:
         return b
 
     def _goals(self, b: _Batch, rng: np.random.Generator, lattice: np.ndarray) -> _Goals:
-        """The pairing and the goals of the candidates (via-point candidates: the goal drawn around a via
-        pose that is itself drawn around the start), those off the dexterity map rejected."""
+        """The pairing and the goals of the candidates (via-point candidates: each via pose a step from
+        the pose before it, the first from the start, the goal a step from the last), those with a pose
+        off the dexterity map rejected."""
         k, cfg = len(b.q0), self.cfg
         b.pairing = rng.choice(len(PAIRINGS), size=k, p=np.array(cfg.pairing) / sum(cfg.pairing))
         starts = [self.robot.chains[s].fk(half) for s, half in enumerate(self.robot.split(b.q0))]
         goal_pos, goal_rot = self._paired_goals(starts, b.pairing, rng, lattice)
-        via = np.zeros(k, dtype=bool)
-        via_pos, via_rot, via_time = goal_pos, goal_rot, np.ones(k)
+        vias = np.zeros(k, dtype=int)
+        via_time = np.ones((k, cfg.vias))
+        via_pos, via_rot = [goal_pos] * cfg.vias, [goal_rot] * cfg.vias
         if cfg.via_fraction > 0:
-            via = rng.random(k) < cfg.via_fraction
-            via_time = rng.uniform(*cfg.via_time, size=k)
-            step_pos, step_rot = self._paired_goals(
-                [(np.zeros_like(p), np.broadcast_to(np.eye(3), r.shape)) for p, r in starts], b.pairing, rng, lattice
-            )
-            goal_pos = [np.where(via[:, None], vp + sp, vp) for vp, sp in zip(via_pos, step_pos, strict=True)]
-            goal_rot = [np.where(via[:, None, None], sr @ vr, vr) for vr, sr in zip(via_rot, step_rot, strict=True)]
+            vias = (rng.random(k) < cfg.via_fraction).astype(int)
+            via_time[:, 0] = rng.uniform(*cfg.via_time, size=k)
+            zero = [(np.zeros_like(p), np.broadcast_to(np.eye(3), r.shape)) for p, r in starts]
+            steps = [self._paired_goals(zero, b.pairing, rng, lattice, cfg.via_radius) for _ in range(cfg.vias)]
+            if cfg.via_radius is not None:  # the first via pose a step of that band too
+                first = self._paired_goals(starts, b.pairing, rng, lattice, cfg.via_radius)
+                via_pos, via_rot = [first[0]], [first[1]]
+            else:
+                via_pos, via_rot = [goal_pos], [goal_rot]
+            if cfg.vias > 1:
+                vias *= rng.integers(1, cfg.vias + 1, k)
+                durations = rng.uniform(1.0, 2.0, (k, cfg.vias + 1))
+                durations[np.arange(cfg.vias + 1)[None, :] > vias[:, None]] = 0.0
+                ends = np.cumsum(durations, axis=1) / durations.sum(axis=1, keepdims=True)
+                many = vias > 1
+                via_time[many] = np.where(np.arange(cfg.vias)[None, :] < vias[many, None], ends[many, :-1], 1.0)
+                via_time[vias == 1, 1:] = 1.0
+            via_time[vias == 0] = 1.0
+            for j in range(1, cfg.vias):  # via pose j: a step from via pose j - 1
+                via_pos.append([p + sp for p, sp in zip(via_pos[-1], steps[j - 1][0], strict=True)])
+                via_rot.append([sr @ r for r, sr in zip(via_rot[-1], steps[j - 1][1], strict=True)])
+            last = [np.arange(k), np.clip(vias, 1, None) - 1]  # each candidate's last via pose
+            stacked_pos = [np.stack([v[side] for v in via_pos], axis=1) for side in range(2)]
+            stacked_rot = [np.stack([v[side] for v in via_rot], axis=1) for side in range(2)]
+            # the goal's step: the one after the last via pose (drawn as steps[vias - 1])
+            step_pos = [np.stack([st[0][side] for st in steps], axis=1)[tuple(last)] for side in range(2)]
+            step_rot = [np.stack([st[1][side] for st in steps], axis=1)[tuple(last)] for side in range(2)]
+            on = vias > 0
+            goal_pos = [
+                np.where(on[:, None], stacked_pos[side][tuple(last)] + step_pos[side], goal_pos[side])
+                for side in range(2)
+            ]
+            goal_rot = [
+                np.where(on[:, None, None], step_rot[side] @ stacked_rot[side][tuple(last)], goal_rot[side])
+                for side in range(2)
+            ]
+            for j in range(cfg.vias):  # the unused slots hold the goal
+                unused = vias <= j
+                via_pos[j] = [np.where(unused[:, None], g, v) for g, v in zip(goal_pos, via_pos[j], strict=True)]
+                via_rot[j] = [
+                    np.where(unused[:, None, None], g, v) for g, v in zip(goal_rot, via_rot[j], strict=True)
+                ]
         for side in range(2):
             b.reject(~self.dex.arms[side].reachable(goal_pos[side], goal_rot[side]), "unreachable_map")
-            if via.any():
-                off_map = np.zeros(k, dtype=bool)
-                off_map[via] = ~self.dex.arms[side].reachable(via_pos[side][via], via_rot[side][via])
-                b.reject(off_map, "unreachable_map")
-        return _Goals(goal_pos, goal_rot, via_pos, via_rot, via, via_time)
+            for j in range(cfg.vias):
+                used = vias > j
+                if used.any():
+                    off_map = np.zeros(k, dtype=bool)
+                    off_map[used] = ~self.dex.arms[side].reachable(via_pos[j][side][used], via_rot[j][side][used])
+                    b.reject(off_map, "unreachable_map")
+        return _Goals(goal_pos, goal_rot, via_pos, via_rot, vias, via_time)
 
-    def _goal_ik(self, b: _Batch, g: _Goals, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
-        """Joint configurations at the via pose (by IK from the start) and at the goal (from the via pose,
-        or the start), ``(k, nq)`` each; the candidates whose IK fails are rejected."""
-        qv = b.q0.copy()
-        if g.via.any():
-            b.reject(
-                self._solve(np.flatnonzero((b.reason < 0) & g.via), g.via_pos, g.via_rot, b.q0, qv, rng), "goal_ik"
-            )
+    def _goal_ik(self, b: _Batch, g: _Goals, rng: np.random.Generator) -> np.ndarray:
+        """Joint configurations ``(k, vias + 2, nq)``: the start, at each via pose (by IK from the pose
+        before it; the goal's in the unused slots) and at the goal (from the last via pose, or the
+        start); the candidates whose IK fails are rejected."""
+        qs = [b.q0]
+        for j in range(len(g.via_pos)):
+            qv = qs[-1].copy()
+            used = (b.reason < 0) & (g.vias > j)
+            if used.any():
+                b.reject(self._solve(np.flatnonzero(used), g.via_pos[j], g.via_rot[j], qs[-1], qv, rng), "goal_ik")
+            qs.append(qv)
         q1 = b.q0.copy()
-        b.reject(self._solve(np.flatnonzero(b.reason < 0), g.goal_pos, g.goal_rot, qv, q1, rng), "goal_ik")
-        return qv, q1
+        b.reject(self._solve(np.flatnonzero(b.reason < 0), g.goal_pos, g.goal_rot, qs[-1], q1, rng), "goal_ik")
+        for j in range(1, len(qs)):
+            qs[j] = np.where((g.vias < j)[:, None], q1, qs[j])
+        return np.stack([*qs, q1], axis=1)
 
-    def _interpolate(self, b: _Batch, qv: np.ndarray, q1: np.ndarray, via: np.ndarray, via_time: np.ndarray) -> None:
+    def _interpolate(self, b: _Batch, qs: np.ndarray, via_time: np.ndarray) -> None:
         """The joint trajectories of the surviving candidates at the check times into ``b.traj``; those
         leaving the joint limits are rejected."""
         robot, times = self.robot, len(self.times)
         idx = np.flatnonzero(b.reason < 0)
         b.traj = np.zeros((len(b.q0), times, robot.nq))
-        b.traj[idx] = self._trajectory(b.q0[idx], qv[idx], q1[idx], via[idx], via_time[idx])
+        k = len(b.q0)
+        knots = np.concatenate([np.zeros((k, 1)), via_time, np.ones((k, 1))], axis=1)
+        b.traj[idx] = self._trajectory(qs[idx], knots[idx])
         outside = np.zeros(len(b.q0), dtype=bool)
         outside[idx] = ~robot.within_limits(b.traj[idx].reshape(-1, robot.nq)).reshape(len(idx), times).all(axis=1)
         b.reject(outside, "joint_limits")

@@ -109,10 +109,12 @@ class DenoiserTrainer:
         normalizer: MotionNormalizer | None = None,
         conditioning: Conditioning | None = None,
         meta: dict[str, Any] | None = None,
+        init: dict[str, torch.Tensor] | None = None,
     ) -> None:
         """A policy usually shares the prior's ``schedule`` and ``normalizer`` (without one, it is fitted
         on ``train``); of a language policy's conditions only the observations are standardised.
-        ``meta`` is saved with the model (and must match on resume)."""
+        ``meta`` is saved with the model (and must match on resume). ``init``: the weights to start
+        from (a fine-tuning run; the EMA starts from them too), else a fresh initialisation."""
         from accelerate import Accelerator
 
         cond = None if conditioning is None else (conditioning.train, conditioning.val)
@@ -143,6 +145,12 @@ class DenoiserTrainer:
             self.model: torch.nn.Module = self.policy_class.network_class(network)
         else:
             self.model = build_network(network)
+        if init is not None:
+            try:
+                self.model.load_state_dict(init)
+            except RuntimeError as exc:
+                first = str(exc).splitlines()[0]
+                raise ConfigError(f"the weights to start from do not fit this network ({first})") from None
         self.ema = copy.deepcopy(self.model).requires_grad_(False).to(self.accelerator.device)
         self.optimizer = torch.optim.AdamW(self.model.parameters(), lr=cfg.lr, weight_decay=cfg.weight_decay)
         # Stepped here once per optimizer step (not prepared: Accelerate would step it once per process).
