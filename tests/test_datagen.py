@@ -2,6 +2,7 @@
 determinism across workers and executors, kill-and-resume, and bad input."""
 
 from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -155,8 +156,9 @@ def test_via_point_motions_are_two_quintics_at_rest_at_a_via_pose_and_reach_furt
 
 def test_a_trajectory_through_poses_rests_at_each_hand_checked(aloha, aloha_map):
     """Three poses after the start, reached at 0.25, 0.5 and 1: halfway through each segment the value
-    is halfway between its ends (min_jerk(0.5) = 0.5), at each knot it is the pose, and a pose reached
-    at 1.0 before the last (an unused via slot) changes nothing."""
+    is halfway between its ends (min_jerk(0.5) = 0.5), at each knot it is the pose; an unused via slot
+    (it holds the goal, reached at 1.0) leaves the motion as it is, and with every slot unused it is
+    the one quintic."""
     from bisail.datagen.pipeline import ChunkGenerator
 
     gen = ChunkGenerator(aloha, DexterityMap.load(aloha_map), SMALL)
@@ -166,6 +168,24 @@ def test_a_trajectory_through_poses_rests_at_each_hand_checked(aloha, aloha_map)
     np.testing.assert_allclose(gen._trajectory(qs, knots)[0, :, 0], [0.0, 0.5, 1.0, 0.5, 0.0, 1.0, 2.0], atol=1e-12)
     point_to_point = gen._trajectory(np.array([[[0.0], [2.0], [2.0]]]), np.array([[0.0, 1.0, 1.0]]))
     np.testing.assert_allclose(point_to_point[0, :, 0], 2.0 * min_jerk(gen.times), atol=1e-12)
+
+
+def test_the_old_settings_draw_the_motions_they_drew_before_multi_via(aloha, aloha_map):
+    """Attempts, rejections by reason and the motions' summed magnitude of one chunk, as the code before
+    multi-via motions (commit c0283cf) gave them on this machine: no via, every motion through one via
+    pose, and half of them."""
+    from bisail.datagen.pipeline import ChunkGenerator
+
+    dex = DexterityMap.load(aloha_map)
+    expected = [
+        (SMALL, 138, [3, 103, 11, 0, 0, 0, 1], 1788.827),
+        (replace(SMALL, via_fraction=1.0, radius_max=0.4), 1488, [1, 1445, 20, 0, 0, 0, 2], 1779.189),
+        (replace(SMALL, via_fraction=0.5), 394, [1, 357, 14, 0, 0, 0, 2], 1856.019),
+    ]
+    for cfg, attempts, rejections, magnitude in expected:
+        r = ChunkGenerator(aloha, dex, cfg).generate(0, 20)
+        assert r.attempts == attempts and r.rejections.tolist() == rejections
+        assert float(np.abs(r.motion.astype(np.float64)).sum()) == pytest.approx(magnitude, abs=5e-3)
 
 
 def _interior_rests(pos: np.ndarray) -> np.ndarray:
@@ -217,13 +237,13 @@ def test_fine_tuning_the_shipped_prior_keeps_its_normaliser(small_dataset, tmp_p
     assert proc.returncode == 0, proc.stderr
     shipped, tuned = MotionPrior.load("models/aloha-prior"), MotionPrior.load(out)
     assert tuned.normalizer.to_dict() == shipped.normalizer.to_dict() and tuned.config == shipped.config
-    assert tuned.meta["init"] == "models/aloha-prior"
+    assert tuned.meta["init"] == str(Path("models/aloha-prior").resolve())
     # two steps at a warm-up learning rate: the weights moved, but only a little from the shipped ones
     a, b = shipped.network.state_dict(), tuned.network.state_dict()
     moved = max((a[k] - b[k]).abs().max().item() for k in a)
     assert 0 < moved < 1e-3
     # the small dataset's motions are all within the shipped normaliser's range (5-30 cm goals)
-    assert "0 of" in proc.stdout
+    assert "): 0 of " in proc.stdout
     assert_one_line_error(
         run_main(capsys, "train", "prior", "--data", str(small_dataset), "--out", str(tmp_path / "o"),
                  "--init", str(tmp_path / "nothing")),
@@ -237,6 +257,13 @@ def test_resume_after_a_failure_gives_the_uninterrupted_dataset(aloha_map, small
         run_datagen("aloha", out, 120, SMALL, workers=1, map_path=aloha_map, fail_after=1)
     store = MotionStore.open(out)
     assert store.done().sum() == 1  # the second chunk's data was written but not marked done
+    # a dataset written before the multi-via settings existed holds no such keys: it resumes as their defaults
+    import zarr
+
+    group = zarr.open_group(str(out), mode="r+")
+    config = dict(group.attrs["config"])
+    del config["vias"], config["via_radius"]
+    group.attrs["config"] = config
     summary = run_datagen("aloha", out, 120, SMALL, workers=1, resume=True)
     assert summary["new_motions"] == 80
     a, b = MotionStore.open(out), MotionStore.open(small_dataset)

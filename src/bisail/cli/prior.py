@@ -215,9 +215,10 @@ def train_prior_cmd(
         raise CheckpointError(f"{out}: already holds a run; pass --resume to continue it, or choose another --out")
     motions = load_motions(data, limit=limit)
     net = BMPConfig(width=width, layers=layers, heads=heads)
-    start = None
+    start, init_meta = None, {}
     train, val = motions.train, motions.val
     if init is not None:
+        init_meta = {"init": str(init.resolve())}
         start = MotionPrior.load(init)
         if start.embodiment != motions.embodiment:
             raise ConfigError(f"--init {init}: a prior of {start.embodiment}, the data are {motions.embodiment}'s")
@@ -228,7 +229,10 @@ def train_prior_cmd(
             f"{len(motions.train)} training motions outside its range left out"
         )
         if len(train) < 2 or len(val) < 1:
-            raise ConfigError(f"--init {init}: no motions of {data} within its normaliser's range")
+            raise ConfigError(
+                f"--init {init}: {len(train)} training and {len(val)} validation motions of {data} within its "
+                "normaliser's range; expected at least 2 and 1"
+            )
     cfg = TrainConfig(
         steps=steps,
         batch=batch,
@@ -252,12 +256,12 @@ def train_prior_cmd(
             schedule=start.schedule,
             normalizer=start.normalizer,
             init=start.network.state_dict(),
-            meta={"init": str(init)},
+            meta=init_meta,
         )
     if resume and not trainer.load_state(missing_ok=True):
         console.print(f"{out}: no checkpoint saved yet (stopped before the first), starting at step 0")
     console.print(
-        f"training on {len(motions.train)} motions of {motions.embodiment} "
+        f"training on {len(train)} motions of {motions.embodiment} "
         f"({sum(p.numel() for p in trainer.ema.parameters())} parameters) on {trainer.accelerator.device}"
     )
     fields = "loss {task.fields[loss]:.4f} diff {task.fields[diff]:.4f} val {task.fields[val]:.4f}"

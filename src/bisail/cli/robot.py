@@ -170,19 +170,24 @@ def datagen_run(
             min=0,
             max=1,
             callback=finite,
-            help="Share of motions through a via pose (two quintics, reaching up to twice as far).",
+            help="Share of motions through via poses (quintics at rest at each; one via: reaching up to twice "
+            "as far).",
         ),
     ] = 0.0,
     vias: Annotated[
         int,
         typer.Option(
-            min=1, max=5, help="Most via poses of a via motion (each passes through 1..VIAS, at rest at each)."
+            min=1,
+            max=5,
+            help="Most via poses of a via motion (each passes through 1..VIAS, at rest at each); with "
+            "--via-fraction.",
         ),
     ] = 1,
     via_radius: Annotated[
         str | None,
         typer.Option(
-            help="MIN,MAX: the length of each step of a via motion (m), as '0.02,0.15' (default: the goal radii).",
+            help="MIN,MAX: the length of each step of a via motion (m), as '0.02,0.15' (default: the goal "
+            "radii); with --via-fraction.",
         ),
     ] = None,
 ) -> None:

@@ -142,7 +142,8 @@ class MotionStore:
             raise DatasetError(
                 f"{path}: was started for {store.n_motions} motions, not {n_motions}; nothing was changed"
             )
-        if _canonical(store.attrs["config"]) != _canonical(cfg.to_dict()):
+        # through from_dict: a dataset written before a setting existed holds its default
+        if _canonical(store.config.to_dict()) != _canonical(cfg.to_dict()):
             raise DatasetError(f"{path}: was started with another datagen config; nothing was changed")
         return store
 
