@@ -243,21 +243,18 @@ def train_prior_cmd(
         val_every=val_every,
         seed=seed,
     )
-    if start is None:
-        trainer = DenoiserTrainer(train, val, motions.embodiment, out, net, cfg)
-    else:
-        trainer = DenoiserTrainer(
-            train,
-            val,
-            motions.embodiment,
-            out,
-            net,
-            cfg,
-            schedule=start.schedule,
-            normalizer=start.normalizer,
-            init=start.network.state_dict(),
-            meta=init_meta,
-        )
+    trainer = DenoiserTrainer(
+        train,
+        val,
+        motions.embodiment,
+        out,
+        net,
+        cfg,
+        schedule=None if start is None else start.schedule,
+        normalizer=None if start is None else start.normalizer,
+        init=None if start is None else start.network.state_dict(),
+        meta=init_meta or None,
+    )
     if resume and not trainer.load_state(missing_ok=True):
         console.print(f"{out}: no checkpoint saved yet (stopped before the first), starting at step 0")
     console.print(

@@ -73,11 +73,9 @@ class MotionNormalizer:
     def covers(self, motions: torch.Tensor, tol: float = 1e-6) -> torch.Tensor:
         """Which motions ``(M, N, 20)`` lie within the bounds on every scaled channel ``(M,)`` bool: those
         a model trained with this normaliser saw the like of (its samples are clipped to that range)."""
-        mask = torch.zeros(MOTION_DIM, dtype=torch.bool)
-        mask[list(SCALED_CHANNELS)] = True
-        x = motions.to(torch.float64)
-        inside = (x >= self.low - tol) & (x <= self.high + tol)
-        return (inside | ~mask).flatten(1).all(dim=1)
+        scaled = list(SCALED_CHANNELS)
+        x = motions[..., scaled].to(torch.float64)
+        return ((x >= self.low[scaled] - tol) & (x <= self.high[scaled] + tol)).flatten(1).all(dim=1)
 
     def to_dict(self) -> dict[str, Any]:
         return {

@@ -317,7 +317,6 @@ class ChunkGenerator:
                 ends = np.cumsum(durations, axis=1) / durations.sum(axis=1, keepdims=True)
                 many = vias > 1
                 via_time[many] = np.where(np.arange(cfg.vias)[None, :] < vias[many, None], ends[many, :-1], 1.0)
-                via_time[vias == 1, 1:] = 1.0
             via_time[vias == 0] = 1.0
             for j in range(1, cfg.vias):  # via pose j: a step from via pose j - 1
                 via_pos.append([p + sp for p, sp in zip(via_pos[-1], steps[j - 1][0], strict=True)])
