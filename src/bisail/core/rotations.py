@@ -53,12 +53,13 @@ def matrix_to_quaternion(rot: torch.Tensor) -> torch.Tensor:
     Shepperd's method: of the four ways to read the quaternion off the matrix, use the one whose
     pivot component is largest, so no division by a small number occurs anywhere on SO(3).
     """
-    r = rot
-    m00, m11, m22 = r[..., 0, 0], r[..., 1, 1], r[..., 2, 2]
+    # the nine entries at once (one unbind: its gradient is one stack, where nine index reads would each
+    # scatter into a zero matrix)
+    m00, m01, m02, m10, m11, m12, m20, m21, m22 = rot.flatten(-2).unbind(-1)
     pivots = torch.stack([1 + m00 + m11 + m22, 1 + m00 - m11 - m22, 1 - m00 + m11 - m22, 1 - m00 - m11 + m22], -1)
     half = 0.5 * torch.sqrt(torch.clamp(pivots, min=1e-12))  # |w|, |x|, |y|, |z|
-    d21, d02, d10 = r[..., 2, 1] - r[..., 1, 2], r[..., 0, 2] - r[..., 2, 0], r[..., 1, 0] - r[..., 0, 1]
-    s21, s02, s10 = r[..., 2, 1] + r[..., 1, 2], r[..., 0, 2] + r[..., 2, 0], r[..., 1, 0] + r[..., 0, 1]
+    d21, d02, d10 = m21 - m12, m02 - m20, m10 - m01
+    s21, s02, s10 = m21 + m12, m02 + m20, m10 + m01
     candidates = torch.stack(
         [  # row k: the quaternion read with component k as pivot, times 4 * half_k
             torch.stack([pivots[..., 0], d21, d02, d10], -1),
@@ -161,10 +162,16 @@ def se3_exp(xi: torch.Tensor) -> torch.Tensor:
 
 def se3_log(pose: torch.Tensor) -> torch.Tensor:
     """Poses ``(..., 4, 4)`` -> twists ``(..., 6)`` ``[v | w]`` with ``|w|`` in ``[0, pi]``."""
-    w = so3_log(pose[..., :3, :3])
+    return se3_log_rt(pose[..., :3, :3], pose[..., :3, 3])
+
+
+def se3_log_rt(rot: torch.Tensor, trans: torch.Tensor) -> torch.Tensor:
+    """``se3_log`` of the poses with rotations ``(..., 3, 3)`` and translations ``(..., 3)``, without
+    building the ``4 x 4`` matrices: twists ``(..., 6)`` ``[v | w]``, ``v = V^-1 t``."""
+    w = so3_log(rot)
     big_w = hat(w)
     d = _v_inverse_coefficient(w)
-    eye = torch.eye(3, dtype=pose.dtype, device=pose.device).expand(big_w.shape)
-    v_inv = eye - 0.5 * big_w + d[..., None, None] * (big_w @ big_w)
-    v = (v_inv @ pose[..., :3, 3:4])[..., 0]
+    # V^-1 t = t - w x t / 2 + d w x (w x t): the cross products as hat(w) products
+    wt = (big_w @ trans[..., :, None])[..., 0]
+    v = trans - 0.5 * wt + d[..., None] * (big_w @ wt[..., :, None])[..., 0]
     return torch.cat([v, w], dim=-1)

@@ -23,6 +23,7 @@ from bisail.core.distance import signed_distance
 from bisail.core.motion import BimanualPoses
 from bisail.core.scene import SIDE_NAMES, Scene, SceneObject
 
+_Solids = tuple[torch.Tensor, ...]
 HAND_SPHERES = ((0.0, 0.02), (-0.05, 0.03))  # (offset along the approach axis z, radius), metres
 SKIN = 0.003
 
@@ -48,6 +49,8 @@ class Clearance:
         allowed = {frozenset(pair) for pair in scene.allowed_contacts}
         static = [o for o in scene.objects.values() if o.role != "held"]
         self.skin = skin
+        # the solids in the dtype and device last asked for (``_solids``), with the tensors they were made from
+        self._cache: tuple[tuple[torch.dtype, torch.device], tuple[torch.Tensor, ...], _Solids] | None = None
         # per arm: points in the end-effector frame (P, 3), their radii (P,), and which solids they must clear
         self.points: list[torch.Tensor] = []
         self.radii: list[torch.Tensor] = []
@@ -86,22 +89,29 @@ class Clearance:
     def __call__(self, poses: BimanualPoses) -> torch.Tensor:
         """Summed penetration ``(B,)`` (m) of the hands and held objects over the motion's steps."""
         total = torch.zeros(poses.pos.shape[0], dtype=poses.pos.dtype, device=poses.pos.device)
-        for arm in range(2):
-            local = self.points[arm].to(poses.pos)
-            world = poses.pos[:, :, arm, None] + torch.einsum("bnij,pj->bnpi", poses.rot[:, :, arm], local)  # (B,N,P,3)
+        worlds = [  # (B, N, P, 3) per arm
+            poses.pos[:, :, arm, None] + torch.einsum("bnij,pj->bnpi", poses.rot[:, :, arm], points.to(poses.pos))
+            for arm, points in enumerate(self.points)
+        ]
+        touching: tuple[torch.Tensor, ...] = ()
+        if self.static:  # one dense pass without a graph over both arms' points: which triples come close
+            with torch.no_grad():
+                need = torch.cat([self.skin + r for r in self.radii]).to(poses.pos)
+                close = self._distances(torch.cat(worlds, dim=2)) < need[:, None]
+                touching = (close & torch.cat(self.masks).to(close.device)).split([len(p) for p in self.points], dim=2)
+        for arm, world in enumerate(worlds):
             need = self.skin + self.radii[arm].to(poses.pos)  # (P,)
             above = self.table[arm].to(poses.pos)
             total = total + (torch.clamp(need - world[..., 2], min=0) * above).sum(dim=(1, 2))  # the table top
             if self.static:
-                total = total + self._penetration(world, need, self.masks[arm].to(world.device))
+                total = total + self._penetration(world, need, touching[arm])
         return total
 
-    def _penetration(self, world: torch.Tensor, need: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
-        """``(B,)`` the summed ``need - distance`` over (step, point, solid) triples closer than ``need``.
-        Few are, so the distances of all are measured without autograd and those few measured again with
-        it: the same sum and gradient, without a graph over every triple."""
-        with torch.no_grad():  # the dense pass without a graph; the exact one, with it, on the few that touch
-            b, n, p, k = torch.nonzero((self._distances(world) < need[:, None]) & mask, as_tuple=True)
+    def _penetration(self, world: torch.Tensor, need: torch.Tensor, touching: torch.Tensor) -> torch.Tensor:
+        """``(B,)`` the summed ``need - distance`` over the (step, point, solid) triples ``touching`` (a
+        ``(B, N, P, K)`` mask of those closer than ``need``, from a pass without autograd), measured again
+        with it: the same sum and gradient as over every triple, without a graph over all of them."""
+        b, n, p, k = torch.nonzero(touching, as_tuple=True)
         total = torch.zeros(len(world), dtype=world.dtype, device=world.device)
         if len(b) == 0:
             return total
@@ -111,9 +121,8 @@ class Clearance:
     def _signed(self, pts: torch.Tensor, k: torch.Tensor) -> torch.Tensor:
         """Signed distances ``(...)`` of points ``(..., 3)`` to the static solids ``k (...)`` (indices), with
         autograd: ``rewards.object_distance``, both shapes' formulas evaluated and the solid's kept."""
-        centre, rot, size, box = (t.to(pts.device)[k] for t in (self.centres, self.rotations, self.sizes, self.is_box))
-        local = torch.einsum("...i,...ij->...j", pts - centre.to(pts.dtype), rot.to(pts.dtype))  # R^T (p - c)
-        size = size.to(pts.dtype)
+        centre, rot, size, box = (t[k] for t in self._solids(pts.dtype, pts.device)[:4])
+        local = torch.einsum("...i,...ij->...j", pts - centre, rot)  # R^T (p - c)
         sd_box = signed_distance(local.abs() - size)
         radial = torch.stack([local[..., :2].norm(dim=-1) - size[..., 0], local[..., 2].abs() - size[..., 1]], -1)
         return torch.where(box, sd_box, signed_distance(radial))
@@ -122,10 +131,10 @@ class Clearance:
         """Signed distances ``(B, N, P, K)`` from points ``(B, N, P, 3)`` to every static solid, for a pass
         without autograd (``_signed``'s formulas with the norms and maxima over 2 or 3 components written
         out: torch's reductions over a last axis that short cost more than all the rest; their gradient
-        is not finite at a zero norm)."""
-        centre, rot, size, box = (t.to(world.device) for t in (self.centres, self.rotations, self.sizes, self.is_box))
-        centre, rot, size = centre.to(world.dtype), rot.to(world.dtype), size.to(world.dtype)
-        local = torch.einsum("...ki,kij->...kj", world[..., None, :] - centre, rot)
+        is not finite at a zero norm). Every solid's frame in one product: ``R_k^T (p - c_k)`` is the
+        row ``p^T R_k - c_k^T R_k``, and the ``R_k`` side by side are one ``(3, 3K)`` matrix."""
+        _, _, size, box, side_by_side, offset = self._solids(world.dtype, world.device)
+        local = (world.reshape(-1, 3) @ side_by_side).reshape(*world.shape[:-1], len(size), 3) - offset
         x, y, z = local.unbind(-1)
         sd_box = sd_cyl = None
         if box.any():
@@ -142,3 +151,18 @@ class Clearance:
         if sd_box is None:
             return sd_cyl
         return torch.where(box, sd_box, sd_cyl)
+
+    def _solids(self, dtype: torch.dtype, device: torch.device) -> _Solids:
+        """The solids' centres ``(K, 3)``, rotations ``(K, 3, 3)``, sizes ``(K, 3)`` and shapes ``(K,)``, the
+        rotations side by side ``(3, 3K)`` and the offsets ``c_k^T R_k (K, 3)``, in ``dtype`` on ``device``;
+        kept for the last dtype and device asked (a search asks thousands of times) while the solids are
+        the same tensors (tests swap in a subset of them)."""
+        source = (self.centres, self.rotations, self.sizes, self.is_box)
+        cached = self._cache
+        if cached is None or cached[0] != (dtype, device) or any(a is not b for a, b in zip(cached[1], source)):  # noqa: B905
+            centre, rot, size = (t.to(device=device, dtype=dtype) for t in source[:3])
+            solids = (centre, rot, size, self.is_box.to(device), rot.permute(1, 0, 2).reshape(3, -1),
+                      torch.einsum("ki,kij->kj", centre, rot))  # fmt: skip
+            cached = self._cache = ((dtype, device), source, solids)
+        return cached[2]
+

@@ -20,14 +20,18 @@ import torch
 from bisail.core.coordination import CATEGORIES, check_category
 from bisail.core.errors import ObjectiveError
 from bisail.core.motion import BimanualPoses
-from bisail.core.rotations import make_pose, pose_inverse, se3_log
+from bisail.core.rotations import se3_log_rt
 
 __all__ = ["CATEGORIES", "coordination_energy", "coordination_error", "coordination_residual", "has_energy"]
 
 
-def _poses(p: BimanualPoses, arm: int) -> torch.Tensor:
-    """``(B, N, 4, 4)`` homogeneous poses of one arm."""
-    return make_pose(p.pos[:, :, arm], p.rot[:, :, arm])
+def _relative(
+    rot: torch.Tensor, pos: torch.Tensor, rot_b: torch.Tensor, pos_b: torch.Tensor
+) -> tuple[torch.Tensor, torch.Tensor]:
+    """``T_a^-1 T_b`` of poses given as rotations ``(..., 3, 3)`` and positions ``(..., 3)``: ``(R_a^T R_b,
+    R_a^T (p_b - p_a))``."""
+    rot_t = rot.transpose(-1, -2)
+    return rot_t @ rot_b, (rot_t @ (pos_b - pos)[..., :, None])[..., 0]
 
 
 def has_energy(category: str, hold_other: bool = True) -> bool:
@@ -46,17 +50,20 @@ def coordination_residual(
         return None
     if original is None:
         raise ObjectiveError(f"coordination {category!r}: the energy needs the original motion")
-    batch = poses.pos.shape[0]
-    ref = BimanualPoses(*(x.to(poses.pos).expand(batch, *x.shape[1:]) for x in original))
+    ref_pos, ref_rot = original.pos.to(poses.pos), original.rot.to(poses.pos)  # batch 1 or B: broadcast
     if category in ("uni_l", "uni_r"):
         other = 1 if category == "uni_l" else 0  # the arm that should not move
-        return se3_log(pose_inverse(_poses(ref, other)) @ _poses(poses, other))
+        return se3_log_rt(*_relative(ref_rot[:, :, other], ref_pos[:, :, other], poses.rot[:, :, other],
+                                     poses.pos[:, :, other]))  # fmt: skip
     dominant = 1 if category == "asym_r" else 0  # sym measures the right arm in the left's frame
-    rel = pose_inverse(_poses(poses, dominant)) @ _poses(poses, 1 - dominant)  # (B, N, 4, 4)
-    ref_rel = pose_inverse(_poses(ref, dominant)) @ _poses(ref, 1 - dominant)
-    if category == "sym":
-        ref_rel = ref_rel[:, :1]  # the start's relative pose, at every step
-    return se3_log(rel @ pose_inverse(ref_rel))
+    d, o = dominant, 1 - dominant
+    rel_rot, rel_pos = _relative(poses.rot[:, :, d], poses.pos[:, :, d], poses.rot[:, :, o], poses.pos[:, :, o])
+    ref_rel_rot, ref_rel_pos = _relative(ref_rot[:, :, d], ref_pos[:, :, d], ref_rot[:, :, o], ref_pos[:, :, o])
+    if category == "sym":  # the start's relative pose, at every step
+        ref_rel_rot, ref_rel_pos = ref_rel_rot[:, :1], ref_rel_pos[:, :1]
+    # rel @ ref_rel^-1: the rotation R R_f^T, the translation p - R R_f^T p_f
+    rot = rel_rot @ ref_rel_rot.transpose(-1, -2)
+    return se3_log_rt(rot, rel_pos - (rot @ ref_rel_pos[..., :, None])[..., 0])
 
 
 def coordination_energy(
