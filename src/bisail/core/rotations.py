@@ -169,9 +169,8 @@ def se3_log_rt(rot: torch.Tensor, trans: torch.Tensor) -> torch.Tensor:
     """``se3_log`` of the poses with rotations ``(..., 3, 3)`` and translations ``(..., 3)``, without
     building the ``4 x 4`` matrices: twists ``(..., 6)`` ``[v | w]``, ``v = V^-1 t``."""
     w = so3_log(rot)
-    big_w = hat(w)
     d = _v_inverse_coefficient(w)
-    # V^-1 t = t - w x t / 2 + d w x (w x t): the cross products as hat(w) products
-    wt = (big_w @ trans[..., :, None])[..., 0]
-    v = trans - 0.5 * wt + d[..., None] * (big_w @ wt[..., :, None])[..., 0]
+    # V^-1 t = t - w x t / 2 + d w x (w x t), with W = hat(w)
+    wt = torch.linalg.cross(w, trans, dim=-1)
+    v = trans - 0.5 * wt + d[..., None] * torch.linalg.cross(w, wt, dim=-1)
     return torch.cat([v, w], dim=-1)
