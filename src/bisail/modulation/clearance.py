@@ -165,4 +165,3 @@ class Clearance:
                       torch.einsum("ki,kij->kj", centre, rot))  # fmt: skip
             cached = self._cache = ((dtype, device), source, solids)
         return cached[2]
-
