@@ -93,14 +93,13 @@ class Clearance:
             poses.pos[:, :, arm, None] + torch.einsum("bnij,pj->bnpi", poses.rot[:, :, arm], points.to(poses.pos))
             for arm, points in enumerate(self.points)
         ]
+        needs = [self.skin + r.to(poses.pos) for r in self.radii]  # (P,) per arm
         touching: tuple[torch.Tensor, ...] = ()
         if self.static:  # one dense pass without a graph over both arms' points: which triples come close
             with torch.no_grad():
-                need = torch.cat([self.skin + r for r in self.radii]).to(poses.pos)
-                close = self._distances(torch.cat(worlds, dim=2)) < need[:, None]
+                close = self._distances(torch.cat(worlds, dim=2)) < torch.cat(needs)[:, None]
                 touching = (close & torch.cat(self.masks).to(close.device)).split([len(p) for p in self.points], dim=2)
-        for arm, world in enumerate(worlds):
-            need = self.skin + self.radii[arm].to(poses.pos)  # (P,)
+        for arm, (world, need) in enumerate(zip(worlds, needs, strict=True)):
             above = self.table[arm].to(poses.pos)
             total = total + (torch.clamp(need - world[..., 2], min=0) * above).sum(dim=(1, 2))  # the table top
             if self.static:
@@ -159,7 +158,8 @@ class Clearance:
         the same tensors (tests swap in a subset of them)."""
         source = (self.centres, self.rotations, self.sizes, self.is_box)
         cached = self._cache
-        if cached is None or cached[0] != (dtype, device) or any(a is not b for a, b in zip(cached[1], source)):  # noqa: B905
+        same = cached is not None and cached[0] == (dtype, device)
+        if cached is None or not same or any(a is not b for a, b in zip(cached[1], source, strict=True)):
             centre, rot, size = (t.to(device=device, dtype=dtype) for t in source[:3])
             solids = (centre, rot, size, self.is_box.to(device), rot.permute(1, 0, 2).reshape(3, -1),
                       torch.einsum("ki,kij->kj", centre, rot))  # fmt: skip
