@@ -94,6 +94,34 @@ def test_a_shipped_policy_composes_with_its_robots_prior_and_does_the_task(robot
     assert np.mean(ok) >= 5 / 6
 
 
+def test_a_policy_whose_demos_leave_the_normalisers_range_ends_where_its_scripted_skill_does(monkeypatch):
+    """PotPlace's carry goes past the prior's normaliser (1.08 of it on the right hand's x): its policy's
+    samples end within 1 cm of the scripted skill on scenes it never saw, as its demos do, and only because
+    positions are clipped at ``POSITION_CLIP``; at the schedule's 1.0 the pot is set down 1.5 cm or more
+    short in most of them (measured 1.7-2.6 cm in 5 of these 6)."""
+    import numpy as np
+
+    import bisail.diffusion.policy as policy_module
+    from bisail.core.motion import decode_from_start
+    from bisail.tasks import get_task
+
+    task, policy = get_task("pot_place"), TaskPolicy.load(MODELS / "policies" / "pot_place")
+
+    def end_errors() -> np.ndarray:
+        errors = []
+        for seed in range(200, 206):  # scenes it never saw (its demos come from seeds 0-149)
+            scene = task.scene(seed)
+            demo = decode_from_start(task.demo(scene, np.random.default_rng(0), noise=0.0), scene.start)
+            got = policy.sample(task.observation(scene), n=4, generator=torch.Generator().manual_seed(seed)).motion
+            end = decode_from_start(got, scene.start).pos[:, -1]
+            errors.append(float((end - demo.pos[:, -1]).norm(dim=-1).amax(dim=-1).median()))
+        return np.array(errors)
+
+    assert np.all(end_errors() < 0.01)
+    monkeypatch.setattr(policy_module, "POSITION_CLIP", 1.0)
+    assert np.mean(end_errors() > 0.015) >= 0.5
+
+
 def test_one_objective_json_adapts_on_both_robots():
     """Cross-embodiment (paper Table V, "all other components unchanged"): one Objective JSON, parsed once,
     adapts PlateWiping on ALOHA and on the dual Franka with each robot's own prior and policy, and on both the

@@ -137,6 +137,30 @@ def setup(bowl):
     return bench_e2e.E2ESetup(task, prior, policy, ("dp",), said, 1, ModulationConfig())
 
 
+def test_dsrl_starts_from_the_noise_the_unadapted_motion_was_decoded_from(monkeypatch):
+    """DSRL's first candidate is the unadapted skill itself: its decoder clips as the policy's own sampling
+    does (PotPlace's carry leaves the normaliser's range, so a decoder clipping at the schedule's 1.0 would
+    set the pot down centimetres short of it)."""
+    from bisail.diffusion.policy import TaskPolicy
+    from bisail.eval import e2e_baselines
+    from bisail.session.loop import unadapted_motion
+    from bisail.tasks import get_task
+
+    decoded = {}
+
+    def first_only(decode, score, init, config=None, generator=None):
+        decoded["motion"] = decode(init)
+        return e2e_baselines.NoiseSearch(init, decoded["motion"], 0.0, [], [], 1)
+
+    monkeypatch.setattr(e2e_baselines, "noise_search", first_only)
+    task, policy = get_task("pot_place"), TaskPolicy.load(MODELS / "policies" / "pot_place")
+    scene = task.scene(0, "back_of_burner")
+    original = unadapted_motion(task, scene, policy, 0)
+    objective = Objective.parse(task.variations["back_of_burner"].objective)
+    e2e_baselines.dsrl_motion(policy, task.observation(scene), original, objective, scene, 0)
+    torch.testing.assert_close(decoded["motion"], original, atol=1e-5, rtol=0)
+
+
 def test_the_phrasings_are_the_held_out_ones(bowl):
     task = bowl[0]
     said = bench_e2e.phrasings(task)

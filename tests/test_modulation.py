@@ -463,12 +463,15 @@ def test_the_clearance_held_per_level_is_measured_once_a_level_instead_of_at_eve
     assert torch.isfinite(result.motion).all()
 
 
-def test_adapt_with_the_reward_as_a_callable_is_bit_identical_to_adapt_on_the_objective():
+def test_adapt_with_the_reward_as_a_callable_is_bit_identical_to_adapt_on_the_objective(monkeypatch):
     """The outputs of three tiny-model runs (a policy-composed sym carry, coverage with the clearance held
     per level, offset terms from a given original) equal those recorded when ``adapt`` took the Objective
-    itself (``tests/adapt_golden.py`` says how), to the bit on the torch that recorded them."""
+    itself (``tests/adapt_golden.py`` says how), to the bit on the torch that recorded them. The task
+    policy's samples are clipped as they were then (its positions at the schedule's 1.0)."""
+    import bisail.diffusion.policy as policy_module
     from adapt_golden import load, run_cases
 
+    monkeypatch.setattr(policy_module, "POSITION_CLIP", 1.0)
     golden, recorded_with, configs, objectives = load()
     now, _ = run_cases(objective_reward, configs, objectives)
     assert set(now) == set(golden)
@@ -524,3 +527,54 @@ def test_a_uni_category_holds_the_other_arm_on_the_original_exactly_and_only_the
     assert soft.residual > 1e-6  # the energy alone leaves some drift (the moved arm is free in both)
     sym = objective_reward(Objective.parse({"coordination": "sym", "terms": terms}), scene)
     assert adapt(prior, None, sym, scene, config=config, original=original, seed=3).residual > 1e-6  # not projected
+
+
+def test_the_ddim_advance_clips_x0_hat_at_the_samplers_bounds_not_the_schedules():
+    """A zero score leaves x0_hat = x_t / sqrt(ab_t): the last level returns it clipped, at the sampler's
+    per-channel bounds where it has them (1.5 on positions, 1.0 on rot6d and grippers), else at the
+    schedule's 1.0 everywhere, by hand."""
+    from bisail.core.motion import POSITION_CHANNELS, position_bound
+
+    schedule = NoiseSchedule()  # clip_sample on, at 1.0
+    x = torch.full((2, 16, 20), 3.0)
+
+    def zero(x, t):
+        return torch.zeros_like(x)
+
+    assert LevelSampler(schedule, zero, moves=1).sample_step(x, 9).abs().max() == pytest.approx(1.0)
+    wide = LevelSampler(schedule, zero, moves=1, clip_range=position_bound(1.5)).sample_step(x, 9)
+    positions = list(POSITION_CHANNELS)
+    others = [c for c in range(20) if c not in POSITION_CHANNELS]
+    assert torch.allclose(wide[..., positions], torch.tensor(1.5))
+    assert torch.allclose(wide[..., others], torch.tensor(1.0))
+    assert positions == [0, 1, 2, 10, 11, 12]
+
+
+def test_a_position_clip_that_is_not_a_positive_number_is_refused():
+    for bad in (0.0, -1.0, float("nan"), True):
+        with pytest.raises(ConfigError, match="position_clip"):
+            ModulationConfig(position_clip=bad).validate()
+
+
+def test_adapts_candidates_are_bounded_at_position_clip_and_may_leave_the_normalisers_range(bowl):
+    """The search's DDIM advance clips positions at ``position_clip``: at the normaliser's 1.0 no
+    candidate leaves its range; at 1.5 the search goes past it (the untrained tiny prior drifts there,
+    pushed on by a goal past the range) and never past 1.5 (the last DDIM step returns the clipped
+    x0_hat)."""
+    _, scene, prior, _ = bowl
+    far = scene.start.pos[1] + np.array([0.6, 0.0, 0.0])
+
+    class Forward:
+        coordination, needs_original = "uni_r", False
+
+        def __call__(self, poses, original=None, softness=0.0):
+            goal = torch.as_tensor(far, dtype=poses.pos.dtype)
+            return -(poses.pos[:, -1, 1] - goal).norm(dim=-1)
+
+    config = ModulationConfig(population=8, iterations=2, reward_guidance=3.0)
+    reach = {}
+    for clip in (1.0, 1.5):
+        a = adapt(prior, None, Forward(), scene, config=config.with_(position_clip=clip), seed=1)
+        reach[clip] = float(prior.normalizer.transform(a.candidates)[..., 10].max())  # the right hand's x
+    assert reach[1.0] <= 1.0 + 1e-5
+    assert 1.0 + 1e-3 < reach[1.5] <= 1.5 + 1e-5

@@ -32,6 +32,16 @@ ROT6D = slice(3, 9)
 GRIPPER = 9
 # Channels the normaliser rescales (positions and grippers of both arms); rot6d passes through.
 SCALED_CHANNELS = (0, 1, 2, 9, 10, 11, 12, 19)
+POSITION_CHANNELS = (0, 1, 2, 10, 11, 12)
+
+
+def position_bound(position: float, rest: float = 1.0) -> torch.Tensor:
+    """Per-channel bounds ``(20,)`` of a normalised motion: ``position`` on both arms' position channels
+    (never tighter than ``rest``), ``rest`` on the rot6d and gripper channels (bounded by what they are:
+    a unit rotation's columns, an opening in [0, 1])."""
+    bound = torch.full((MOTION_DIM,), float(rest))
+    bound[list(POSITION_CHANNELS)] = max(float(position), float(rest))
+    return bound
 
 
 class BimanualPoses(NamedTuple):

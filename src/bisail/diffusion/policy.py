@@ -2,7 +2,9 @@
 
 It shares the prior's normaliser and noise schedule (composed scores must live in one space; the
 trainer copies them from the prior checkpoint and ``check_composable`` refuses a mismatch), and
-standardises its observation with the mean and std of its demonstrations.
+standardises its observation with the mean and std of its demonstrations. Its samples' positions are
+clipped wider than the schedule's range (``POSITION_CLIP``): the normaliser spans the prior's data, and a
+task's demos go further.
 """
 
 from __future__ import annotations
@@ -14,6 +16,7 @@ import numpy as np
 import torch
 
 from bisail.core.errors import CheckpointError, ConfigError, ShapeError
+from bisail.core.motion import MOTION_DIM, position_bound
 from bisail.core.normalizer import MotionNormalizer
 from bisail.diffusion.checkpoint import (
     build_for_weights,
@@ -29,6 +32,12 @@ from bisail.diffusion.prior import PriorSample
 from bisail.diffusion.schedule import NoiseSchedule
 
 KIND = "bisail.task_policy"
+# |x0_hat| bound of a task policy's DDIM steps on the position channels, in the shared normaliser's units
+# (the rot6d and gripper channels keep the schedule's 1.0: they are bounded by what they are). The
+# normaliser spans the prior's data (±0.30 m of travel from the start), and a task's scripted demos go
+# further: PotPlace's carry reaches 1.08 of it, its hand-made adaptations 1.21. Clipped at 1.0, the policy's
+# own samples were cut short there (the pot set down 1.7-2.6 cm before where its scripted skill puts it).
+POSITION_CLIP = 1.5
 
 
 class TaskPolicy:
@@ -90,8 +99,16 @@ class TaskPolicy:
     ) -> PriorSample:
         """One motion per row of ``cond (B, cond_dim)`` (from ``condition``): ``(B, N, D)``."""
         noise = torch.randn((len(cond), self.config.horizon, self.config.dim), generator=generator).to(self.device)
-        x0 = self.schedule.sample(lambda x, t: self.eps(x, t, cond), noise, steps)
+        x0 = self.schedule.sample(lambda x, t: self.eps(x, t, cond), noise, steps, clip_range=self.clip_bound())
         return PriorSample(x0, self.normalizer.inverse(x0))
+
+    def clip_bound(self) -> torch.Tensor | None:
+        """The per-channel ``|x0_hat|`` bound of this policy's DDIM steps (``POSITION_CLIP`` on positions,
+        the schedule's range elsewhere; read when sampling), or None (the schedule's) for a network of
+        another width than a motion's."""
+        if self.config.dim != MOTION_DIM:
+            return None
+        return position_bound(POSITION_CLIP, self.schedule.config.clip_range)
 
     def check_composable(self, prior: Any) -> None:
         """Refuse to compose with a prior of another embodiment, normaliser or schedule."""
@@ -194,6 +211,9 @@ class PolicyMixture:
     def sample(self, obs: np.ndarray | torch.Tensor, n: int = 1, steps: int | None = None,
                generator: torch.Generator | None = None) -> PriorSample:  # fmt: skip
         return self.nominal.sample(obs, n, steps, generator)
+
+    def clip_bound(self) -> torch.Tensor | None:
+        return self.nominal.clip_bound()
 
     def check_composable(self, prior: Any) -> None:
         for expert in self.experts:

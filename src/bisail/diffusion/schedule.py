@@ -21,6 +21,7 @@ import torch
 from bisail.core.errors import ConfigError
 
 EpsFn = Callable[[torch.Tensor, torch.Tensor], torch.Tensor]  # (x_t (B,N,D), t (B,)) -> eps (B,N,D)
+Bound = float | torch.Tensor  # a clip range: one for every channel, or one per channel (D,)
 
 
 @dataclass(frozen=True)
@@ -98,26 +99,38 @@ class NoiseSchedule:
         ratio = self.config.train_steps // steps
         return [i * ratio for i in reversed(range(steps))]
 
-    def ddim_step(self, x_t: torch.Tensor, eps: torch.Tensor, t: int, t_prev: int) -> torch.Tensor:
+    def ddim_step(
+        self, x_t: torch.Tensor, eps: torch.Tensor, t: int, t_prev: int, clip_range: Bound | None = None
+    ) -> torch.Tensor:
         """One deterministic DDIM step from timestep ``t`` to ``t_prev`` (-1: the clean end); the whole
-        batch is at ``t``, so the coefficients are plain numbers (this is the sampler's hot loop)."""
+        batch is at ``t``, so the coefficients are plain numbers (this is the sampler's hot loop).
+        ``clip_range`` (a number, or one per channel ``(D,)``) overrides the configuration's where
+        ``clip_sample`` is on."""
         ab = float(self.alphas_cumprod[t])
         ab_prev = float(self.alphas_cumprod[t_prev]) if t_prev >= 0 else 1.0
         x0 = (x_t - math.sqrt(1 - ab) * eps) / math.sqrt(ab)
         if self.config.clip_sample:  # as diffusers: clip x0_hat, keep the model's eps for the direction
-            x0 = x0.clamp(-self.config.clip_range, self.config.clip_range)
+            if torch.is_tensor(clip_range):
+                bound_t = clip_range.to(x0)
+                x0 = x0.clamp(-bound_t, bound_t)
+            else:
+                bound = self.config.clip_range if clip_range is None else float(clip_range)
+                x0 = x0.clamp(-bound, bound)
         return math.sqrt(ab_prev) * x0 + math.sqrt(1 - ab_prev) * eps
 
-    def sample(self, eps_fn: EpsFn, x: torch.Tensor, steps: int | None = None, start: int = 0) -> torch.Tensor:
+    def sample(
+        self, eps_fn: EpsFn, x: torch.Tensor, steps: int | None = None, start: int = 0, clip_range: Bound | None = None
+    ) -> torch.Tensor:
         """Run the DDIM chain from level ``start`` (0: pure noise at the noisiest timestep) to the end.
 
         ``x (B, N, D)`` is the state at ``timesteps(steps)[start]``; returns the clean motion.
+        ``clip_range``: as ``ddim_step``'s.
         """
         ts = self.timesteps(steps)
         for k in range(start, len(ts)):
             t, t_prev = ts[k], ts[k + 1] if k + 1 < len(ts) else -1
             eps = eps_fn(x, torch.full((x.shape[0],), t, dtype=torch.long, device=x.device))
-            x = self.ddim_step(x, eps, t, t_prev)
+            x = self.ddim_step(x, eps, t, t_prev, clip_range)
         return x
 
     def noise_to_level(

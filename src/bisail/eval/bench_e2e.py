@@ -55,6 +55,7 @@ import torch
 from bisail.core.errors import BisailError, ConfigError
 from bisail.core.files import CACHE_BYTES, read_data, write_atomic
 from bisail.core.motion import valid_rotations
+from bisail.diffusion.policy import POSITION_CLIP
 from bisail.eval.bench_modulation import weights_digest
 from bisail.eval.e2e_baselines import DMPConfig, NoiseSearchConfig, dsrl_motion, idmp_motion
 from bisail.modulation import ModulationConfig, coordination_error
@@ -164,6 +165,7 @@ class E2ESetup:
              "safety": asdict(self.safety), "track": asdict(TRACK_IK),
              "prior": [self.prior.meta, weights_digest(self.prior.network)], "policy": policy,
              "robot": self.task.placement(),  # a moved layout must not reuse old results
+             "policy_clip": POSITION_CLIP,  # how far the policy's samples may go past the normaliser's range
              "lexicon": hashlib.sha256(LEXICON.read_bytes()).hexdigest()[:16]},  # nor another reasoner's words
             sort_keys=True, default=str,
         )  # fmt: skip

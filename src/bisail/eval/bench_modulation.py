@@ -26,6 +26,7 @@ import torch
 from bisail.core.errors import ShapeError
 from bisail.core.files import CACHE_BYTES, read_data, write_atomic
 from bisail.core.motion import BimanualPoses, decode_from_start, valid_rotations
+from bisail.diffusion.policy import POSITION_CLIP
 from bisail.modulation import METHODS, ModulationConfig, adapt, coordination_error, method_config
 from bisail.reasoning.objective import Objective
 from bisail.reasoning.rewards import objective_reward, reward
@@ -58,7 +59,8 @@ class BenchSetup:
             {"version": 4, "base": self.base.to_dict(), "tol": [self.pos_tol, self.rot_tol], "task": self.task.name,
              "track": asdict(TRACK_IK),  # how motions are executed: a new tracker must not reuse old results
              "prior": [self.prior.meta, weights_digest(self.prior.network)], "policy": policy,
-             "robot": self.task.placement()},  # a moved layout must not reuse old results
+             "robot": self.task.placement(),  # a moved layout must not reuse old results
+             "policy_clip": POSITION_CLIP},  # how far the policy's samples may go past the normaliser's range
             sort_keys=True, default=str,
         )  # fmt: skip
         return hashlib.sha1(blob.encode()).hexdigest()[:10]

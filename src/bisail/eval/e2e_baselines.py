@@ -328,7 +328,8 @@ def dsrl_motion(
     @torch.inference_mode()
     def decode(noise: torch.Tensor) -> torch.Tensor:
         c = cond.expand(len(noise), -1)
-        x0 = policy.schedule.sample(lambda x, t: policy.eps(x, t, c), noise.to(policy.device))
+        x0 = policy.schedule.sample(lambda x, t: policy.eps(x, t, c), noise.to(policy.device),
+                                    clip_range=policy.clip_bound())  # as TaskPolicy.sample decodes it
         return policy.normalizer.inverse(x0).float().cpu()
 
     @torch.inference_mode()

@@ -33,6 +33,12 @@ class ModulationConfig:
     # `j4`); 3 measured as good on BowlShelve's 20 trials (87.0 against 87.5 all three) at 411 against 566 ms
     mcmc_steps: int = 3
     sample_steps: int = 10  # DDIM levels of the shared schedule
+    # |x0_hat| bound of the DDIM advance on the position channels, normalised units (rot6d and grippers keep the
+    # schedule's 1.0). The shared normaliser spans the prior's data (±0.30 m of travel); the task demos the
+    # policies learned go beyond it (PotPlace's carry to 1.08, its hand-made adaptations to 1.21), and the
+    # schedule's 1.0 (diffusers' default) cut every such motion at the prior's range. The same bound as the task
+    # policies' own sampling (diffusion.policy.POSITION_CLIP), set apart from it.
+    position_clip: float = 1.5
     zeta: float = 10.0  # elite softmax temperature, per unit of the reward's spread (rewards are standardised)
     mu: int = 4  # levels of the truncated chain: noise the elites to level 10 - mu, denoise mu levels
     mu_final: int | None = 1  # mu shrinks linearly to this over the rounds (coarse to fine); None: fixed mu
@@ -88,9 +94,9 @@ class ModulationConfig:
                 raise ConfigError(f"modulation config: {name} must be an integer, got {getattr(self, name)!r}")
         if self.mu_final is not None and not isinstance(self.mu_final, int):
             raise ConfigError(f"modulation config: mu_final must be an integer or None, got {self.mu_final!r}")
-        numbers = ("zeta", "prior_weight", "policy_weight", "guidance", "reward_guidance", "metric_locality", "anchor",
-                   "clearance", "reward_tie", "step_scale", "cem_elites", "mppi_sigma", "coordination_pos_tol",
-                   "coordination_rot_tol", "coverage_softness")  # fmt: skip
+        numbers = ("zeta", "position_clip", "prior_weight", "policy_weight", "guidance", "reward_guidance",
+                   "metric_locality", "anchor", "clearance", "reward_tie", "step_scale", "cem_elites", "mppi_sigma",
+                   "coordination_pos_tol", "coordination_rot_tol", "coverage_softness")  # fmt: skip
         for name in numbers:
             if not isinstance(getattr(self, name), (int, float)) or isinstance(getattr(self, name), bool):
                 raise ConfigError(f"modulation config: {name} must be a number, got {getattr(self, name)!r}")
@@ -108,6 +114,7 @@ class ModulationConfig:
             (1 <= self.mu <= self.sample_steps, f"mu must be in [1, sample_steps={self.sample_steps}]"),
             (self.mu_final is None or 1 <= self.mu_final <= self.mu, "mu_final must be in [1, mu]"),
             (self.zeta >= 0, "zeta must be >= 0"),
+            (self.position_clip > 0, "position_clip must be > 0"),
             (self.prior_weight >= 0 and self.policy_weight >= 0, "prior and policy weights must be >= 0"),
             (self.prior_weight + self.policy_weight > 0, "prior and policy weights must not both be 0"),
             (self.guidance >= 0 and self.step_scale > 0, "guidance must be >= 0 and step_scale > 0"),

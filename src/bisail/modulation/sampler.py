@@ -18,7 +18,7 @@ from collections.abc import Callable
 
 import torch
 
-from bisail.diffusion.schedule import NoiseSchedule
+from bisail.diffusion.schedule import Bound, NoiseSchedule
 
 # (x_t (B, N, D), timestep) -> the composed score at x_t, (B, N, D)
 ScoreFn = Callable[[torch.Tensor, int], torch.Tensor]
@@ -43,8 +43,10 @@ class LevelSampler:
         moves: int = 4,
         step_scale: float = 0.3,
         generator: torch.Generator | None = None,
+        clip_range: Bound | None = None,
     ) -> None:
         self.schedule, self.score, self.moves, self.generator = schedule, score, moves, generator
+        self.clip_range = clip_range  # of x0_hat in the DDIM advance, one or per channel (None: the schedule's)
         self.timesteps = schedule.timesteps(steps)
         self.step_sizes = step_scale * level_betas(schedule, steps)
 
@@ -57,7 +59,7 @@ class LevelSampler:
             noise = torch.randn(x.shape, generator=self.generator, dtype=x.dtype, device=x.device)
             x = x + gamma * self.score(x, t) + math.sqrt(2 * gamma) * noise
         eps = -math.sqrt(1 - float(self.schedule.alphas_cumprod[t])) * self.score(x, t)
-        return self.schedule.ddim_step(x, eps, t, t_prev)
+        return self.schedule.ddim_step(x, eps, t, t_prev, self.clip_range)
 
     def denoise(self, x: torch.Tensor, start: int) -> torch.Tensor:
         """Run levels ``start .. steps - 1``: a batch at ``timesteps[start]`` -> clean motions."""

@@ -28,7 +28,17 @@ import torch
 
 from bisail.core.coordination import check_category
 from bisail.core.errors import ConfigError, ObjectiveError, ShapeError
-from bisail.core.motion import ARM_DIM, HORIZON, MOTION_DIM, BimanualPoses, decode_from_start, encode, valid_rotations
+from bisail.core.motion import (
+    ARM_DIM,
+    HORIZON,
+    MOTION_DIM,
+    POSITION_CHANNELS,
+    BimanualPoses,
+    decode_from_start,
+    encode,
+    position_bound,
+    valid_rotations,
+)
 from bisail.core.scene import Scene, StartState
 from bisail.diffusion.prior import MotionPrior
 from bisail.diffusion.schedule import NoiseSchedule
@@ -129,6 +139,8 @@ class Modulator:
     ) -> None:
         self.prior, self.policy, self.reward, self.scene, self.config = prior, policy, reward, scene, config
         self.schedule: NoiseSchedule = prior.schedule
+        # the DDIM advance's |x0_hat| bound per channel: positions may leave the prior's range (config.position_clip)
+        self.bound = position_bound(config.position_clip, self.schedule.config.clip_range)
         self.gen, self.clock = generator, _Clock()
         m = config.population
         self.start = start
@@ -156,7 +168,7 @@ class Modulator:
         # Residual translations in the normaliser's units (its half-span of positions), so that
         # translation and rotation are equally stiff in the space the sampler moves in.
         span = prior.normalizer.high - prior.normalizer.low
-        self.length = float(span[[0, 1, 2, 10, 11, 12]].mean() / 2)
+        self.length = float(span[list(POSITION_CHANNELS)].mean() / 2)
         self.scale = prior.normalizer.transform(torch.ones(MOTION_DIM)) - prior.normalizer.transform(
             torch.zeros(MOTION_DIM)
         )
@@ -426,7 +438,7 @@ def level_sampler(mod: Modulator) -> LevelSampler:
         score, moves = mod.score_fn(with_policy=False, with_energy=False, with_reward=False), 1
     else:
         score, moves = mod.score_fn(), cfg.mcmc_steps if cfg.sampler == "mcmc" else 1
-    return LevelSampler(mod.schedule, score, cfg.sample_steps, moves, cfg.step_scale, mod.gen)
+    return LevelSampler(mod.schedule, score, cfg.sample_steps, moves, cfg.step_scale, mod.gen, mod.bound)
 
 
 def elite_rows(
@@ -524,7 +536,7 @@ def first_population(mod: Modulator, sampler: LevelSampler) -> torch.Tensor:
     if cfg.first == "composed" and cfg.sampler != "prior":
         noise = torch.randn((cfg.population, HORIZON, MOTION_DIM), generator=mod.gen)
         initial = LevelSampler(mod.schedule, sampler.score, cfg.sample_steps, cfg.first_moves, cfg.step_scale,
-                               mod.gen).denoise(noise, 0)  # fmt: skip
+                               mod.gen, mod.bound).denoise(noise, 0)  # fmt: skip
         diverged = ~torch.isfinite(initial).flatten(1).all(dim=1)  # a too-stiff guidance (CG at g = 300)
         if diverged.any():
             initial[diverged] = _prior_samples(mod, int(diverged.sum()))
