@@ -110,12 +110,8 @@ class NoiseSchedule:
         ab_prev = float(self.alphas_cumprod[t_prev]) if t_prev >= 0 else 1.0
         x0 = (x_t - math.sqrt(1 - ab) * eps) / math.sqrt(ab)
         if self.config.clip_sample:  # as diffusers: clip x0_hat, keep the model's eps for the direction
-            if torch.is_tensor(clip_range):
-                bound_t = clip_range.to(x0)
-                x0 = x0.clamp(-bound_t, bound_t)
-            else:
-                bound = self.config.clip_range if clip_range is None else float(clip_range)
-                x0 = x0.clamp(-bound, bound)
+            bound = torch.as_tensor(self.config.clip_range if clip_range is None else clip_range).to(x0)
+            x0 = x0.clamp(-bound, bound)
         return math.sqrt(ab_prev) * x0 + math.sqrt(1 - ab_prev) * eps
 
     def sample(

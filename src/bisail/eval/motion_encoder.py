@@ -25,13 +25,13 @@ from torch import nn
 from torch.nn import functional as F
 
 from bisail.core.errors import CheckpointError, ConfigError, ShapeError
-from bisail.core.motion import MOTION_DIM
+from bisail.core.motion import MOTION_DIM, POSITION_CHANNELS
 from bisail.diffusion.checkpoint import build_for_weights, load_checkpoint, save_checkpoint
 from bisail.diffusion.configuration_bmp import check_sizes
 
 KIND = "bisail.motion_encoder"
 N_PAIRINGS, N_GRIPPER_PATTERNS = 3, 4  # bisail.datagen.pipeline.PAIRINGS / GRIPPER_PATTERNS
-_END = [0, 1, 2, 10, 11, 12]  # both arms' position coordinates in the Motion layout
+_END = list(POSITION_CHANNELS)  # both arms' position coordinates in the Motion layout
 
 
 @dataclass(frozen=True)

@@ -13,6 +13,7 @@ from dataclasses import asdict, dataclass, replace
 from typing import Any, Literal, get_args
 
 from bisail.core.errors import ConfigError
+from bisail.diffusion.policy import POSITION_CLIP
 from bisail.modulation.guidance import FRAMES, METRICS, SCHEDULES
 
 Search = Literal["diffusion", "cem", "mppi", "posthoc"]
@@ -36,9 +37,9 @@ class ModulationConfig:
     # |x0_hat| bound of the DDIM advance on the position channels, normalised units (rot6d and grippers keep the
     # schedule's 1.0). The shared normaliser spans the prior's data (±0.30 m of travel); the task demos the
     # policies learned go beyond it (PotPlace's carry to 1.08, its hand-made adaptations to 1.21), and the
-    # schedule's 1.0 (diffusers' default) cut every such motion at the prior's range. The same bound as the task
-    # policies' own sampling (diffusion.policy.POSITION_CLIP), set apart from it.
-    position_clip: float = 1.5
+    # schedule's 1.0 (diffusers' default) cut every such motion at the prior's range. By default the task
+    # policies' own bound (diffusion.policy.POSITION_CLIP)
+    position_clip: float = POSITION_CLIP
     zeta: float = 10.0  # elite softmax temperature, per unit of the reward's spread (rewards are standardised)
     mu: int = 4  # levels of the truncated chain: noise the elites to level 10 - mu, denoise mu levels
     mu_final: int | None = 1  # mu shrinks linearly to this over the rounds (coarse to fine); None: fixed mu
