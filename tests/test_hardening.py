@@ -384,6 +384,8 @@ def _probes(c: dict) -> list[Probe]:
         (("train", "prior"), "--lr", ("nan", "0", "-1")),
         (("train", "prior"), "--lambda-smooth", ("nan", "-1")),
         (("train", "policy", "bowl_shelve"), "--lr", ("inf",)),
+        (("train", "policy", "plate_wiping"), "--shapes", ("nan", "2", "-1")),
+        (("train", "policy", "bowl_shelve"), "--broad", ("nan",)),
         (("export", "--out", str(work / "d.json")), "--duration", ("nan", "0", "-1", "inf")),
         (("adapt", "--variation", "top_shelf", "--prior", prior), "--duration", ("nan", "0")),
         (("bench", "safety"), "--duration", ("inf",)),

@@ -388,6 +388,74 @@ def test_broad_wiping_plans_wipe_the_extent_or_the_half_they_say():
     assert kinds == {"half", "scale"} and np.mean(oks) >= 0.6
 
 
+def test_broad_carrying_plans_that_cross_rise_in_place_to_their_height_and_still_set_down():
+    """PotPlace's crossing plans (a quarter of its broad plans), executed: the pot's bottom peaks at the
+    plan's ``via_height`` (within 5 mm), 8 to 25 cm above its start, reached straight above where it
+    started (the keyframes' rise in place), and most such demos still set the pot down; BowlShelve's
+    broad plans (its shipped expert's) have none."""
+    task, bowl = get_task("pot_place"), get_task("bowl_shelve")
+    rng = np.random.default_rng(3)
+    crossings, oks = 0, []
+    for seed in range(3):
+        scene = task.scene(seed)
+        plans = [task.broad_plan(scene, rng) for _ in range(12)]
+        shelf = bowl.scene(seed)
+        assert not any("via_height" in bowl.broad_plan(shelf, rng) for _ in range(12))
+        ex = task.execute(torch.cat([task.demo(scene, rng, noise=0.0, plan=p) for p in plans]), scene)
+        bottom, centre = ex.point("pot.bottom"), ex.point("pot.center")
+        for b, (plan, ok) in enumerate(zip(plans, task.success(ex, scene).ok, strict=True)):
+            if "via_height" not in plan:
+                continue
+            crossings += 1
+            oks.append(ok)
+            assert 0.08 <= plan["via_height"] - bottom[b, 0, 2] <= 0.25
+            assert abs(bottom[b, :, 2].max() - plan["via_height"]) < 0.005
+            reached = int(np.argmax(bottom[b, :, 2] >= plan["via_height"] - 0.01))
+            assert np.linalg.norm(centre[b, reached, :2] - centre[b, 0, :2]) < 0.005
+    assert crossings >= 4 and np.mean(oks) >= 0.8
+
+
+@pytest.mark.parametrize("name", ["plate_wiping", "stir_fry"])
+def test_shaped_demo_scenes_hold_the_object_they_draw(name):
+    """Demo scenes with random geometry (``--shapes``): the object has the size ``shape_changes`` drew
+    (redrawn here from the same generator), the holding hand starts where the layout puts it for that
+    size (by hand: the plate's rim is half its y side out, plus 5 mm; the pan's handle end is its radius
+    plus the handle's 12 cm, less 2 cm, out; the food half as thick again as it rises), and at share 0
+    the scene and the demos are the nominal ones."""
+    from bisail.tasks.demos import generate_demos, shaped_scene
+    from bisail.tasks.stir_fry import HANDLE_HALF
+
+    task = get_task(name)
+    sizes = []
+    for seed in range(6):
+        rng = np.random.default_rng(20_000 + seed)
+        rng.random()
+        drawn = task.shape_changes(rng)
+        scene = shaped_scene(task, seed, 1.0)
+        if name == "plate_wiping":
+            half_x, half_y = drawn["plate_half"]
+            obj, reach = scene.objects["plate"], half_y + 0.005
+            assert obj.shape == drawn.get("plate_shape", "cylinder") and np.isclose(obj.size[0], half_x)
+            assert 0.06 <= min(half_x, half_y) and max(half_x, half_y) <= 0.22
+        else:
+            obj, reach = scene.objects["pan"], drawn["pan_radius"] + 2 * HANDLE_HALF[1] - 0.02
+            assert np.isclose(obj.size[0], drawn["pan_radius"]) and 0.06 <= drawn["pan_radius"] <= 0.16
+            assert np.isclose(obj.size[1], 0.02 + drawn["food_rise"] / 2) and 0 <= drawn["food_rise"] <= 0.03
+        sizes.append(obj.size[0])
+        assert np.isclose(scene.start.pos[0, 1] - obj.pos[1], reach, atol=1e-9)
+        nominal = shaped_scene(task, seed, 0.0)
+        assert np.array_equal(nominal.start.pos, task.scene(seed).start.pos)
+    assert np.ptp(sizes) > 0.03  # the sizes vary
+    # the scenes a share of 0.5 leaves nominal (seeds 0, 2 and 4 of 0-5 by its own generator; 1 and 3 are
+    # reshaped) give the very demos they give without it
+    plain, half = generate_demos(task, 4, 2), generate_demos(task, 4, 2, shapes=0.5)
+    for seed in range(4):
+        kept = [torch.as_tensor(d.seeds == seed) for d in (plain, half)]
+        assert torch.equal(plain.obs[kept[0]], half.obs[kept[1]]) is (seed in (0, 2)), seed
+        if seed in (0, 2):
+            assert torch.equal(plain.motion[kept[0]], half.motion[kept[1]])
+
+
 def test_broad_stirring_plans_stir_the_circle_or_the_half_they_say():
     """StirFry's broad plans, executed: the spatula's tip circles at the plan's radius about the plan's
     centre (a chord between keyframes 60 degrees apart sags by r (1 - cos 30) = 0.13 r), a half's circle

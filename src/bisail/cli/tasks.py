@@ -247,7 +247,19 @@ def train_policy_cmd(
     broad: Annotated[
         float,
         typer.Option(
-            min=0, max=1, help="Share of demos on a random plan within the task (any goal surface, carry height)."
+            min=0,
+            max=1,
+            callback=finite,
+            help="Share of demos on a random plan within the task (any goal surface, carry height).",
+        ),
+    ] = 0.0,
+    shapes: Annotated[
+        float,
+        typer.Option(
+            min=0,
+            max=1,
+            callback=finite,
+            help="Share of scenes with random object geometry within the task (a plate or a pan of any size).",
         ),
     ] = 0.0,
     out: Annotated[
@@ -275,7 +287,7 @@ def train_policy_cmd(
 ) -> None:
     """Train a task's diffusion policy p(motion | observation) on its scripted demos, sharing the prior's
     normaliser and noise schedule (so their scores compose)."""
-    from bisail.core.errors import CheckpointError
+    from bisail.core.errors import CheckpointError, ConfigError
     from bisail.diffusion.configuration_policy import PolicyConfig
     from bisail.diffusion.train import Conditioning, DenoiserTrainer, TrainConfig
     from bisail.tasks import get_task
@@ -287,13 +299,19 @@ def train_policy_cmd(
         raise CheckpointError(f"--out {out}: a broad expert goes in the nominal policy's folder/broad "
                               "(e.g. models/policies/TASK/broad, beside a trained models/policies/TASK)")  # fmt: skip
     demos = demos or demos_path(task, robot)
+    if shapes > 0 and not t.shape_changes(np.random.default_rng(0)):
+        raise ConfigError(f"--shapes {shapes}: task {task!r} has no object geometry to draw (its shape_changes)")
     if not demos.exists():  # made here
         check_output(demos, "--demos", "folder")
+    elif broad > 0 or shapes > 0:
+        console.print(f"[yellow]{demos} exists: training on it as it is; --broad and --shapes apply only where "
+                      "the dataset is made (pass a new --demos)[/yellow]")  # fmt: skip
     base = policy_prior(prior or prior_folder(robot), t, out, resume)
     if not demos.exists():
         with progress_bar() as bar:
             job = bar.add_task(f"scripting {task} demos", total=seeds)
-            made = generate_demos(t, seeds, per_seed, on_progress=lambda k: bar.update(job, completed=k), broad=broad)
+            made = generate_demos(t, seeds, per_seed, on_progress=lambda k: bar.update(job, completed=k), broad=broad,
+                                  shapes=shapes)  # fmt: skip
         save_demos(made, demos, t.observation_names())
         console.print(f"wrote {demos}: {len(made.motion)} of {made.attempts} scripted demos succeeded")
     data = load_demos(demos)

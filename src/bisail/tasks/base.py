@@ -150,10 +150,11 @@ class KitchenTask(ABC):
             )
         return self.variations[name]
 
-    def scene(self, seed: int, variation: str | None = None) -> Scene:
-        """The scene of ``seed`` (object poses randomised) under ``variation`` (None: nominal)."""
+    def scene(self, seed: int, variation: str | None = None, shapes: dict[str, Any] | None = None) -> Scene:
+        """The scene of ``seed`` (object poses randomised) under ``variation`` (None: nominal); ``shapes``:
+        object geometry changes on top (``shape_changes``, for demonstrations)."""
         var = self.variation(variation)
-        changes = {**self.layout_changes.get(self.embodiment, {}), **(var.changes if var else {})}
+        changes = {**self.layout_changes.get(self.embodiment, {}), **(shapes or {}), **(var.changes if var else {})}
         layout = self.layout(np.random.default_rng(seed), changes)
         if any(self.layout_offset):
             layout = layout.shifted(*self.layout_offset)
@@ -229,6 +230,14 @@ class KitchenTask(ABC):
         """A random plan within what the task means (any goal its success predicate accepts, a carry
         height, an approach), for demonstrations that teach a policy the task rather than one path; a
         task without one returns ``{}`` (the nominal skill)."""
+        return {}
+
+    def shape_changes(self, rng: np.random.Generator) -> dict[str, Any]:
+        """Random object geometry within what the task means (a plate or a pan of any plausible size),
+        as ``layout`` changes, for demonstrations that teach a policy the task on objects of any size:
+        where the holding hand starts and the keypoints it observes move with the size (not all of it
+        is observed: a platter's length is not), and a policy that saw one size only drifts the holding
+        hand by centimetres on another. A task without one returns ``{}``."""
         return {}
 
     def adapted_demo(self, scene: Scene, variation: str, rng: np.random.Generator | None = None) -> torch.Tensor:

@@ -33,6 +33,8 @@ class BowlShelve(CarryTask):
     observation_keypoints: ClassVar[tuple[str, ...]] = ("shelf.lower.center", "bowl.start")
     layout_offsets: ClassVar[dict[str, tuple[float, float]]] = {"dual_panda": (0.2, 0.0)}
     layout_changes: ClassVar[dict[str, dict[str, Any]]] = {"dual_panda": {"shelf_extra_depth": 0.06, "shelf_top": 0.4}}
+    # the shipped broad expert was trained on broad plans without crossings (``CarryTask.broad_plan``)
+    crossing_share: ClassVar[float] = 0.0
 
     def layout(self, rng: np.random.Generator, changes: dict[str, Any]) -> Layout:
         xs, ys = 0.35 + rng.uniform(-0.02, 0.02), rng.uniform(-0.03, 0.03)

@@ -38,6 +38,7 @@ class CarryTask(KitchenTask):
     goal_keypoints: ClassVar[tuple[str, ...]]  # the keypoint at the centre of each goal surface's top
     forward: ClassVar[float] = 0.09  # forward travel while lifting (m)
     lift: ClassVar[float] = 0.04
+    crossing_share: ClassVar[float] = 0.25  # of the broad plans (``broad_plan``)
 
     def keyframes(self, scene: Scene, rng: np.random.Generator, noise: float, plan: dict[str, Any]) -> list[Keyframe]:
         start = scene.held_start(f"{self.carried}.center")
@@ -61,12 +62,18 @@ class CarryTask(KitchenTask):
 
     def broad_plan(self, scene: Scene, rng: np.random.Generator) -> dict[str, Any]:
         """Any goal surface, a point over it that keeps the object's centre 2 cm inside its footprint, and
-        a carry height between 2 and 12 cm above the start."""
+        a carry height between 2 and 12 cm above the start; in a share ``crossing_share`` of the plans
+        the object instead rises in place first and crosses 8 to 25 cm above its start (``via_height``:
+        over whatever may stand in the way)."""
         k = int(rng.integers(len(self.goal_surfaces)))
         box = scene.objects[self.goal_surfaces[k]].footprint()
         half = (box[1, :2] - box[0, :2]) / 2 - 0.02
         offset = np.array([*(rng.uniform(-1, 1, 2) * np.maximum(half, 0.0)), 0.0])
-        return {"goal": self.goal_keypoints[k], "offset": offset.tolist(), "lift": float(rng.uniform(0.02, 0.12))}
+        plan: dict[str, Any] = {"goal": self.goal_keypoints[k], "offset": offset.tolist()}
+        if self.crossing_share > 0 and rng.random() < self.crossing_share:
+            bottom = scene.held_start(f"{self.carried}.center")[2] - scene.meta.size("half_height")
+            return {**plan, "via_height": float(bottom + rng.uniform(0.08, 0.25))}
+        return {**plan, "lift": float(rng.uniform(0.02, 0.12))}
 
     def goal_reached(self, execution: Execution, scene: Scene) -> Outcome:
         centre = execution.point(f"{self.carried}.center")[:, -1]

@@ -16,10 +16,11 @@ from typing import Any
 import numpy as np
 import torch
 
-from bisail.core.errors import DatasetError
+from bisail.core.errors import DatasetError, TaskError
 from bisail.core.motion import HORIZON, MOTION_DIM
 from bisail.core.store import ArraySpec, Schema, open_store, read_array, write_store
 from bisail.tasks.base import KitchenTask
+from bisail.tasks.scene import Scene
 
 DEMO_ARRAYS = (
     ArraySpec("data/motion", "f", (HORIZON, MOTION_DIM)),
@@ -47,13 +48,17 @@ def generate_demos(
     first_seed: int = 0,
     on_progress: Callable[[int], None] | None = None,
     broad: float = 0.0,
+    shapes: float = 0.0,
 ) -> Demos:
     """``per_seed`` noisy scripted demos in each of ``seeds`` scenes; keeps those the task predicate
     accepts after execution. A share ``broad`` of them follows a random plan within what the task
-    means (``KitchenTask.broad_plan``) instead of the nominal one."""
+    means (``KitchenTask.broad_plan``) instead of the nominal one; a share ``shapes`` of the scenes has
+    random object geometry (``KitchenTask.shape_changes``; a scene whose start that geometry makes
+    unreachable or colliding falls back to the nominal objects). Either at 0 gives the same demos as
+    without it: each draws from its own generator."""
     motions, obs, kept_seeds, attempts = [], [], [], 0
     for k, seed in enumerate(range(first_seed, first_seed + seeds)):
-        scene = task.scene(seed)
+        scene = shaped_scene(task, seed, shapes)
         rng = np.random.default_rng(10_000 + seed)
         plans = [task.broad_plan(scene, rng) if rng.random() < broad else {} for _ in range(per_seed)]
         batch = torch.cat([task.demo(scene, rng, plan=plan) for plan in plans])
@@ -75,6 +80,19 @@ def generate_demos(
         task.embodiment,
         attempts,
     )
+
+
+def shaped_scene(task: KitchenTask, seed: int, share: float) -> Scene:
+    """The demo scene of ``seed``: with probability ``share`` (its own generator, seeded by ``seed``) its
+    objects reshaped by ``task.shape_changes``, else (or where the reshaped start is not reachable) the
+    nominal one."""
+    rng = np.random.default_rng(20_000 + seed)
+    if share > 0 and rng.random() < share and (shapes := task.shape_changes(rng)):
+        try:
+            return task.scene(seed, shapes=shapes)
+        except TaskError:
+            pass
+    return task.scene(seed)
 
 
 def split_rows(seeds: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

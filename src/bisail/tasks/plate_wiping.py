@@ -104,6 +104,16 @@ class PlateWiping(KitchenTask):
             return {"half": str(rng.choice(list(HALVES)))}
         return {"scale": [float(v) for v in rng.uniform(0.6, 2.0, 2)]}
 
+    def shape_changes(self, rng: np.random.Generator) -> dict[str, Any]:
+        """Any dish a hand can hold by the rim and wipe: in a third of the draws a rectangular platter
+        (half-sides 7 to 22 cm along x, 6 to 15 cm along y), else a round plate of radius 6 to 18 cm (a
+        side plate to a serving plate)."""
+        if rng.random() < 1 / 3:
+            half = [float(rng.uniform(0.07, 0.22)), float(rng.uniform(0.06, 0.15))]
+            return {"plate_half": half, "plate_shape": "box"}
+        radius = float(rng.uniform(0.06, 0.18))
+        return {"plate_half": [radius, radius]}
+
     def goal_reached(self, execution: Execution, scene: Scene) -> Outcome:
         wiped = intent_holds(WIPED, execution, scene)
         return Outcome.combine(Outcome.check(wiped, "less than 40% of the plate wiped"), holder_still(execution, scene))

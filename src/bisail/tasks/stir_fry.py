@@ -105,6 +105,11 @@ class StirFry(KitchenTask):
             return {"side": str(rng.choice(list(SIDES))), "radius": float(rng.uniform(0.025, 0.05))}
         return {"radius": float(rng.uniform(0.025, 0.08)), "centre": [float(v) for v in rng.uniform(-0.01, 0.01, 2)]}
 
+    def shape_changes(self, rng: np.random.Generator) -> dict[str, Any]:
+        """Any pan a hand can hold by its handle, with any amount of food in it: a radius of 6 to 16 cm (a
+        small saucepan to a wok), the food's surface 0 to 3 cm above the usual."""
+        return {"pan_radius": float(rng.uniform(0.06, 0.16)), "food_rise": float(rng.uniform(0.0, 0.03))}
+
     def goal_reached(self, execution: Execution, scene: Scene) -> Outcome:
         stirred = intent_holds(STIRRED, execution, scene)
         return Outcome.combine(
