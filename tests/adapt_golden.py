@@ -118,4 +118,5 @@ def load() -> tuple[dict[str, torch.Tensor], str, dict[str, dict[str, Any]], dic
     for config in configs.values():  # fields added since, at the values that reproduce the recorded behaviour
         config.setdefault("hold_exact", False)
         config.setdefault("position_clip", 1.0)  # positions clipped at the schedule's range, as every channel was
+        config.setdefault("choose_clear", False)  # the choice not held clear of the scene, as it was recorded
     return load_file(str(GOLDEN)), meta["torch"], configs, json.loads(meta["objectives"])

@@ -236,8 +236,8 @@ def test_every_baseline_returns_a_candidate_near_its_best_with_the_reward_it_rep
     from bisail.core.motion import decode_from_start
 
     task, scene, prior, objective = bowl
-    # choosing among all candidates (not the coordinated ones first), so the window below is the whole rule
-    config = method_config(method, ModulationConfig(population=8, choose_coordinated=False))
+    # choosing among all candidates (not the coordinated or clear ones first), so the window below is the whole rule
+    config = method_config(method, ModulationConfig(population=8, choose_coordinated=False, choose_clear=False))
     if method == "no_prior_noise":  # the policy alone: refused without one, run with one
         with pytest.raises(ConfigError, match="needs a task policy"):
             adapt(prior, None, objective, scene, config=config)
@@ -397,7 +397,7 @@ def test_the_near_best_window_is_a_share_of_the_valid_spread_and_the_likeliest_i
 
     x = torch.arange(10.0)[:, None, None].expand(10, 16, 20)
     every = lambda x: torch.ones(len(x), dtype=torch.bool)  # noqa: E731 (all within the coordination tolerance)
-    one = {"coordinated": every, "experts": ()}  # a single task policy
+    one = {"coordinated": every, "experts": (), "clear_check": None}  # a single task policy, no scene to clear
     fake = SimpleNamespace(config=ModulationConfig(), task_likelihood=task_likelihood, **one)
     assert ModulationConfig().reward_tie == 0.1 and ModulationConfig().reward_tie_scale == "spread"
     assert Modulator.choose(fake, x, r) == 1  # of 10 and 9.9 the likelier
@@ -419,18 +419,48 @@ def test_the_returned_motion_is_chosen_among_those_that_keep_the_category_within
     moved[1, 8:, [0, 1, 2, 10, 11, 12]] += 0.02  # both hands 2 cm along each axis: a rigid carry, coordinated
     moved[2, 8:, 12] += 0.006  # the right hand alone 6 mm up: within 1 cm
     moved[3, 8:, 10] += 0.03  # the right hand 3 cm forward
-    mod = Modulator(prior, None, objective, scene, scene.start, ModulationConfig(), None, still,
-                    torch.Generator().manual_seed(0))  # fmt: skip
+    mod = Modulator(prior, None, objective, scene, scene.start, ModulationConfig().with_(choose_clear=False), None,
+                    still, torch.Generator().manual_seed(0))  # fmt: skip
     x = prior.normalizer.transform(moved)
     assert mod.coordinated(x).tolist() == [False, True, True, False]
     r = torch.tensor([10.0, 1.0, 0.5, 9.0])
     # among the coordinated 1 and 0.5 the window is 1 - 0.1 * (1 - 0.75): only the first of them
     assert mod.choose(x, r) == 1
-    mod.config = ModulationConfig().with_(choose_coordinated=False, reward_tie=0.0)
+    mod.config = ModulationConfig().with_(choose_coordinated=False, choose_clear=False, reward_tie=0.0)
     assert mod.choose(x, r) == 0  # not held to the category: the reward's argmax
-    mod.config = ModulationConfig().with_(reward_tie=0.0)
+    mod.config = ModulationConfig().with_(reward_tie=0.0, choose_clear=False)
     assert mod.choose(x[[0, 3]], r[[0, 3]]) == 0  # none coordinated: the best of all
     assert method_config("paper").choose_coordinated is False
+
+
+def test_with_choose_clear_the_returned_motion_is_one_clear_of_the_scene_unless_none_is(bowl):
+    from bisail.modulation.search import Modulator, stand_still
+    from bisail.tasks.predicates import no_collisions
+
+    task, scene, prior, objective = bowl
+    still = stand_still(scene.start)
+    moved = still.repeat(2, 1, 1)
+    moved[0, 8:, [2, 12]] -= 0.15  # both hands 15 cm down: the bowl into the table
+    moved[1, 8:, [2, 12]] += 0.02  # both hands 2 cm up
+    hits = no_collisions(task.execute(moved, scene))  # MuJoCo's contacts, independent of the clearance
+    assert hits.ok.tolist() == [False, True]
+    mod = Modulator(prior, None, objective, scene, scene.start, ModulationConfig().with_(reward_tie=0.0), None,
+                    still, torch.Generator().manual_seed(0))  # fmt: skip
+    x = prior.normalizer.transform(moved)
+    assert mod.coordinated(x).all()  # both rigid: the category does not tell them apart, the scene does
+    penalty = mod.clear_check(mod.decode(x))
+    assert penalty[0] > 0 and penalty[1] == 0
+    r = torch.tensor([10.0, 1.0])
+    assert mod.choose(x, r) == 1  # the clear one, though its reward is lower
+    assert mod.choose(x[:1], r[:1]) == 0  # none clear: the best of all
+    mod.config = ModulationConfig().with_(reward_tie=0.0, choose_clear=False)
+    assert mod.choose(x, r) == 0  # off: the reward's argmax
+    no_penalty = ModulationConfig().with_(reward_tie=0.0, clearance=0.0)  # the check without the penalty's weight
+    unweighted = Modulator(prior, None, objective, scene, scene.start, no_penalty, None, still,
+                           torch.Generator().manual_seed(0))  # fmt: skip
+    assert unweighted.clearance is None and unweighted.choose(x, r) == 1
+    assert ModulationConfig().choose_clear and not method_config("any_clearance").choose_clear
+    assert method_config("paper").choose_clear is False
 
 
 def test_the_clearance_held_per_level_is_measured_once_a_level_instead_of_at_every_move(bowl, monkeypatch):
@@ -448,8 +478,9 @@ def test_the_clearance_held_per_level_is_measured_once_a_level_instead_of_at_eve
         adapt(prior, policy, objective, scene, config=config, observation=task.observation(scene), seed=1)
         counts[every] = len(calls)
     # by hand: the 5 populations are scored once each (first + K = 4 rounds); the rounds denoise mu = 4, 3, 2, 1
-    # levels of J = 3 moves each: 30 guided moves, that is 30 measurements per move or 10 per level
-    assert counts == {"move": 5 + 30, "level": 5 + 10}
+    # levels of J = 3 moves each: 30 guided moves, that is 30 measurements per move or 10 per level; and once
+    # more for the choice (choose_clear)
+    assert counts == {"move": 5 + 30 + 1, "level": 5 + 10 + 1}
     # a reward of step functions only (PlateWiping's coverage) has no gradient of its own: held clearance still runs
     from bisail.tasks import get_task
 

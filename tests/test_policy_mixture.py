@@ -93,7 +93,7 @@ def test_the_broad_chains_motion_is_returned_only_when_it_beats_the_nominal_chai
     config = ModulationConfig(population=8).with_(reward_tie=0.0)  # the argmax of what takes part
 
     def chosen(r: list[float], margin: float) -> int:
-        fake = SimpleNamespace(config=config, coordinated=every, experts=(None, None),
+        fake = SimpleNamespace(config=config, coordinated=every, experts=(None, None), clear_check=None,
                                expert_rows=((0, 4), (4, 8)), policy=SimpleNamespace(nominal_margin=margin))  # fmt: skip
         return Modulator.choose(fake, x, torch.tensor(r))
 
@@ -116,7 +116,8 @@ def test_the_near_best_tie_break_stays_in_the_chosen_experts_chains_under_that_e
 
     config = ModulationConfig(population=8).with_(reward_tie=1.0, reward_tie_scale="absolute")
     fake = SimpleNamespace(config=config, coordinated=every, experts=(None, None), expert_rows=((0, 4), (4, 8)),
-                           policy=SimpleNamespace(nominal_margin=0.1), task_likelihood=likelihood)  # fmt: skip
+                           clear_check=None, policy=SimpleNamespace(nominal_margin=0.1),
+                           task_likelihood=likelihood)  # fmt: skip
     far = torch.tensor([-0.5, -0.6, -2.0, -2.0, 0.0, -0.2, -0.3, -3.0])  # the broad chains 0.5 better
     assert Modulator.choose(fake, x, far) == 6 and asked[-1] == ([4, 5, 6], 1)  # rows 0, 1 are near too, but nominal
     close = torch.tensor([-0.05, -0.6, -2.0, -2.0, 0.0, -0.2, -0.3, -3.0])

@@ -74,6 +74,10 @@ class ModulationConfig:
     # The category is a constraint: the returned motion is chosen among the candidates whose planned worst-step
     # coordination residual is within this tolerance (the one the CS metric checks), unless none is.
     choose_coordinated: bool = True
+    # Likewise the scene: among the candidates whose planned poses are clear of it (a clearance penalty of 0, the
+    # held objects and grippers 3 mm off every solid), unless none is; a motion that hits the scene is one the
+    # safety gate refuses, however high its reward (measured: six tasks 56.0 -> 57.8, no unit lost; any_clearance)
+    choose_clear: bool = True
     coordination_pos_tol: float = 0.01  # m
     coordination_rot_tol: float = 0.05  # rad
     likelihood_levels: tuple[int, ...] = (10, 30)  # timesteps of that denoising estimate of log p_theta
@@ -125,6 +129,7 @@ class ModulationConfig:
             ),
             (self.metric_locality > 0, "metric_locality must be > 0"),
             (isinstance(self.choose_coordinated, bool), "choose_coordinated must be true or false"),
+            (isinstance(self.choose_clear, bool), "choose_clear must be true or false"),
             (isinstance(self.hold_exact, bool), "hold_exact must be true or false"),
             (
                 min(self.coordination_pos_tol, self.coordination_rot_tol, self.coverage_softness) >= 0,
@@ -161,7 +166,7 @@ class ModulationConfig:
 # Paper Sec. V-D, Table III: each baseline is BMM with one piece swapped.
 # The paper's BMM: the reward only selects, the first population is the prior's, equal expert weights.
 PAPER = {"reward_guidance": 0.0, "clearance": 0.0, "reward_tie": 0.0, "choose_coordinated": False,
-         "prior_weight": 0.5, "policy_weight": 0.5, "mcmc_steps": 4}  # fmt: skip
+         "choose_clear": False, "prior_weight": 0.5, "policy_weight": 0.5, "mcmc_steps": 4}  # fmt: skip
 # Paper Sec. V-D, Table III: each baseline is BMM with one piece swapped; then our levers, one removed at a time.
 METHODS: dict[str, dict[str, Any]] = {
     "posthoc": {"search": "posthoc"},  # rank prior samples (same network budget), no mutation, no composition
@@ -184,6 +189,7 @@ METHODS: dict[str, dict[str, Any]] = {
     "original_first": {"first": "original"},  # the first population: the original diffused and denoised (SDEdit)
     "mixed_first": {"first": "mixed"},  # half of it so, half prior samples
     "any_coordination": {"choose_coordinated": False},  # choose among all candidates, coordinated or not
+    "any_clearance": {"choose_clear": False},  # choose among all candidates, clear of the scene or not
     "soft_coverage": {"coverage_softness": 0.01},  # coverage terms with a soft share's gradient
     "even_weights": {"prior_weight": 0.5, "policy_weight": 0.5},
     "hold_soft": {"hold_exact": False},  # uni: the other arm held by the energy alone, as before
@@ -212,6 +218,7 @@ METHOD_TITLES = {
     "original_first": "BMM (first population from the original)",
     "mixed_first": "BMM (first population half original, half prior)",
     "any_coordination": "BMM (choice not held to the category)",
+    "any_clearance": "BMM (choice not held clear of the scene)",
     "soft_coverage": "BMM (soft coverage gradient)",
     "even_weights": "BMM (w_phi = w_theta = 0.5)",
     "hold_soft": "BMM (uni: other arm by the energy alone)",

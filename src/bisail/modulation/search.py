@@ -161,6 +161,8 @@ class Modulator:
             original = self._policy_motion() if policy is not None else stand_still(start)
         self.original = original
         self.clearance = Clearance(scene) if config.clearance > 0 else None
+        # the choice's check (``choose_clear``): the same clearance, built for it alone where its weight is 0
+        self.clear_check = self.clearance if self.clearance is not None or not config.choose_clear else Clearance(scene)
         self._clearance_held: tuple[int, int, torch.Tensor] | None = None  # (timestep, calls, gradient)
         self.original_x = prior.normalizer.transform(original)
         self.original_poses = self.decode(self.original_x)
@@ -346,13 +348,19 @@ class Modulator:
         """The index of the returned motion: among the candidates within ``reward_tie`` of the best
         reward (or that share of best - median, ``reward_tie_scale`` "spread"), the one the task policy
         finds most likely (``reward_tie`` 0: the argmax of the reward). With ``choose_coordinated``, only
-        the candidates within the coordination tolerance take part, unless none is. With a two-expert
-        policy only one expert's chains take part (the nominal one's unless the broad ones beat them by
-        ``nominal_margin``), judged by that expert's likelihood."""
+        the candidates within the coordination tolerance take part, unless none is; with ``choose_clear``,
+        of those only the ones clear of the scene (a clearance penalty of 0), unless none is. With a
+        two-expert policy only one expert's chains take part (the nominal one's unless the broad ones beat
+        them by ``nominal_margin``, or none of the nominal ones is left), judged by that expert's likelihood."""
         if self.config.choose_coordinated:
             ok = self.coordinated(x) & (r > INVALID / 2)
             if ok.any():
                 r = torch.where(ok, r, torch.full_like(r, INVALID))
+        if self.config.choose_clear and self.clear_check is not None:
+            with torch.no_grad():
+                clear = (self.clear_check(self.decode(x)) <= 0) & (r > INVALID / 2)
+            if clear.any():
+                r = torch.where(clear, r, torch.full_like(r, INVALID))
         expert = None
         if self.experts and len(r) == self.config.population:  # a mixture: the nominal expert's unless clearly worse
             (a, b), (c, d) = self.expert_rows
