@@ -246,3 +246,29 @@ def test_policy_spread_is_the_norm_of_the_end_point_std(bowl):
 
     spread = policy_spread(Gaussian(), bowl, scenes=1, samples=4000)
     assert spread == pytest.approx(float(sigma.norm()), rel=0.05)
+def test_dense_object_points_cover_a_held_solids_surface_to_within_half_a_cell_of_the_spacing():
+    """Every point of a solid's surface lies within half a 3 cm cell's diagonal (2.1 cm, by hand) of one of
+    its dense clearance points (the choice's check), for a pot-sized cylinder and a platter-sized thin box:
+    a kettle 4 cm across does not pass between them (it did between the 8 cm gaps of a 6-point rim)."""
+    from bisail.core.scene import SceneObject
+    from bisail.modulation.clearance import POINT_SPACING, dense_object_points, object_points
+
+    rng = np.random.default_rng(0)
+    pot = SceneObject("pot", "cylinder", (0.08, 0.05), np.zeros(3))
+    a, z = rng.uniform(0, 2 * np.pi, 4000), rng.uniform(-0.05, 0.05, 4000)
+    r = 0.08 * np.sqrt(rng.uniform(0, 1, 4000))  # uniform over a face
+    side = np.stack([0.08 * np.cos(a), 0.08 * np.sin(a), z], 1)
+    faces = np.stack([r * np.cos(a), r * np.sin(a), np.sign(z) * 0.05], 1)
+    platter = SceneObject("platter", "box", (0.2, 0.08, 0.004), np.zeros(3))
+    u = rng.uniform(-1, 1, (4000, 3)) * [0.2, 0.08, 0.004]
+    axis = rng.integers(0, 3, 4000)
+    u[np.arange(4000), axis] = np.sign(rng.uniform(-1, 1, 4000)) * np.array([0.2, 0.08, 0.004])[axis]  # onto a face
+    bound = np.sqrt(2) * POINT_SPACING / 2
+    assert POINT_SPACING == 0.03
+    for obj, surface in ((pot, np.concatenate([side, faces])), (platter, u)):
+        points = dense_object_points(obj)
+        assert len(object_points(obj)) < len(points)
+        nearest = np.linalg.norm(surface[:, None] - points[None], axis=-1).min(axis=1)
+        assert nearest.max() <= bound + 1e-9, (obj.name, nearest.max())
+    old_rim = 2 * 0.08 * np.sin(np.pi / 6)  # six points on the pot's rim: 8 cm apart
+    assert old_rim > 2 * bound

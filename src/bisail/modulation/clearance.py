@@ -26,6 +26,7 @@ from bisail.core.scene import SIDE_NAMES, Scene, SceneObject
 _Solids = tuple[torch.Tensor, ...]
 HAND_SPHERES = ((0.0, 0.02), (-0.05, 0.03))  # (offset along the approach axis z, radius), metres
 SKIN = 0.003
+POINT_SPACING = 0.03  # the most a dense cover's points are apart (m): a thinner solid may pass between them
 
 
 def object_points(obj: SceneObject, ring: int = 6) -> np.ndarray:
@@ -42,10 +43,37 @@ def object_points(obj: SceneObject, ring: int = 6) -> np.ndarray:
     return np.concatenate([*rims, [[0.0, 0.0, -half], [0.0, 0.0, half]]])
 
 
-class Clearance:
-    """The clearance cost of a scene (see the module docstring)."""
+def dense_object_points(obj: SceneObject, spacing: float = POINT_SPACING) -> np.ndarray:
+    """``(P, 3)`` points covering a solid's surface in its own frame, no point of it farther than about
+    ``spacing`` from one of them (a solid thinner than that between two points is not missed): a box's
+    faces as grids over each face, edges and corners included; a cylinder's rims and the rings between
+    them, and its two faces as concentric rings about their centres."""
+    if obj.shape == "box":
+        size = np.asarray(obj.size, dtype=np.float64)
+        axes = [np.linspace(-s, s, max(2, int(np.ceil(2 * s / spacing)) + 1)) for s in size]
+        grid = np.array(list(itertools.product(*axes)))
+        on_face = np.any(np.isclose(np.abs(grid), size), axis=1)
+        return grid[on_face]
+    radius, half = obj.size[0], obj.size[1]
 
-    def __init__(self, scene: Scene, skin: float = SKIN) -> None:
+    def ring(r: float, z: float) -> np.ndarray:
+        n = max(6, int(np.ceil(2 * np.pi * r / spacing)))
+        a = np.linspace(0, 2 * np.pi, n, endpoint=False)
+        return np.stack([r * np.cos(a), r * np.sin(a), np.full(n, z)], axis=1)
+
+    heights = np.linspace(-half, half, max(3, int(np.ceil(2 * half / spacing)) + 1))
+    radii = np.linspace(0.0, radius, max(2, int(np.ceil(radius / spacing)) + 1))[1:-1]
+    parts = [ring(radius, z) for z in heights]
+    parts += [ring(r, z) for r in radii for z in (-half, half)]
+    return np.concatenate([*parts, [[0.0, 0.0, -half], [0.0, 0.0, half]]])
+
+
+class Clearance:
+    """The clearance cost of a scene (see the module docstring). ``dense``: the held objects covered by
+    ``dense_object_points`` instead, for a check (a solid as thin as a kettle does not pass between its
+    points) rather than a push (the search's: its sparse points, measured better there)."""
+
+    def __init__(self, scene: Scene, skin: float = SKIN, dense: bool = False) -> None:
         allowed = {frozenset(pair) for pair in scene.allowed_contacts}
         static = [o for o in scene.objects.values() if o.role != "held"]
         self.skin = skin
@@ -71,7 +99,8 @@ class Clearance:
                 names.append(f"{side}_hand")
             for obj in scene.objects.values():
                 if obj.role == "held" and obj.holder == arm and obj.grasp is not None:
-                    local = object_points(obj) @ obj.grasp[:3, :3].T + obj.grasp[:3, 3]
+                    cover = dense_object_points(obj) if dense else object_points(obj)
+                    local = cover @ obj.grasp[:3, :3].T + obj.grasp[:3, 3]
                     pts.extend(local[:, None])
                     radii.extend([0.0] * len(local))
                     names.extend([obj.name] * len(local))

@@ -74,9 +74,9 @@ class ModulationConfig:
     # The category is a constraint: the returned motion is chosen among the candidates whose planned worst-step
     # coordination residual is within this tolerance (the one the CS metric checks), unless none is.
     choose_coordinated: bool = True
-    # Likewise the scene: among the candidates whose planned poses are clear of it (a clearance penalty of 0, the
-    # held objects and grippers 3 mm off every solid), unless none is; a motion that hits the scene is one the
-    # safety gate refuses, however high its reward (measured: six tasks 56.0 -> 57.8, no unit lost; any_clearance)
+    # Likewise the scene: among the candidates whose planned poses are clear of it (the held objects' whole surface,
+    # points at most 3 cm apart, and the grippers 3 mm off every solid), unless none is: a motion that hits the scene
+    # is one the safety gate refuses, however high its reward (six tasks 56.0 -> 58.4, no unit lost; any_clearance)
     choose_clear: bool = True
     coordination_pos_tol: float = 0.01  # m
     coordination_rot_tol: float = 0.05  # rad

@@ -161,8 +161,8 @@ class Modulator:
             original = self._policy_motion() if policy is not None else stand_still(start)
         self.original = original
         self.clearance = Clearance(scene) if config.clearance > 0 else None
-        # the choice's check (``choose_clear``): the same clearance, built for it alone where its weight is 0
-        self.clear_check = self.clearance if self.clearance is not None or not config.choose_clear else Clearance(scene)
+        # the choice's check (``choose_clear``): the held objects' whole surface, at most 3 cm between points
+        self.clear_check = Clearance(scene, dense=True) if config.choose_clear else None
         self._clearance_held: tuple[int, int, torch.Tensor] | None = None  # (timestep, calls, gradient)
         self.original_x = prior.normalizer.transform(original)
         self.original_poses = self.decode(self.original_x)
