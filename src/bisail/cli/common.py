@@ -70,6 +70,11 @@ def finite(value: float | None) -> float | None:
     return value
 
 
+def share_option(help: str) -> Any:
+    """A ``typer.Option`` for a share: a finite number in [0, 1]."""
+    return typer.Option(min=0, max=1, callback=finite, help=help)
+
+
 class WorkProgress(Progress):
     """A rich progress bar that appears when the work first reports progress and, if the work fails,
     leaves nothing behind: no bar and no blank line (rich prints one on stopping when the output is

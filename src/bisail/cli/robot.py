@@ -20,6 +20,7 @@ from bisail.cli.common import (
     fmt_vec,
     progress_bar,
     robot_app,
+    share_option,
     write_json,
 )
 from bisail.core.files import check_output
@@ -166,12 +167,8 @@ def datagen_run(
     ] = 0.30,
     via_fraction: Annotated[
         float,
-        typer.Option(
-            min=0,
-            max=1,
-            callback=finite,
-            help="Share of motions through via poses (quintics at rest at each; one via: reaching up to twice "
-            "as far).",
+        share_option(
+            "Share of motions through via poses (quintics at rest at each; one via: reaching up to twice as far)."
         ),
     ] = 0.0,
     vias: Annotated[

@@ -18,6 +18,7 @@ from bisail.cli.common import (
     demos_path,
     finite,
     progress_bar,
+    share_option,
     task_app,
     train_app,
     write_json,
@@ -245,22 +246,10 @@ def train_policy_cmd(
     seeds: Annotated[int, typer.Option(min=2, help="Scenes to script demos in, when making the dataset.")] = 150,
     per_seed: Annotated[int, typer.Option(min=1, help="Noisy demos per scene.")] = 4,
     broad: Annotated[
-        float,
-        typer.Option(
-            min=0,
-            max=1,
-            callback=finite,
-            help="Share of demos on a random plan within the task (any goal surface, carry height).",
-        ),
+        float, share_option("Share of demos on a random plan within the task (any goal surface, carry height).")
     ] = 0.0,
     shapes: Annotated[
-        float,
-        typer.Option(
-            min=0,
-            max=1,
-            callback=finite,
-            help="Share of scenes with random object geometry within the task (a plate or a pan of any size).",
-        ),
+        float, share_option("Share of scenes with random object geometry (a plate or a pan of any size).")
     ] = 0.0,
     out: Annotated[
         Path | None, typer.Option(help="Checkpoint folder (default models/policies/TASK, or .../ROBOT/TASK).")
