@@ -335,7 +335,7 @@ def test_the_task_commands_run_on_the_robot_named(tmp_path, capsys):
 def test_broad_cutting_plans_cut_where_they_say_within_the_cuttable_part():
     task = get_task("vegetable_cutting")
     rng = np.random.default_rng(0)
-    oks = []
+    oks, gaps = [], []
     for seed in range(3):
         scene = task.scene(seed)
         hand_y = scene.keypoints["hand.left"][1]
@@ -345,13 +345,16 @@ def test_broad_cutting_plans_cut_where_they_say_within_the_cuttable_part():
         edge = ex.point("knife.edge")
         for b, (plan, ok) in enumerate(zip(plans, task.success(ex, scene).ok, strict=True)):
             a, c = plan["cuts"]
-            assert lo < c < a < hi and 0.015 <= a - c <= 0.04 and abs(plan["x"]) <= 0.01
+            # no nearer the hand than the skill's first cut, 8 cm (CUTS); slices up to the part's length
+            assert lo < c < a <= -0.08 and 0.015 <= a - c <= hi - lo and abs(plan["x"]) <= 0.013
             oks.append(ok)
+            gaps.append(a - c)
             if ok:  # the edge's deepest points over each cut are where the plan put them
                 for y in (a, c):
                     near = np.abs(edge[b, :, 1] - hand_y - y) < 0.003
                     assert near.any() and edge[b, near, 2].min() < 0.016
-    assert np.mean(oks) >= 0.3  # cuts near the hand hit the holding wrist; the demo set keeps the successes
+    assert np.mean(oks) >= 0.7  # the demo set keeps the successes
+    assert min(gaps) < 0.03 and max(gaps) > 0.045  # thin slices and thick ones
 
 
 def test_broad_wiping_plans_wipe_the_extent_or_the_half_they_say():
@@ -415,12 +418,14 @@ def test_broad_carrying_plans_that_cross_rise_in_place_to_their_height_and_still
     assert crossings >= 4 and np.mean(oks) >= 0.8
 
 
-@pytest.mark.parametrize("name", ["plate_wiping", "stir_fry"])
+@pytest.mark.parametrize("name", ["plate_wiping", "stir_fry", "vegetable_cutting", "steak_flip"])
 def test_shaped_demo_scenes_hold_the_object_they_draw(name):
     """Demo scenes with random geometry (``--shapes``): the object has the size ``shape_changes`` drew
     (redrawn here from the same generator), the holding hand starts where the layout puts it for that
     size (by hand: the plate's rim is half its y side out, plus 5 mm; the pan's handle end is its radius
-    plus the handle's 12 cm, less 2 cm, out; the food half as thick again as it rises), and at share 0
+    plus the handle's 12 cm, less 2 cm, out; the food half as thick again as it rises; the carrot's
+    hand 3 cm from its end, 5 mm below its top; the steak pan's grip its radius plus 10 cm out, the
+    steak on the blade), and at share 0
     the scene and the demos are the nominal ones."""
     from bisail.tasks.demos import generate_demos, shaped_scene
     from bisail.tasks.stir_fry import HANDLE_HALF
@@ -437,15 +442,29 @@ def test_shaped_demo_scenes_hold_the_object_they_draw(name):
             obj, reach = scene.objects["plate"], half_y + 0.005
             assert obj.shape == drawn.get("plate_shape", "cylinder") and np.isclose(obj.size[0], half_x)
             assert 0.06 <= min(half_x, half_y) and max(half_x, half_y) <= 0.22
-        else:
+            sizes.append(obj.size[0])
+        elif name == "stir_fry":
             obj, reach = scene.objects["pan"], drawn["pan_radius"] + 2 * HANDLE_HALF[1] - 0.02
             assert np.isclose(obj.size[0], drawn["pan_radius"]) and 0.06 <= drawn["pan_radius"] <= 0.16
             assert np.isclose(obj.size[1], 0.02 + drawn["food_rise"] / 2) and 0 <= drawn["food_rise"] <= 0.03
-        sizes.append(obj.size[0])
+            sizes.append(obj.size[0])
+        elif name == "steak_flip":
+            obj, reach = scene.objects["pan"], drawn["pan_radius"] + 0.1
+            steak, blade = scene.objects["steak"], scene.objects["spatula.blade"]
+            assert np.isclose(obj.size[0], drawn["pan_radius"]) and 0.065 <= drawn["pan_radius"] <= 0.15
+            assert np.allclose(steak.size[::2], [drawn["steak_half_length"], drawn["steak_half_height"]])
+            assert np.isclose(steak.pos[2] - steak.size[2], blade.pos[2] + blade.size[2], atol=1e-3)
+            sizes.append(obj.size[0])
+        else:
+            obj, half, height = scene.objects["carrot"], drawn["carrot_half_length"], drawn["carrot_half_height"]
+            reach = half - 0.03
+            assert np.allclose(obj.size[1:], [half, height]) and 0.07 <= half <= 0.11 and 0.014 <= height <= 0.04
+            assert np.isclose(scene.start.pos[0, 2], obj.pos[2] + height - 0.005, atol=1e-9)
+            sizes.append(height)
         assert np.isclose(scene.start.pos[0, 1] - obj.pos[1], reach, atol=1e-9)
         nominal = shaped_scene(task, seed, 0.0)
         assert np.array_equal(nominal.start.pos, task.scene(seed).start.pos)
-    assert np.ptp(sizes) > 0.03  # the sizes vary
+    assert np.ptp(sizes) > 0.01  # the sizes vary
     # the scenes a share of 0.5 leaves nominal (seeds 0, 2 and 4 of 0-5 by its own generator; 1 and 3 are
     # reshaped) give the very demos they give without it
     plain, half = generate_demos(task, 4, 2), generate_demos(task, 4, 2, shapes=0.5)
@@ -454,6 +473,32 @@ def test_shaped_demo_scenes_hold_the_object_they_draw(name):
         assert torch.equal(plain.obs[kept[0]], half.obs[kept[1]]) is (seed in (0, 2)), seed
         if seed in (0, 2):
             assert torch.equal(plain.motion[kept[0]], half.motion[kept[1]])
+
+
+def test_broad_flips_land_the_steak_where_they_aim():
+    """SteakFlip's broad plans, executed with the steak's physics: each aims inside the pan (3.5 cm
+    inside the rim, the blade shifted by the aim less the nominal flip's ``LANDING``), and the steak
+    lands near where it was aimed, all over the pan; most flips do the task."""
+    from bisail.tasks.steak_flip import LANDING
+
+    task = get_task("steak_flip")
+    rng = np.random.default_rng(3)
+    oks, misses, landed = [], [], []
+    for seed in range(3):
+        scene = task.scene(seed)
+        c, radius = scene.keypoints["pan.center"], scene.meta.size("radius")
+        plans = [task.broad_plan(scene, rng) for _ in range(4)]
+        ex = task.execute(torch.cat([task.demo(scene, rng, noise=0.0, plan=p) for p in plans]), scene)
+        for plan, ok, land in zip(plans, task.success(ex, scene).ok, ex.point("steak.center")[:, -1], strict=True):
+            aim = np.array([plan["dx"] + LANDING, plan["dy"]])
+            assert np.linalg.norm(aim) <= radius - 0.035 + 1e-9
+            assert 0.02 <= plan["lift"] <= 0.12 and 0.0 <= plan["away"] <= 0.06
+            oks.append(ok)
+            if ok:
+                misses.append(np.linalg.norm(land[:2] - c[:2] - aim))
+                landed.append(land[:2] - c[:2])
+    assert np.mean(oks) >= 0.6 and np.median(misses) < 0.025
+    assert np.all(np.ptp(np.array(landed), axis=0) > 0.04)  # over the pan, not on one spot
 
 
 def test_broad_stirring_plans_stir_the_circle_or_the_half_they_say():

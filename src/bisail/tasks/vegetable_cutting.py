@@ -97,7 +97,9 @@ class VegetableCutting(KitchenTask):
         a, b = cuts
         path = [(0.3, a, down, dx), (0.5, a, up, dx), (0.65, b, up, dx), (0.85, b, down, dx), (1.0, b, up, dx)]
         if dx or a != CUTS[0]:  # move over the new first cut at the start height, then cut
-            path = [(0.15, a, up, dx), *path]
+            # down at a state of the 16 (s = 5 / 15): a cut between two states, after the shorter descent,
+            # comes out shallower (measured: 6.4 mm above the board on an 8 cm carrot, where 6 mm counts)
+            path = [(0.15, a, up, dx), (1 / 3, a, down, dx), *path[1:]]
         frames = []
         for s, y, z, x in path:
             pos = scene.start.pos.copy()
@@ -107,14 +109,23 @@ class VegetableCutting(KitchenTask):
         return frames
 
     def broad_plan(self, scene: Scene, rng: np.random.Generator) -> dict[str, Any]:
-        """Two cuts anywhere in the cuttable part of the carrot, 1.5 to 4 cm apart (the first nearer the
-        hand, 2 mm of blade clear of the region's ends), and the blade up to 1 cm either side of the
-        carrot's axis (the 6 cm blade still spans its 3 cm width)."""
+        """Two cuts anywhere in the cuttable part of the carrot, 2 mm of blade clear of its ends, the first
+        nearer the hand but no nearer than the skill's 8 cm (nearer, the knife's fingers meet the holding
+        wrist: measured, 4% of plans cutting 6-7 cm from the hand do the task, none nearer); a slice of any
+        thickness from the task's 1.5 cm to what the part holds (log-uniform: as likely 1.5-3 cm as 3-6
+        cm); the blade up to 1.3 cm either side of the carrot's axis (the 6 cm blade still spans its 3 cm)."""
         hand_y = scene.keypoints["hand.left"][1]
         lo, hi = scene.regions["carrot.cuttable"][:, 1] - hand_y + [0.002, -0.002]
-        gap = float(rng.uniform(0.015, min(0.04, hi - lo)))
-        a = float(rng.uniform(lo + gap, hi))
-        return {"cuts": [a, a - gap], "x": float(rng.uniform(-0.01, 0.01))}
+        hi = min(hi, CUTS[0])
+        gap = float(np.exp(rng.uniform(np.log(0.015), np.log(max(0.015, hi - lo)))))
+        a = float(rng.uniform(min(lo + gap, hi), hi))
+        return {"cuts": [a, a - gap], "x": float(rng.uniform(-0.013, 0.013))}
+
+    def shape_changes(self, rng: np.random.Generator) -> dict[str, Any]:
+        """Any carrot a hand can pinch above the board (thinner, the fingers touch it) with room for two
+        slices: 2.8 to 8 cm thick, 14 to 22 cm long (held 3 cm from its end whatever its length)."""
+        return {"carrot_half_height": float(rng.uniform(0.014, 0.04)),
+                "carrot_half_length": float(rng.uniform(0.07, 0.11))}  # fmt: skip
 
     def goal_reached(self, execution: Execution, scene: Scene) -> Outcome:
         cut = intent_holds(TWO_CUTS, execution, scene)
