@@ -237,3 +237,26 @@ def test_the_best_round_is_judged_by_what_the_robot_observes():
     collided = rnd(True, task=True, hit=1, intent=True)  # a collision counts as an unmet term does
     assert Session.best([collided, done2]) is collided and Session.best([collided, done1]) is collided
     assert Session.best([rnd(True, task=True, unmet=1, hit=1), done1]) is done1
+
+
+def test_a_task_runs_its_own_modulation_defaults_under_the_users_changes_and_a_methods_preset(setup):
+    """``task_config``: ModulationConfig's defaults, then the task's (VegetableCutting: the prior at t >= 20
+    only, the reward selecting), then the user's changes, then the method's preset (the paper's row keeps
+    the prior at every level); a session without a config runs its task's."""
+    from bisail.session import task_config
+    from bisail.tasks import get_task
+
+    task, scene, prior = setup
+    assert task.modulation == {} and task_config(task) == ModulationConfig()
+    cut = get_task("vegetable_cutting")
+    own = task_config(cut)
+    assert (own.prior_min_t, own.reward_guidance) == (20, 0.0)
+    assert own.with_(prior_min_t=0, reward_guidance=0.3) == ModulationConfig()  # nothing else differs
+    mine = task_config(cut, {"reward_guidance": 0.1})
+    assert (mine.prior_min_t, mine.reward_guidance) == (20, 0.1)
+    paper = task_config(cut, {"reward_guidance": 0.1}, "paper")
+    assert (paper.prior_min_t, paper.reward_guidance, paper.prior_weight) == (0, 0.0, 0.5)
+    with pytest.raises(ConfigError):
+        task_config(cut, {"prior_min_t": -1})
+    assert Session(cut, cut.scene(0), None, prior, None).config == own
+    assert Session(task, scene, None, prior, None, config=CONFIG).config == CONFIG

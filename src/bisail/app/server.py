@@ -7,6 +7,7 @@ from __future__ import annotations
 import threading
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import viser
@@ -21,7 +22,7 @@ from bisail.diffusion.prior import MotionPrior
 from bisail.embodiment import DualArm
 from bisail.modulation import ModulationConfig
 from bisail.reasoning.backends import LLMBackend
-from bisail.session import Session
+from bisail.session import Session, task_config
 from bisail.tasks import get_task
 from bisail.tasks.base import KitchenTask
 
@@ -42,7 +43,8 @@ class AppSettings:
     prior: Path | None = None
     models: Path = MODELS
     policies: Path = POLICIES
-    config: ModulationConfig = field(default_factory=ModulationConfig)
+    config: ModulationConfig | None = None  # None: each task's own (``session.task_config``) with ``changes``
+    changes: dict[str, Any] = field(default_factory=dict)  # ModulationConfig changes (``--set``) on those
 
 
 class App:
@@ -55,7 +57,8 @@ class App:
     def __init__(self, settings: AppSettings, backend: LLMBackend | None = None, verbose: bool = False) -> None:
         get_task(settings.task).variation(settings.variation)  # a bad name fails here, before any port opens
         self.settings, self.backend = settings, backend
-        self.config = settings.config.validate()
+        self.config = settings.config.validate() if settings.config is not None else None
+        ModulationConfig().with_(**settings.changes)  # bad changes fail here, before any port opens
         if settings.robot not in ROBOTS:
             raise ConfigError(f"robot {settings.robot!r}: expected one of {', '.join(ROBOTS)}")
         self._priors: dict[str, MotionPrior] = {}
@@ -120,7 +123,7 @@ class App:
         """A new session on ``scene`` (its own rounds; the models of ``task``'s robot are shared)."""
         robot = task.embodiment
         return Session(task, scene, self.backend, self.prior(robot), self.policy(task.name, robot),
-                       config=self.config, seed=seed)  # fmt: skip
+                       config=self.config or task_config(task, self.settings.changes), seed=seed)  # fmt: skip
 
     def scene_model(self, robot: DualArm) -> SceneModel:
         """What is drawn of ``robot``'s scene model (cached per model)."""

@@ -72,7 +72,7 @@ def bench_e2e_cmd(
         raise ConfigError("--variations: name one task with --task, not all")
     if lang_policy != "auto" and len(tasks) > 1:
         raise ConfigError("--lang-policy PATH: name one task with --task, not all")
-    config = _config("bmm", overrides or [])
+    _config("bmm", overrides or [])  # a bad --set fails here, before any model is loaded
     n_seeds = seeds or (QUICK_SEEDS if quick else FULL_SEEDS)
     limit = phrasings or (QUICK_PHRASINGS if quick else None)
     setups = []
@@ -85,7 +85,8 @@ def bench_e2e_cmd(
         base, pol = _models(name, prior or prior_folder(robot), policy, robot)
         lang, unavailable = _lang_policy(name, lang_policy, robot) if "lang" in rows else (None, {})
         mine = tuple(m for m in rows if m not in unavailable)
-        setups.append(E2ESetup(t, base, pol, mine, tuple(held_out(t, names, limit)), n_seeds, config, retries,
+        setups.append(E2ESetup(t, base, pol, mine, tuple(held_out(t, names, limit)), n_seeds,
+                               _config("bmm", overrides or [], t), retries,
                                lang=lang, unavailable=unavailable))  # fmt: skip
     results = []
     for setup in setups:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import functools
 import json
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Any
 
 import typer
 from rich.markup import escape
@@ -57,21 +57,34 @@ def _models(task: str, prior: Path, policy: str, robot: str = "aloha"):
     return base, pol
 
 
-def _config(method: str, overrides: list[str]):
+def _changes(overrides: list[str]) -> dict[str, Any]:
+    """``--set KEY=VALUE`` items as ModulationConfig changes (a VALUE that is JSON is read as JSON)."""
     from bisail.core.errors import ConfigError
-    from bisail.modulation import ModulationConfig, method_config
+    from bisail.modulation import ModulationConfig
 
-    base = ModulationConfig()
+    fields = ModulationConfig().to_dict()
     changes = {}
     for item in overrides:
         key, sep, value = item.partition("=")
-        if not sep or key not in base.to_dict():
-            raise ConfigError(f"--set {item!r}: expected KEY=VALUE with KEY one of {', '.join(base.to_dict())}")
+        if not sep or key not in fields:
+            raise ConfigError(f"--set {item!r}: expected KEY=VALUE with KEY one of {', '.join(fields)}")
         try:
             changes[key] = json.loads(value)
         except json.JSONDecodeError:
             changes[key] = value
-    return method_config(method, base.with_(**changes))
+    return changes
+
+
+def _config(method: str, overrides: list[str], task: Any = None):
+    """``method``'s config with the ``--set`` changes, on ``task``'s own defaults where one is named
+    (``session.task_config``), else on the global ones (a run over several tasks: what its JSON records)."""
+    from bisail.modulation import ModulationConfig, method_config
+    from bisail.session import task_config
+
+    changes = _changes(overrides)
+    if task is not None:
+        return task_config(task, changes, method)
+    return method_config(method, ModulationConfig().with_(**changes))
 
 
 SetOpt = Annotated[list[str] | None, typer.Option("--set", help="Override a ModulationConfig field: KEY=VALUE.")]
@@ -128,7 +141,7 @@ def adapt_cmd(
     t = get_task(task, check_robot(robot))
     var = t.variation(variation)
     scene = t.scene(seed, variation)
-    config = _config(method, overrides or [])
+    config = _config(method, overrides or [], t)
     base, pol = _models(task, prior or prior_folder(robot), policy, robot)
     if feedback is None and goal is None:  # after the flags and models are checked, as before the session
         if var is None:
@@ -297,7 +310,7 @@ def bench_modulation_cmd(
         for v in names:
             t.variation(v)
         base, pol = _models(name, prior or prior_folder(robot), policy, robot)
-        setups.append(BenchSetup(t, base, pol, rows, names, n_trials, config))
+        setups.append(BenchSetup(t, base, pol, rows, names, n_trials, _config("bmm", overrides or [], t)))
     if diagnose:
         if len(setups) > 1:
             raise ConfigError("--diagnose: name one task with --task")

@@ -249,7 +249,7 @@ def train_policy_cmd(
         float, share_option("Share of demos on a random plan within the task (any goal surface, carry height).")
     ] = 0.0,
     shapes: Annotated[
-        float, share_option("Share of scenes with random object geometry (a plate or a pan of any size).")
+        float, share_option("Share of scenes with random object geometry (a plate, pan, carrot or steak of any size).")
     ] = 0.0,
     out: Annotated[
         Path | None, typer.Option(help="Checkpoint folder (default models/policies/TASK, or .../ROBOT/TASK).")

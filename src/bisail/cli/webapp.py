@@ -9,7 +9,7 @@ from typing import Annotated
 import typer
 
 from bisail.cli.common import MAX_SEED, RobotOpt, app, check_robot, console
-from bisail.cli.modulate import SetOpt, _config
+from bisail.cli.modulate import SetOpt, _changes
 from bisail.cli.reasoning import BackendOpt, BaseUrlOpt, ModelOpt, make_backend
 from bisail.core.models import POLICIES
 
@@ -40,7 +40,7 @@ def app_cmd(
     from bisail.app import AppSettings, serve
 
     settings = AppSettings(task=task, variation=variation, seed=seed, robot=check_robot(robot), host=host, port=port,
-                           prior=prior, policies=policies, config=_config("bmm", overrides or []))  # fmt: skip
+                           prior=prior, policies=policies, changes=_changes(overrides or []))  # fmt: skip
     running = serve(settings, make_backend(backend, model, base_url))
     console.print(f"bisail app: open {running.url} (Ctrl-C stops it)")
     try:

@@ -286,10 +286,11 @@ def adaptations(task: KitchenTask, prior: Any, policy: Any | None, seed: int, ca
     candidates (M, 16, 20), rewards (M,), original (1, 16, 20)}}``. Modulation does not track, so the
     motions are cached under ``cache`` (keyed by the models' weights and the config) and reused."""
     from bisail.eval.bench_modulation import BenchSetup, unit_inputs
-    from bisail.modulation import ModulationConfig, adapt
+    from bisail.modulation import adapt
     from bisail.reasoning.rewards import objective_reward
+    from bisail.session import task_config
 
-    setup = BenchSetup(task, prior, policy, ("bmm",), tuple(task.variations), 1, config or ModulationConfig())
+    setup = BenchSetup(task, prior, policy, ("bmm",), tuple(task.variations), 1, config or task_config(task))
     out: dict[str, dict[str, torch.Tensor]] = {}
     for var in task.variations:
         path = cache / setup.key() / f"{var}-{seed}.json" if cache is not None else None

@@ -166,7 +166,8 @@ class ModulationConfig:
 # Paper Sec. V-D, Table III: each baseline is BMM with one piece swapped.
 # The paper's BMM: the reward only selects, the first population is the prior's, equal expert weights.
 PAPER = {"reward_guidance": 0.0, "clearance": 0.0, "reward_tie": 0.0, "choose_coordinated": False,
-         "choose_clear": False, "prior_weight": 0.5, "policy_weight": 0.5, "mcmc_steps": 4}  # fmt: skip
+         "choose_clear": False, "prior_weight": 0.5, "policy_weight": 0.5, "mcmc_steps": 4,
+         "prior_min_t": 0}  # fmt: skip
 # Paper Sec. V-D, Table III: each baseline is BMM with one piece swapped; then our levers, one removed at a time.
 METHODS: dict[str, dict[str, Any]] = {
     "posthoc": {"search": "posthoc"},  # rank prior samples (same network budget), no mutation, no composition

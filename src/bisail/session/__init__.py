@@ -3,7 +3,7 @@ reflect; accept, undo, history), the safety gate every motion passes before it i
 export of an accepted motion as a timed joint trajectory."""
 
 from bisail.session.export import write_trajectory
-from bisail.session.loop import Round, RoundOutcome, Session, unadapted_motion
+from bisail.session.loop import Round, RoundOutcome, Session, task_config, unadapted_motion
 from bisail.session.safety import (
     CHECKS,
     JointTrajectory,
@@ -29,6 +29,7 @@ __all__ = [
     "Verdict",
     "Violation",
     "select",
+    "task_config",
     "unadapted_motion",
     "write_trajectory",
 ]

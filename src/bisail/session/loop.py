@@ -31,7 +31,7 @@ from bisail.core.motion import HORIZON, MOTION_DIM, decode_from_start
 from bisail.core.scene import Scene
 from bisail.diffusion.policy import PolicyMixture, TaskPolicy
 from bisail.diffusion.prior import MotionPrior
-from bisail.modulation import Adaptation, ModulationConfig, adapt, coordination_error
+from bisail.modulation import Adaptation, ModulationConfig, adapt, coordination_error, method_config
 from bisail.reasoning.backends import LLMBackend
 from bisail.reasoning.esa_cot import reason
 from bisail.reasoning.objective import Objective
@@ -122,6 +122,12 @@ class Round:
         return entry
 
 
+def task_config(task: KitchenTask, changes: dict[str, Any] | None = None, method: str = "bmm") -> ModulationConfig:
+    """The modulation config a session on ``task`` runs: the defaults, then the task's own
+    (``KitchenTask.modulation``), then ``changes`` (a user's ``--set``), then ``method``'s preset."""
+    return method_config(method, ModulationConfig().with_(**task.modulation).with_(**(changes or {})))
+
+
 def unadapted_motion(
     task: KitchenTask, scene: Scene, policy: TaskPolicy | PolicyMixture | None, seed: int
 ) -> torch.Tensor:
@@ -158,7 +164,7 @@ class Session:
         image_png: bytes | None = None,
     ) -> None:
         self.task, self.scene, self.backend, self.prior, self.policy = task, scene, backend, prior, policy
-        self.config = (config or ModulationConfig()).validate()
+        self.config = (config or task_config(task)).validate()
         self.gate = gate or SafetyGate()
         self.seed, self.fallback, self.image_png = seed, fallback, image_png
         self.variation = task.variation(scene.meta.variation)

@@ -114,6 +114,9 @@ class KitchenTask(ABC):
     layout_offsets: ClassVar[dict[str, tuple[float, float]]] = {}
     # Layout changes by embodiment (a deeper shelf, another grasp), under the variation's own changes
     layout_changes: ClassVar[dict[str, dict[str, Any]]] = {}
+    # The task's own ModulationConfig defaults (field: value), measured on its Table III row; a user's
+    # ``--set`` and a method's preset go on top (``session.task_config``)
+    modulation: ClassVar[dict[str, Any]] = {}
 
     def __init__(self, embodiment: str = "aloha") -> None:
         self.embodiment = embodiment

@@ -40,6 +40,11 @@ class VegetableCutting(KitchenTask):
     observation_keypoints: ClassVar[tuple[str, ...]] = ("carrot.center",)
     layout_offsets: ClassVar[dict[str, tuple[float, float]]] = {"dual_panda": (0.2, 0.0)}
     layout_changes: ClassVar[dict[str, dict[str, Any]]] = {"dual_panda": {"holder_tilt": 45.0}}
+    # A cut must end within 6 mm of the board (3 mm of slack either side of the skill's). The prior, trained
+    # on free-space motions, blurs a cut by more at the fine levels, and the reward's gradient drags the
+    # edge into the board (README, Session 38): the policy alone denoises below t = 20, and the reward
+    # selects among what the two experts propose, as in the paper.
+    modulation: ClassVar[dict[str, Any]] = {"prior_min_t": 20, "reward_guidance": 0.0}
 
     def layout(self, rng: np.random.Generator, changes: dict[str, Any]) -> Layout:
         length, height = changes.get("carrot_half_length", 0.09), changes.get("carrot_half_height", 0.02)
