@@ -146,7 +146,8 @@ class Session:
     a ``TaskPolicy`` or None (then the prior and the coordination energy alone, from the scripted
     skill). ``seed`` seeds the unadapted motion and, plus the round's index, each round's sampler.
     ``original`` overrides the unadapted motion ``(1, 16, 20)``. ``image_png`` is what an LLM backend is
-    shown of the scene (default: the simulator's rendering, made once on the first round)."""
+    shown of the scene (default: the simulator's rendering, made once on the first round). ``config``
+    defaults to the task's own (``task_config``)."""
 
     def __init__(
         self,
