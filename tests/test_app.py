@@ -236,3 +236,12 @@ def test_cli_app_refuses_a_prior_of_another_robot_before_serving(capsys):
     assert exit_.value.code == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert err == ["bisail: error: models/aloha-prior: a motion prior for 'aloha', not 'dual_panda'"]
+
+
+def test_app_settings_refuse_a_whole_config_and_changes_at_once():
+    from bisail.app.server import App
+    from bisail.core.errors import ConfigError
+
+    # changes are applied on each task's own config; with a whole config given they would be lost unsaid
+    with pytest.raises(ConfigError, match="not both"):
+        App(AppSettings(task="bowl_shelve", port=_free_port(), config=SMALL, changes={"mu": 3}))

@@ -339,14 +339,15 @@ def test_broad_cutting_plans_cut_where_they_say_within_the_cuttable_part():
     for seed in range(3):
         scene = task.scene(seed)
         hand_y = scene.keypoints["hand.left"][1]
-        lo, hi = scene.regions["carrot.cuttable"][:, 1] - hand_y
+        lo = scene.regions["carrot.cuttable"][0, 1] - hand_y
         plans = [task.broad_plan(scene, rng) for _ in range(6)]
         ex = task.execute(torch.cat([task.demo(scene, rng, noise=0.0, plan=p) for p in plans]), scene)
         edge = ex.point("knife.edge")
         for b, (plan, ok) in enumerate(zip(plans, task.success(ex, scene).ok, strict=True)):
             a, c = plan["cuts"]
             # no nearer the hand than the skill's first cut, 8 cm (CUTS); slices up to the part's length
-            assert lo < c < a <= -0.08 and 0.015 <= a - c <= hi - lo and abs(plan["x"]) <= 0.013
+            # a slice no longer than where cuts may go: from 2 mm inside the tip's limit to the first cut's 8 cm
+            assert lo < c < a <= -0.08 and 0.015 <= a - c <= -0.082 - lo and abs(plan["x"]) <= 0.013
             oks.append(ok)
             gaps.append(a - c)
             if ok:  # the edge's deepest points over each cut are where the plan put them
@@ -355,6 +356,10 @@ def test_broad_cutting_plans_cut_where_they_say_within_the_cuttable_part():
                     assert near.any() and edge[b, near, 2].min() < 0.016
     assert np.mean(oks) >= 0.7  # the demo set keeps the successes
     assert min(gaps) < 0.03 and max(gaps) > 0.045  # thin slices and thick ones
+    # a carrot of 12 cm has 1.1 cm between its tip's limit and the first cut's (by hand: 2 x 6 cm - 12.2 cm + 1.5)
+    short = task.scene(0, shapes={"carrot_half_length": 0.06})
+    with pytest.raises(TaskError, match="no room for two slices"):
+        task.broad_plan(short, rng)
 
 
 def test_broad_wiping_plans_wipe_the_extent_or_the_half_they_say():
@@ -464,7 +469,10 @@ def test_shaped_demo_scenes_hold_the_object_they_draw(name):
         assert np.isclose(scene.start.pos[0, 1] - obj.pos[1], reach, atol=1e-9)
         nominal = shaped_scene(task, seed, 0.0)
         assert np.array_equal(nominal.start.pos, task.scene(seed).start.pos)
-    assert np.ptp(sizes) > 0.01  # the sizes vary
+    # the sizes vary over a third of each task's drawn range at least (plates 6-22 cm, pans 6-16 and 6.5-15 cm,
+    # carrots 1.4-4 cm half thick)
+    spread = {"plate_wiping": 0.16, "stir_fry": 0.10, "steak_flip": 0.085, "vegetable_cutting": 0.026}[name]
+    assert np.ptp(sizes) > spread / 3
     # the scenes a share of 0.5 leaves nominal (seeds 0, 2 and 4 of 0-5 by its own generator; 1 and 3 are
     # reshaped) give the very demos they give without it
     plain, half = generate_demos(task, 4, 2), generate_demos(task, 4, 2, shapes=0.5)

@@ -57,6 +57,8 @@ class App:
     def __init__(self, settings: AppSettings, backend: LLMBackend | None = None, verbose: bool = False) -> None:
         get_task(settings.task).variation(settings.variation)  # a bad name fails here, before any port opens
         self.settings, self.backend = settings, backend
+        if settings.config is not None and settings.changes:
+            raise ConfigError("app settings: give a whole config or changes on the tasks' own, not both")
         self.config = settings.config.validate() if settings.config is not None else None
         ModulationConfig().with_(**settings.changes)  # bad changes fail here, before any port opens
         if settings.robot not in ROBOTS:

@@ -175,13 +175,15 @@ def run_bench(
 
 def combine_tasks(results: dict[str, dict[str, Any]], trials: int, config: dict[str, Any]) -> dict[str, Any]:
     """Several tasks' ``run_bench`` results as one: every row as ``TASK/METHOD`` and, per method, the
-    mean of each figure over the tasks as ``all/METHOD`` (each task weighs the same)."""
+    mean of each figure over the tasks as ``all/METHOD`` (each task weighs the same). ``config`` is the
+    run's global one; ``configs`` holds what each task ran with (its own defaults under ``--set``)."""
     rows = {f"{task}/{m}": row for task, r in results.items() for m, row in r["rows"].items()}
     methods = list(next(iter(results.values()))["rows"])
     for m in methods:
         keys = results[next(iter(results))]["rows"][m]
         rows[f"all/{m}"] = {k: float(np.mean([r["rows"][m][k] for r in results.values()])) for k in keys}
-    return {"rows": rows, "tasks": list(results), "trials": trials, "config": config}
+    configs = {task: r["config"] for task, r in results.items() if "config" in r}
+    return {"rows": rows, "tasks": list(results), "trials": trials, "config": config, "configs": configs}
 
 
 # -- the diagnosis: where a method's adaptations are lost ---------------------------------------------

@@ -33,7 +33,7 @@ HANDLE_HALF = (0.012, 0.06, 0.008)
 BLADE_HALF = (0.045, 0.04, 0.003)
 STICK_HALF = (0.006, 0.07, 0.005)
 STEAK_HALF = (0.035, 0.04, 0.009)
-LANDING = 0.03  # m along x beyond the blade's start where the nominal flip lands the steak (measured)
+LANDING = 0.03  # m along x beyond the pan's centre where the nominal flip lands the steak (measured)
 SIDES = {"left": (1, 1.0), "right": (1, -1.0), "near": (0, -1.0), "far": (0, 1.0)}
 
 STEAK_FLIPPED = Flipped(object="steak")
@@ -129,8 +129,9 @@ class SteakFlip(KitchenTask):
     def broad_plan(self, scene: Scene, rng: np.random.Generator) -> dict[str, Any]:
         """A flip that lands the steak anywhere in the pan: the landing point drawn uniformly in a disc
         3.5 cm inside the rim (success asks 2 cm), the blade shifted to it (the nominal flip lands the
-        steak about ``LANDING`` beyond the blade's start, measured: 2.6 to 3.3 cm along x, within 1.5
-        cm along y), lifted 2 to 12 cm before the roll and 0 to 6 cm after it."""
+        steak about ``LANDING`` beyond the pan's centre, measured: 2.6 to 3.3 cm along x; the 1.2 to 1.5
+        cm it lands off along y are not corrected, the disc's 1.5 cm of extra margin holds them), lifted
+        2 to 12 cm before the roll and 0 to 6 cm after it."""
         r = np.sqrt(rng.random()) * max(0.0, scene.meta.size("radius") - 0.035)
         angle = rng.uniform(0.0, 2 * np.pi)
         dx, dy = r * np.cos(angle) - LANDING, r * np.sin(angle)
@@ -138,8 +139,9 @@ class SteakFlip(KitchenTask):
                 "away": float(rng.uniform(0.0, 0.06))}  # fmt: skip
 
     def shape_changes(self, rng: np.random.Generator) -> dict[str, Any]:
-        """Any pan a hand can hold by its handle and any steak that fits it: pans of radius 6.5 to 15
-        cm, steaks 5 to 11 cm across and 1 to 3.6 cm thick."""
+        """Any pan a hand can hold by its handle and a steak drawn apart from it: pans of radius 6.5 to
+        15 cm, steaks 5 to 11 cm long along x (8 cm wide, as the nominal one) and 1 to 3.6 cm thick. A long
+        steak in a small pan is drawn too (a harder flip, not a scene the task refuses)."""
         return {"pan_radius": float(rng.uniform(0.065, 0.15)), "steak_half_length": float(rng.uniform(0.025, 0.055)),
                 "steak_half_height": float(rng.uniform(0.005, 0.018))}  # fmt: skip
 

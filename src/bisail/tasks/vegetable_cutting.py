@@ -14,6 +14,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
+from bisail.core.errors import TaskError
 from bisail.tasks.base import Keyframe, KitchenTask, Layout, TaskKind
 from bisail.tasks.carry import object_in_hand
 from bisail.tasks.execution import Execution
@@ -122,6 +123,9 @@ class VegetableCutting(KitchenTask):
         hand_y = scene.keypoints["hand.left"][1]
         lo, hi = scene.regions["carrot.cuttable"][:, 1] - hand_y + [0.002, -0.002]
         hi = min(hi, CUTS[0])
+        if hi - lo < TWO_CUTS.spacing[0]:
+            raise TaskError(f"vegetable_cutting: a carrot of {scene.meta.size('half_length') * 200:.1f} cm has no room "
+                            "for two slices 1.5 cm apart where a cut may go")  # fmt: skip
         gap = float(np.exp(rng.uniform(np.log(0.015), np.log(max(0.015, hi - lo)))))
         a = float(rng.uniform(min(lo + gap, hi), hi))
         return {"cuts": [a, a - gap], "x": float(rng.uniform(-0.013, 0.013))}
