@@ -353,6 +353,23 @@ def test_the_adapt_command_reports_and_writes_its_files(tmp_path, capsys):
     assert_one_line_error(mu, "mu must be in")
 
 
+def test_the_adapt_command_runs_on_the_tasks_own_modulation_defaults_under_a_users_set(tmp_path, capsys):
+    import json
+
+    from bisail.tasks.vegetable_cutting import VegetableCutting
+    from clitools import run_main
+
+    out = tmp_path / "cut"
+    proc = run_main(capsys, "adapt", "--task", "vegetable_cutting", "--variation", "jar_beside", "--no-video",
+                    "--set", "population=8", "--set", "iterations=1", "--out", str(out))  # fmt: skip
+    assert proc.returncode == 0, proc.stderr
+    config = json.loads((out / "report.json").read_text())["config"]
+    # the task's own (the prior at coarse levels only, the reward only selecting), the user's on top
+    assert {k: config[k] for k in VegetableCutting.modulation} == VegetableCutting.modulation
+    assert config["population"] == 8 and config["iterations"] == 1
+    assert ModulationConfig().prior_min_t != VegetableCutting.modulation["prior_min_t"]  # not the global default
+
+
 def test_execution_refuses_a_motion_with_degenerate_rotations(bowl):
     task, scene, _, _ = bowl
     motion = torch.zeros(1, 16, 20)
@@ -373,10 +390,12 @@ def test_the_diagnosis_accounts_for_the_chosen_motion_and_tasks_combine_by_their
     # the chosen motion's verdict is Table III's for the same unit
     table = run_bench(setup, tmp_path / "t3")["rows"]["bmm"]
     assert (table["IA"], table["TA"], table["CS"]) == (row["IA"], row["TA"], row["CS"])
-    a = {"rows": {"bmm": {"ALL": 10.0, "IA": 50.0}}}
-    b = {"rows": {"bmm": {"ALL": 30.0, "IA": 70.0}}}
+    a = {"rows": {"bmm": {"ALL": 10.0, "IA": 50.0}}, "config": {"prior_min_t": 20}}
+    b = {"rows": {"bmm": {"ALL": 30.0, "IA": 70.0}}, "config": {"prior_min_t": 0}}
     both = combine_tasks({"x": a, "y": b}, 3, {})
     assert both["rows"]["all/bmm"] == {"ALL": 20.0, "IA": 60.0} and both["rows"]["y/bmm"]["IA"] == 70.0
+    # each task's own config is kept beside the run's (a task's modulation defaults differ)
+    assert both["configs"] == {"x": {"prior_min_t": 20}, "y": {"prior_min_t": 0}}
 
 
 def test_the_near_best_window_is_a_share_of_the_valid_spread_and_the_likeliest_in_it_is_returned():
@@ -558,6 +577,52 @@ def test_a_uni_category_holds_the_other_arm_on_the_original_exactly_and_only_the
     assert soft.residual > 1e-6  # the energy alone leaves some drift (the moved arm is free in both)
     sym = objective_reward(Objective.parse({"coordination": "sym", "terms": terms}), scene)
     assert adapt(prior, None, sym, scene, config=config, original=original, seed=3).residual > 1e-6  # not projected
+
+
+def _jittered_holder(task, scene, dz: float, angle: float) -> torch.Tensor:
+    """The scripted BowlShelve motion with its left arm replaced by a holder that stands still but for
+    ``dz`` m down at the last step and ``angle`` rad about x at step 7 (pinocchio's exp: the rot6d is its
+    first two columns, by hand)."""
+    motion = task.demo(scene, np.random.default_rng(0), noise=0.0).clone()
+    motion[..., 0:9] = torch.tensor([0.0, 0, 0, 1, 0, 0, 0, 1, 0])
+    motion[0, -1, 2] = -dz
+    rot = pin.exp3(np.array([angle, 0.0, 0.0]))
+    motion[0, 7, 3:9] = torch.tensor(np.concatenate([rot[:, 0], rot[:, 1]]), dtype=torch.float32)
+    return motion
+
+
+def test_a_holding_arm_is_held_at_its_start_and_a_moving_one_on_its_motion(bowl):
+    """``held_still``: a left arm that jitters 4 mm and 0.02 rad about its start (within the coordination
+    tolerance, 1 cm and 0.05 rad) comes back exactly at the start, its gripper and the right arm as they
+    were; 2 cm or 0.1 rad away it is an arm that moves, and is left as it is."""
+    from bisail.modulation.search import held_still
+
+    task, scene, _, _ = bowl
+    jitter = _jittered_holder(task, scene, 0.004, 0.02)
+    still = held_still(jitter, 0, 0.01, 0.05)
+    assert torch.equal(still[..., 0:9], torch.tensor([0.0, 0, 0, 1, 0, 0, 0, 1, 0]).expand(1, 16, 9))
+    assert torch.equal(still[..., 9:], jitter[..., 9:])  # the left gripper and the whole right arm
+    for moving in (_jittered_holder(task, scene, 0.02, 0.0), _jittered_holder(task, scene, 0.0, 0.1)):
+        assert torch.equal(held_still(moving, 0, 0.01, 0.05), moving)
+    # the right arm of the scripted motion carries the bowl: it moves, so a uni_l adaptation keeps it
+    assert torch.equal(held_still(jitter, 1, 0.01, 0.05), jitter)
+
+
+def test_a_uni_adaptation_keeps_a_holding_arm_at_its_start_unless_told_to_keep_its_jitter(bowl):
+    from bisail.tasks.execution import decode_from_start
+
+    task, scene, prior, _ = bowl
+    terms = [{"kind": "reach", "point": "right", "target": "shelf.lower.center", "tolerance": 0.01}]
+    reward = objective_reward(Objective.parse({"coordination": "uni_r", "terms": terms}), scene)
+    jitter = _jittered_holder(task, scene, 0.004, 0.02)
+    config = ModulationConfig(population=8, iterations=2)
+    held = adapt(prior, None, reward, scene, config=config, original=jitter, seed=3)
+    sampled = adapt(prior, None, reward, scene, config=method_config("hold_sampled", config), original=jitter, seed=3)
+    assert torch.equal(held.original, jitter)  # the motion it was given is reported as given
+    start = torch.as_tensor(scene.start.pos[0], dtype=torch.float32)
+    for motion, left in ((held.candidates, start), (sampled.candidates, start - torch.tensor([0.0, 0.0, 0.004]))):
+        got = decode_from_start(motion, scene.start).pos[:, -1, 0]  # the left hand at the last step
+        torch.testing.assert_close(got, left.expand_as(got), atol=1e-5, rtol=0)
 
 
 def test_the_ddim_advance_clips_x0_hat_at_the_samplers_bounds_not_the_schedules():

@@ -89,6 +89,9 @@ class ModulationConfig:
     # uni_l / uni_r with hold_other: besides its energy, every population's other arm is set to the original's
     # channels (a projection on that constraint; each arm decodes from its own channels), so no drift remains
     hold_exact: bool = True
+    # uni_l / uni_r with hold_other: an other arm whose original never leaves its start by more than the
+    # coordination tolerance (a holding arm) is held exactly at its start, not on the policy's jitter about it
+    hold_still: bool = True
     cem_elites: float = 0.25  # CEM: share of the population refitted
     mppi_sigma: float = 0.1  # MPPI / CEM floor: std of the Gaussian mutations (normalised units)
 
@@ -131,6 +134,7 @@ class ModulationConfig:
             (isinstance(self.choose_coordinated, bool), "choose_coordinated must be true or false"),
             (isinstance(self.choose_clear, bool), "choose_clear must be true or false"),
             (isinstance(self.hold_exact, bool), "hold_exact must be true or false"),
+            (isinstance(self.hold_still, bool), "hold_still must be true or false"),
             (
                 min(self.coordination_pos_tol, self.coordination_rot_tol, self.coverage_softness) >= 0,
                 "coordination_pos_tol, coordination_rot_tol and coverage_softness must be >= 0",
@@ -167,7 +171,7 @@ class ModulationConfig:
 # The paper's BMM: the reward only selects, the first population is the prior's, equal expert weights.
 PAPER = {"reward_guidance": 0.0, "clearance": 0.0, "reward_tie": 0.0, "choose_coordinated": False,
          "choose_clear": False, "prior_weight": 0.5, "policy_weight": 0.5, "mcmc_steps": 4,
-         "prior_min_t": 0}  # fmt: skip
+         "prior_min_t": 0, "hold_still": False}  # fmt: skip
 # Paper Sec. V-D, Table III: each baseline is BMM with one piece swapped; then our levers, one removed at a time.
 METHODS: dict[str, dict[str, Any]] = {
     "posthoc": {"search": "posthoc"},  # rank prior samples (same network budget), no mutation, no composition
@@ -194,6 +198,7 @@ METHODS: dict[str, dict[str, Any]] = {
     "soft_coverage": {"coverage_softness": 0.01},  # coverage terms with a soft share's gradient
     "even_weights": {"prior_weight": 0.5, "policy_weight": 0.5},
     "hold_soft": {"hold_exact": False},  # uni: the other arm held by the energy alone, as before
+    "hold_sampled": {"hold_still": False},  # uni: a holding arm kept on its sampled jitter, not at its start
     "j4": {"mcmc_steps": 4},  # the paper's J = 4 moves per level
     "prior_coarse": {"prior_min_t": 20},  # the prior at the coarse levels only (t >= 20), the policy alone below
     "bmm": {},
@@ -223,6 +228,7 @@ METHOD_TITLES = {
     "soft_coverage": "BMM (soft coverage gradient)",
     "even_weights": "BMM (w_phi = w_theta = 0.5)",
     "hold_soft": "BMM (uni: other arm by the energy alone)",
+    "hold_sampled": "BMM (uni: a holding arm on its sampled jitter)",
     "j4": "BMM (J = 4 moves per level)",
     "prior_coarse": "BMM (prior at t >= 20 only)",
     "bmm": "BMM (ours)",

@@ -9,7 +9,8 @@ motion. The same residual on an *executed* trajectory gives the benchmark's coor
 - ``asym_l`` / ``asym_r``: the non-dominant arm (right / left), seen from the dominant one, stays on
   the original motion's relative trajectory (time-indexed), measured in the dominant arm's frame.
 - ``uni_l`` / ``uni_r``: the paper adds none; with ``hold_other`` (our default) the arm that is not
-  adapted stays on its original motion.
+  adapted stays on its original motion (modulation's ``hold_still``: a holding arm, one that never leaves
+  its start by more than the coordination tolerance, at its start).
 - ``uncoord_bi``: none.
 """
 

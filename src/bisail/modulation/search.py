@@ -39,6 +39,7 @@ from bisail.core.motion import (
     position_bound,
     valid_rotations,
 )
+from bisail.core.rotations import rot6d_to_matrix
 from bisail.core.scene import Scene, StartState
 from bisail.diffusion.prior import MotionPrior
 from bisail.diffusion.schedule import NoiseSchedule
@@ -160,13 +161,17 @@ class Modulator:
         if original is None:
             original = self._policy_motion() if policy is not None else stand_still(start)
         self.original = original
+        self.category = check_category(reward.coordination)
+        reference = original  # what the energies, the hold and the anchor keep: the original, a holding arm still
+        if config.hold_other and config.hold_still and self.category in ("uni_l", "uni_r"):
+            arm = 1 if self.category == "uni_l" else 0
+            reference = held_still(original, arm, config.coordination_pos_tol, config.coordination_rot_tol)
         self.clearance = Clearance(scene) if config.clearance > 0 else None
         # the choice's check (``choose_clear``): the held objects' whole surface, at most 3 cm between points
         self.clear_check = Clearance(scene, dense=True) if config.choose_clear else None
         self._clearance_held: tuple[int, int, torch.Tensor] | None = None  # (timestep, calls, gradient)
-        self.original_x = prior.normalizer.transform(original)
+        self.original_x = prior.normalizer.transform(reference)
         self.original_poses = self.decode(self.original_x)
-        self.category = check_category(reward.coordination)
         # Residual translations in the normaliser's units (its half-span of positions), so that
         # translation and rotation are equally stiff in the space the sampler moves in.
         span = prior.normalizer.high - prior.normalizer.low
@@ -406,6 +411,23 @@ class Modulator:
             return coordination_energy(
                 self.category, self.decode(x), self.original_poses, self.config.hold_other, self.length
             )
+
+
+def held_still(original: torch.Tensor, arm: int, pos_tol: float, rot_tol: float) -> torch.Tensor:
+    """``original (1, N, D)`` with arm ``arm`` (0 left, 1 right) exactly at its start pose at every step
+    (its gripper as it was) where it never leaves its start by more than ``pos_tol`` m and ``rot_tol``
+    rad: a holding arm, whose sampled motion is the policy's jitter about standing still (millimetres
+    at single steps). Within the coordination tolerance the two are the same motion to the category;
+    the still one is the one the task asked for. Else ``original`` as it is."""
+    channels = original[..., arm * ARM_DIM : (arm + 1) * ARM_DIM]
+    moved = channels[..., :3].norm(dim=-1).amax()
+    rot = rot6d_to_matrix(channels[..., 3:9])
+    angle = torch.arccos(((rot.diagonal(dim1=-2, dim2=-1).sum(-1) - 1) / 2).clamp(-1.0, 1.0)).amax()
+    if moved > pos_tol or angle > rot_tol:
+        return original
+    still = original.clone()
+    still[..., arm * ARM_DIM : arm * ARM_DIM + 9] = torch.tensor([0.0, 0, 0, 1, 0, 0, 0, 1, 0]).to(original)
+    return still
 
 
 # -- the searches -------------------------------------------------------------------------------------
