@@ -361,11 +361,14 @@ def test_the_adapt_command_runs_on_the_tasks_own_modulation_defaults_under_a_use
 
     out = tmp_path / "cut"
     proc = run_main(capsys, "adapt", "--task", "vegetable_cutting", "--variation", "jar_beside", "--no-video",
-                    "--set", "population=8", "--set", "iterations=1", "--out", str(out))  # fmt: skip
+                    "--set", "population=8", "--set", "iterations=1", "--set", "reward_guidance=0.2",
+                    "--out", str(out))  # fmt: skip
     assert proc.returncode == 0, proc.stderr
     config = json.loads((out / "report.json").read_text())["config"]
-    # the task's own (the prior at coarse levels only, the reward only selecting), the user's on top
-    assert {k: config[k] for k in VegetableCutting.modulation} == VegetableCutting.modulation
+    # the task's own (the prior at coarse levels only, the reward only selecting), the user's on top: a --set
+    # of one of the task's own keys wins
+    assert config["prior_min_t"] == VegetableCutting.modulation["prior_min_t"]
+    assert config["reward_guidance"] == 0.2 != VegetableCutting.modulation["reward_guidance"]
     assert config["population"] == 8 and config["iterations"] == 1
     assert ModulationConfig().prior_min_t != VegetableCutting.modulation["prior_min_t"]  # not the global default
 
@@ -592,9 +595,10 @@ def _jittered_holder(task, scene, dz: float, angle: float) -> torch.Tensor:
 
 
 def test_a_holding_arm_is_held_at_its_start_and_a_moving_one_on_its_motion(bowl):
-    """``held_still``: a left arm that jitters 4 mm and 0.02 rad about its start (within the coordination
-    tolerance, 1 cm and 0.05 rad) comes back exactly at the start, its gripper and the right arm as they
-    were; 2 cm or 0.1 rad away it is an arm that moves, and is left as it is."""
+    """``held_still``: a left arm that jitters 4 mm and 0.02 rad, or 0.04 rad, about its start (within
+    the coordination tolerance, 1 cm and 0.05 rad) comes back exactly at the start, its gripper and the
+    right arm as they were; 2 cm or 0.06 rad away it is an arm that moves, and is left as it is; each
+    row of a batch on its own."""
     from bisail.modulation.search import held_still
 
     task, scene, _, _ = bowl
@@ -602,8 +606,12 @@ def test_a_holding_arm_is_held_at_its_start_and_a_moving_one_on_its_motion(bowl)
     still = held_still(jitter, 0, 0.01, 0.05)
     assert torch.equal(still[..., 0:9], torch.tensor([0.0, 0, 0, 1, 0, 0, 0, 1, 0]).expand(1, 16, 9))
     assert torch.equal(still[..., 9:], jitter[..., 9:])  # the left gripper and the whole right arm
-    for moving in (_jittered_holder(task, scene, 0.02, 0.0), _jittered_holder(task, scene, 0.0, 0.1)):
+    near = _jittered_holder(task, scene, 0.0, 0.04)
+    assert torch.equal(held_still(near, 0, 0.01, 0.05)[..., 0:9], still[..., 0:9])
+    for moving in (_jittered_holder(task, scene, 0.02, 0.0), _jittered_holder(task, scene, 0.0, 0.06)):
         assert torch.equal(held_still(moving, 0, 0.01, 0.05), moving)
+    both = held_still(torch.cat([jitter, moving]), 0, 0.01, 0.05)
+    assert torch.equal(both[:1], still) and torch.equal(both[1:], moving)
     # the right arm of the scripted motion carries the bowl: it moves, so a uni_l adaptation keeps it
     assert torch.equal(held_still(jitter, 1, 0.01, 0.05), jitter)
 

@@ -87,10 +87,12 @@ class ModulationConfig:
     first_moves: int = 1  # Langevin moves per level of that first, full chain (1: one guided DDIM step per level)
     hold_other: bool = True  # uni_l / uni_r: keep the other arm on its original motion (ours; not the paper's)
     # uni_l / uni_r with hold_other: besides its energy, every population's other arm is set to the original's
-    # channels (a projection on that constraint; each arm decodes from its own channels), so no drift remains
+    # channels (the reference's: see hold_still; a projection on that constraint; each arm decodes from its own
+    # channels), so no drift remains
     hold_exact: bool = True
-    # uni_l / uni_r with hold_other: an other arm whose original never leaves its start by more than the
-    # coordination tolerance (a holding arm) is held exactly at its start, not on the policy's jitter about it
+    # uni_l / uni_r with hold_other and hold_exact: an other arm whose original never leaves its start by more
+    # than the coordination tolerance (coordination_pos_tol / _rot_tol; a holding arm) is held exactly at its
+    # start, not on the policy's jitter about it
     hold_still: bool = True
     cem_elites: float = 0.25  # CEM: share of the population refitted
     mppi_sigma: float = 0.1  # MPPI / CEM floor: std of the Gaussian mutations (normalised units)
@@ -172,6 +174,8 @@ class ModulationConfig:
 PAPER = {"reward_guidance": 0.0, "clearance": 0.0, "reward_tie": 0.0, "choose_coordinated": False,
          "choose_clear": False, "prior_weight": 0.5, "policy_weight": 0.5, "mcmc_steps": 4,
          "prior_min_t": 0, "hold_still": False}  # fmt: skip
+# (hold_other / hold_exact stay on in the paper row, as it was measured before; hold_still, session 39's,
+# is off so that the row stays what it was)
 # Paper Sec. V-D, Table III: each baseline is BMM with one piece swapped; then our levers, one removed at a time.
 METHODS: dict[str, dict[str, Any]] = {
     "posthoc": {"search": "posthoc"},  # rank prior samples (same network budget), no mutation, no composition

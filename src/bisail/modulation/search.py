@@ -162,8 +162,11 @@ class Modulator:
             original = self._policy_motion() if policy is not None else stand_still(start)
         self.original = original
         self.category = check_category(reward.coordination)
-        reference = original  # what the energies, the hold and the anchor keep: the original, a holding arm still
-        if config.hold_other and config.hold_still and self.category in ("uni_l", "uni_r"):
+        # the reference: the original, except a uni category's holding arm exactly still (``hold_still``, with
+        # ``hold_exact``); everything that reads "the original" below reads it (energies, hold, coordinated, the
+        # residual, offset terms, the anchor, an "original" first population); ``Adaptation.original`` is as given
+        reference = original
+        if config.hold_other and config.hold_exact and config.hold_still and self.category in ("uni_l", "uni_r"):
             arm = 1 if self.category == "uni_l" else 0
             reference = held_still(original, arm, config.coordination_pos_tol, config.coordination_rot_tol)
         self.clearance = Clearance(scene) if config.clearance > 0 else None
@@ -397,8 +400,9 @@ class Modulator:
 
     def hold(self, x: torch.Tensor) -> torch.Tensor:
         """``uni_l`` / ``uni_r`` with ``hold_other`` and ``hold_exact``: the population ``x`` with the arm
-        that is not adapted set to the original motion's channels (each arm decodes from its own ten
-        channels and its start, so its poses are the original's exactly); other categories: ``x``."""
+        that is not adapted set to the reference's channels (the original's; a holding arm still: each arm
+        decodes from its own ten channels and its start, so its poses are the reference's exactly); other
+        categories: ``x``."""
         if not (self.config.hold_other and self.config.hold_exact and self.category in ("uni_l", "uni_r")):
             return x
         arm = slice(ARM_DIM, 2 * ARM_DIM) if self.category == "uni_l" else slice(0, ARM_DIM)
@@ -414,20 +418,19 @@ class Modulator:
 
 
 def held_still(original: torch.Tensor, arm: int, pos_tol: float, rot_tol: float) -> torch.Tensor:
-    """``original (1, N, D)`` with arm ``arm`` (0 left, 1 right) exactly at its start pose at every step
-    (its gripper as it was) where it never leaves its start by more than ``pos_tol`` m and ``rot_tol``
-    rad: a holding arm, whose sampled motion is the policy's jitter about standing still (millimetres
-    at single steps). Within the coordination tolerance the two are the same motion to the category;
-    the still one is the one the task asked for. Else ``original`` as it is."""
+    """``original (B, N, D)`` with arm ``arm`` (0 left, 1 right) exactly at its start pose at every step
+    (its gripper as it was) in each row where it never leaves its start by more than ``pos_tol`` m and
+    ``rot_tol`` rad: a holding arm, whose sampled motion is the policy's jitter about standing still
+    (millimetres at single steps). Within the coordination tolerance the two plans are the same motion
+    to the category; the still one is the one the task asked for. Other rows as they are."""
     channels = original[..., arm * ARM_DIM : (arm + 1) * ARM_DIM]
-    moved = channels[..., :3].norm(dim=-1).amax()
+    moved = channels[..., :3].norm(dim=-1).amax(dim=-1)
     rot = rot6d_to_matrix(channels[..., 3:9])
-    angle = torch.arccos(((rot.diagonal(dim1=-2, dim2=-1).sum(-1) - 1) / 2).clamp(-1.0, 1.0)).amax()
-    if moved > pos_tol or angle > rot_tol:
-        return original
+    angle = torch.arccos(((rot.diagonal(dim1=-2, dim2=-1).sum(-1) - 1) / 2).clamp(-1.0, 1.0)).amax(dim=-1)
+    holding = ((moved <= pos_tol) & (angle <= rot_tol))[:, None, None]  # (B, 1, 1)
     still = original.clone()
     still[..., arm * ARM_DIM : arm * ARM_DIM + 9] = torch.tensor([0.0, 0, 0, 1, 0, 0, 0, 1, 0]).to(original)
-    return still
+    return torch.where(holding, still, original)
 
 
 # -- the searches -------------------------------------------------------------------------------------
@@ -615,7 +618,8 @@ def adapt(
 
     ``policy`` (a ``TaskPolicy`` or None) is conditioned on ``observation (O,)``; ``original (1, 16,
     20)`` is the unadapted motion (default: one policy sample, or standing still without a policy)
-    that offset terms and the asym / uni energies refer to. See the module docstring.
+    that offset terms and the asym / uni energies refer to (a uni category's holding arm at its start
+    exactly: ``ModulationConfig.hold_still``). See the module docstring.
     """
     config = (config or ModulationConfig()).validate()
     start = start or scene.start
