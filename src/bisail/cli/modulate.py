@@ -5,7 +5,7 @@ from __future__ import annotations
 import functools
 import json
 from pathlib import Path
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 from rich.markup import escape
@@ -25,6 +25,9 @@ from bisail.cli.common import (
 from bisail.cli.safety import DurationOpt
 from bisail.core.files import check_output
 from bisail.core.models import policy_folder, prior_folder
+
+if TYPE_CHECKING:
+    from bisail.tasks.base import KitchenTask
 
 TaskOpt = Annotated[str, typer.Option("--task", help="A task name (bisail task list); 'all' for bench modulation.")]
 PolicyOpt = Annotated[
@@ -75,7 +78,7 @@ def _changes(overrides: list[str]) -> dict[str, Any]:
     return changes
 
 
-def _config(method: str, overrides: list[str], task: Any = None):
+def _config(method: str, overrides: list[str], task: KitchenTask | None = None):
     """``method``'s config with the ``--set`` changes, on ``task``'s own defaults where one is named
     (``session.task_config``), else on the global ones (a run over several tasks: what its JSON records)."""
     from bisail.modulation import ModulationConfig, method_config

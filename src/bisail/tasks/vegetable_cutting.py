@@ -126,8 +126,8 @@ class VegetableCutting(KitchenTask):
         if hi - lo < TWO_CUTS.spacing[0]:
             raise TaskError(f"vegetable_cutting: a carrot of {scene.meta.size('half_length') * 200:.1f} cm has no room "
                             "for two slices 1.5 cm apart where a cut may go")  # fmt: skip
-        gap = float(np.exp(rng.uniform(np.log(0.015), np.log(max(0.015, hi - lo)))))
-        a = float(rng.uniform(min(lo + gap, hi), hi))
+        gap = float(np.exp(rng.uniform(np.log(0.015), np.log(hi - lo))))
+        a = float(rng.uniform(lo + gap, hi))
         return {"cuts": [a, a - gap], "x": float(rng.uniform(-0.013, 0.013))}
 
     def shape_changes(self, rng: np.random.Generator) -> dict[str, Any]:
