@@ -120,4 +120,5 @@ def load() -> tuple[dict[str, torch.Tensor], str, dict[str, dict[str, Any]], dic
         config.setdefault("position_clip", 1.0)  # positions clipped at the schedule's range, as every channel was
         config.setdefault("choose_clear", False)  # the choice not held clear of the scene, as it was recorded
         config.setdefault("hold_still", False)  # a uni category's other arm on the original as it was given
+        config.setdefault("reward_step", "fixed")  # the reward's push at lambda's size, not shortened at its optimum
     return load_file(str(GOLDEN)), meta["torch"], configs, json.loads(meta["objectives"])

@@ -496,7 +496,8 @@ def test_the_clearance_held_per_level_is_measured_once_a_level_instead_of_at_eve
     counts = {}
     for every in ("move", "level"):
         calls.clear()
-        config = ModulationConfig().with_(clearance_every=every)
+        # the whole push: the shortened one's landing comparison (reward_step polyak) scores landings besides
+        config = ModulationConfig().with_(clearance_every=every, reward_step="fixed")
         adapt(prior, policy, objective, scene, config=config, observation=task.observation(scene), seed=1)
         counts[every] = len(calls)
     # by hand: the 5 populations are scored once each (first + K = 4 rounds); the rounds denoise mu = 4, 3, 2, 1
@@ -682,3 +683,74 @@ def test_adapts_candidates_are_bounded_at_position_clip_and_may_leave_the_normal
         reach[clip] = float(prior.normalizer.transform(a.candidates)[..., 10].max())  # the right hand's x
     assert reach[1.0] <= 1.0 + 1e-5
     assert 1.0 + 1e-3 < reach[1.5] <= 1.5 + 1e-5
+
+
+class _EndHeight:
+    """A reward on the right hand's last height (a plain callable): ``-2 (|z - goal| - 5 mm)+`` two-sided
+    (a bowl set down, not pushed through the shelf) or ``-2 (z - goal - 5 mm)+`` one-sided (kept low)."""
+
+    coordination, needs_original, supremum = "uncoord_bi", False, 0.0
+
+    def __init__(self, goal: float, two_sided: bool) -> None:
+        self.goal, self.two_sided = goal, two_sided
+
+    def __call__(self, poses, original=None, softness=0.0):
+        dz = poses.pos[:, -1, 1, 2] - self.goal
+        return -2 * torch.clamp((dz.abs() if self.two_sided else dz) - 0.005, min=0)
+
+
+def test_the_last_levels_push_stops_at_a_two_sided_costs_hinge_and_keeps_going_past_a_one_sided_ones(bowl):
+    from bisail.modulation.search import Modulator, stand_still
+
+    _, scene, prior, _ = bowl
+    still = stand_still(scene.start)
+    goal = float(scene.start.pos[1][2]) - 0.03  # 3 cm below the right hand's start
+    config = ModulationConfig().with_(clearance=0.0, choose_clear=False)
+    for two_sided in (True, False):
+        mod = Modulator(prior, None, _EndHeight(goal, two_sided), scene, scene.start, config, None, still,
+                        torch.Generator().manual_seed(0))  # fmt: skip
+        x0 = mod.original_x.clone().requires_grad_(True)
+        r = mod.score(mod.decode(x0))
+        (g,) = torch.autograd.grad(r.sum(), x0)
+        left = 2 * (0.03 - 0.005)
+        reach = 3 * left / float((g * g).sum())  # the whole push goes three times as far as the hinge
+        f = mod._landing_factor(x0.detach(), g, g, r.detach(), reach, 0.0).flatten()
+        end = lambda y, mod=mod: float(mod.decode(y).pos[0, -1, 1, 2])  # noqa: E731
+        if two_sided:  # past the hinge the cost climbs again: the push stops on it, 5 mm above the goal
+            assert float(f[0]) == pytest.approx(1 / 3, rel=1e-3)
+            assert end(x0.detach() + reach * f * g) == pytest.approx(goal + 0.005, abs=2e-4)
+        else:  # anywhere past it is as good: the whole push, 4.5 cm down
+            assert float(f[0]) == 1.0
+            assert end(x0.detach() + reach * g) == pytest.approx(goal - 0.045, abs=5e-4)
+    assert ModulationConfig().reward_step == "polyak" and method_config("fixed_step").reward_step == "fixed"
+
+
+def test_the_samplers_reward_push_is_shortened_at_the_last_level_only_and_only_with_a_supremum(bowl):
+    from bisail.modulation.search import Modulator, stand_still
+
+    _, scene, prior, _ = bowl
+    still = stand_still(scene.start)
+    goal = float(scene.start.pos[1][2]) - 0.03
+    levels = prior.schedule.timesteps(ModulationConfig().sample_steps)
+
+    class NoSupremum(_EndHeight):
+        supremum = None
+
+    def push(reward, step: str, t: int) -> torch.Tensor:
+        config = ModulationConfig().with_(clearance=0.0, choose_clear=False, reward_guidance=3.0, reward_step=step)
+        mod = Modulator(prior, None, reward, scene, scene.start, config, None, still, torch.Generator().manual_seed(0))
+        ab = float(prior.schedule.alphas_cumprod[t])
+        x = math.sqrt(ab) * mod.original_x  # x0_hat is the original (a zero noise prediction): 3 cm above the goal
+        _, grad_r = mod.guidance_grads(x, torch.zeros_like(x), t, energy=False, rewarded=True)
+        assert grad_r is not None
+        return grad_r
+
+    two_sided = _EndHeight(goal, True)
+    last, before = levels[-1], levels[-2]
+    shortened, whole = push(two_sided, "polyak", last), push(two_sided, "fixed", last)
+    ratio = shortened.norm() / whole.norm()
+    assert 0 < ratio < 1  # lambda = 3 pushes past the hinge: shortened
+    torch.testing.assert_close(shortened, ratio * whole)  # the same direction, a shorter step
+    torch.testing.assert_close(push(two_sided, "polyak", before), push(two_sided, "fixed", before))  # not last
+    torch.testing.assert_close(push(NoSupremum(goal, True), "polyak", last), whole)  # no supremum: not capped
+    torch.testing.assert_close(push(_EndHeight(goal, False), "polyak", last), whole)  # one-sided: the whole push

@@ -272,3 +272,55 @@ def test_dense_object_points_cover_a_held_solids_surface_to_within_half_a_cell_o
         assert nearest.max() <= bound + 1e-9, (obj.name, nearest.max())
     old_rim = 2 * 0.08 * np.sin(np.pi / 6)  # six points on the pot's rim: 8 cm apart
     assert old_rim > 2 * bound
+
+
+def test_polyak_factor_lands_a_hinge_cost_on_its_hinge_in_any_metric():
+    from bisail.modulation.guidance import polyak_factor
+
+    # R(x) = -2 max(<a, x> - 1, 0): the gradient keeps its size, -2 a, up to the hinge <a, x> = 1
+    gen = torch.Generator().manual_seed(0)
+    a = torch.randn(1, 4, 3, generator=gen)
+    noise = torch.randn(5, 4, 3, generator=gen)
+    noise = noise - (a * noise).flatten(1).sum(1)[:, None, None] * a / (a * a).sum()  # orthogonal to a
+    level = torch.tensor([2.0, 3.0, 1.5, 4.0, 0.5])  # <a, x>: four past the hinge, the last one within it
+    x = noise + level[:, None, None] * a / (a * a).sum()
+    reward = lambda y: -2 * torch.clamp((a * y).flatten(1).sum(1) - 1, min=0)  # noqa: E731
+    grad = torch.where((a * x).flatten(1).sum(1)[:, None, None] > 1, -2 * a, torch.zeros_like(x))
+    metric = torch.tensor([[2.0, 0.5, 0.0], [0.5, 1.0, 0.0], [0.0, 0.0, 3.0]])  # any SPD metric on the channels
+    for push in (grad, grad @ metric):
+        reach = 10.0 / (grad * push).flatten(1).sum(1).clamp(min=1e-9)[:4].min()  # the whole push overshoots
+        f = polyak_factor(grad, push, reward(x), 0.0, float(reach))
+        landed = x + float(reach) * f[:, None, None] * push
+        inner = (a * landed).flatten(1).sum(1)
+        torch.testing.assert_close(inner[:4], torch.ones(4), atol=1e-5, rtol=0)  # on the hinge, not past it
+        assert (f[:4] < 1).all() and float(f[4]) == 1.0  # no push where there is none to shorten
+    # a push that falls short of the hinge is left as it is
+    short = polyak_factor(grad[:1], grad[:1], reward(x[:1]), 0.0, 1e-6)
+    assert float(short[0]) == 1.0
+    # with a supremum above the reward (a coverage term's weight), what is left to gain is measured from it
+    f0 = polyak_factor(grad[:1], grad[:1], reward(x[:1]), 0.0, 1.0)
+    f1 = polyak_factor(grad[:1], grad[:1], reward(x[:1]), 0.5, 1.0)
+    torch.testing.assert_close(f1 / f0, (0.5 - reward(x[:1])) / (0.0 - reward(x[:1])))
+
+
+def test_an_objectives_supremum_is_its_coverage_weights_and_no_motion_scores_above_it(bowl):
+    from bisail.core.motion import HORIZON, MOTION_DIM
+    from bisail.reasoning.objective import Objective
+    from bisail.reasoning.rewards import objective_reward
+    from bisail.tasks import get_task
+
+    wiping = get_task("plate_wiping")
+    scene = wiping.scene(0, "left_half")
+    objective = Objective.parse(wiping.variations["left_half"].objective)  # stay_in_region 2.0, coverage 2.0
+    reward = objective_reward(objective, scene)
+    assert reward.supremum == 2.0
+    carry = bowl.scene(0, "carry_higher")
+    assert objective_reward(Objective.parse(bowl.variations["carry_higher"].objective), carry).supremum == 0.0
+    gen = torch.Generator().manual_seed(0)
+    motions = torch.randn(64, HORIZON, MOTION_DIM, generator=gen) * 0.05
+    motions[..., 3:9] = torch.tensor([1.0, 0, 0, 0, 1, 0])
+    motions[..., 13:19] = torch.tensor([1.0, 0, 0, 0, 1, 0])
+    poses = decode_from_start(motions, scene.start)
+    assert (reward(poses) <= reward.supremum).all()
+    hand = wiping.adapted_demo(scene, "left_half")
+    assert float(reward(decode_from_start(hand, scene.start))[0]) <= reward.supremum

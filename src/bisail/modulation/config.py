@@ -21,6 +21,7 @@ Sampler = Literal["mcmc", "guidance", "prior"]
 RewardFrame = Literal["category", "free"]
 RewardSchedule = Literal["annealed", "posterior"]
 RewardMetric = Literal["smooth", "euclidean"]
+RewardStep = Literal["polyak", "fixed"]
 First = Literal["prior", "composed", "original", "mixed"]
 TieScale = Literal["absolute", "spread"]
 ClearanceEvery = Literal["move", "level"]
@@ -59,6 +60,9 @@ class ModulationConfig:
     reward_frame: RewardFrame = "category"  # projected on what the category lets the arms do, or "free"
     reward_metric: RewardMetric = "smooth"  # in the motion's acceleration metric (CHOMP), or "euclidean"
     metric_locality: float = 0.03  # the smooth metric's cost of the displacement itself
+    # "polyak": a push no longer than the one whose linear gain reaches the reward's supremum (guidance.polyak_factor;
+    # a cost's gradient keeps its size up to the hinge, so a fixed push overshoots it); "fixed": lambda's as it is
+    reward_step: RewardStep = "polyak"
     clearance: float = 1.0  # weight of the scene penetration (m) taken off the reward, in search and guidance
     # coverage terms are step functions; > 0: their gradient in the sampler is a soft share's, cells within about
     # this many metres of the path's reach counting in part (rewards.coverage_share; the value stays the exact
@@ -144,6 +148,7 @@ class ModulationConfig:
             (self.reward_frame in FRAMES, f"unknown reward_frame {self.reward_frame!r}"),
             (self.reward_metric in METRICS, f"unknown reward_metric {self.reward_metric!r}"),
             (self.reward_schedule in SCHEDULES, f"unknown reward_schedule {self.reward_schedule!r}"),
+            (self.reward_step in get_args(RewardStep), f"unknown reward_step {self.reward_step!r}"),
             (0 < self.cem_elites <= 1 and self.mppi_sigma > 0, "cem_elites must be in (0, 1], mppi_sigma > 0"),
             (self.search in ("diffusion", "cem", "mppi", "posthoc"), f"unknown search {self.search!r}"),
             (self.sampler in ("mcmc", "guidance", "prior"), f"unknown sampler {self.sampler!r}"),
@@ -189,6 +194,7 @@ METHODS: dict[str, dict[str, Any]] = {
     "paper": PAPER,  # the paper's black-box reward (selection only), as this project shipped it before
     "free_gradient": {"reward_frame": "free"},  # the reward's raw gradient, not projected on the category
     "euclidean_gradient": {"reward_metric": "euclidean"},  # the gradient step by step, not spread over the motion
+    "fixed_step": {"reward_step": "fixed"},  # the reward's push at lambda's size, past its optimum or not
     "no_clearance": {"clearance": 0.0},
     "clearance_per_level": {"clearance_every": "level"},  # the clearance's gradient once per level
     "anchor": {"anchor": 0.05},  # keep what the Objective does not ask for near the policy's motion
@@ -219,6 +225,7 @@ METHOD_TITLES = {
     "paper": "BMM (paper: reward selects only)",
     "free_gradient": "BMM (raw reward gradient)",
     "euclidean_gradient": "BMM (per-step reward gradient)",
+    "fixed_step": "BMM (reward push not capped at its optimum)",
     "no_clearance": "BMM (w/o scene clearance)",
     "clearance_per_level": "BMM (clearance once per level)",
     "anchor": "BMM (w/ anchor 0.05)",

@@ -49,6 +49,20 @@ def reward_weight(reward_guidance: float, sigma2: float, schedule: str = "anneal
     return reward_guidance / sigma2 if schedule == "annealed" else reward_guidance
 
 
+def polyak_factor(
+    grad: torch.Tensor, push: torch.Tensor, reward: torch.Tensor, supremum: float, reach: float
+) -> torch.Tensor:
+    """``(B,)`` Polyak's step size on the reward's push: a cost's gradient keeps its size up to its hinge
+    (a reach's distance, a keep-away's margin), so a push of a fixed size lands past the optimum. The
+    largest move of a level displaces ``x0_hat`` by ``reach * push`` (``push (B, N, D)``, the projected and
+    preconditioned ``grad (B, N, D)``; the DDIM advance's ``(1 - ab_t)`` times the reward's weight); its
+    linear gain is ``reach * <grad, push>``. The factor shortens the push so that this gain is at most
+    what is left to gain, ``supremum - reward`` (1 where it already is; 0 at the supremum)."""
+    gain = reach * (grad * push).flatten(1).sum(dim=1)
+    left = (supremum - reward).clamp(min=0)
+    return torch.where(gain > left, left / gain.clamp(min=1e-12), torch.ones_like(gain))
+
+
 def tilt(grad_x0: torch.Tensor, alpha_bar: float, weight: float) -> torch.Tensor:
     """The score of ``exp(weight R(x0_hat(x_t)))`` at ``x_t`` from ``grad R`` at the Tweedie estimate
     ``(B, N, D)``: ``weight sqrt(ab_t) grad R``. ``d x0_hat / d x_t`` is taken as for data of unit

@@ -46,7 +46,7 @@ from bisail.diffusion.schedule import NoiseSchedule
 from bisail.modulation.clearance import Clearance
 from bisail.modulation.config import ModulationConfig
 from bisail.modulation.energies import coordination_energy, coordination_error, has_energy
-from bisail.modulation.guidance import coordinated_gradient, precondition, reward_weight, tilt
+from bisail.modulation.guidance import coordinated_gradient, polyak_factor, precondition, reward_weight, tilt
 from bisail.modulation.sampler import LevelSampler, ScoreFn
 
 
@@ -99,7 +99,9 @@ class Reward(Protocol):
     poses (``pos (B, N, 2, 3)``, ``rot (B, N, 2, 3, 3)``, ``grip (B, N, 2)``), higher is better,
     differentiable; ``original`` (batch 1 or B) is the unadapted motion offset terms measure from;
     ``softness`` (m) may change the gradient only, never the value. ``coordination`` is one of the six
-    categories (``bisail.core.coordination``); ``needs_original`` says an offset term needs the original."""
+    categories (``bisail.core.coordination``); ``needs_original`` says an offset term needs the original.
+    A reward may also say its ``supremum`` (a float: the highest value any motion has), which caps the
+    reward's push in the sampler (``ModulationConfig.reward_step``); one without it is not capped."""
 
     @property
     def coordination(self) -> str: ...
@@ -162,6 +164,8 @@ class Modulator:
             original = self._policy_motion() if policy is not None else stand_still(start)
         self.original = original
         self.category = check_category(reward.coordination)
+        self.supremum: float | None = getattr(reward, "supremum", None)  # None: the reward's push is not capped
+        self.last_level = self.schedule.timesteps(config.sample_steps)[-1]  # its DDIM advance ends on clean motions
         # the reference: the original, except a uni category's holding arm exactly still (``hold_still``, with
         # ``hold_exact``); everything that reads "the original" below reads it (energies, hold, coordinated, the
         # residual, offset terms, the anchor, an "original" first population); ``Adaptation.original`` is as given
@@ -242,10 +246,7 @@ class Modulator:
             poses = self.decode(x0)
             if rewarded:
                 held = self.config.clearance_every == "level" and self.clearance is not None
-                r = torch.nan_to_num(self.reward(poses, self.original_poses, self.config.coverage_softness) if held
-                                     else self.score(poses))  # fmt: skip
-                if self.config.anchor > 0:  # what the objective does not ask for stays as the task policy had it
-                    r = r - self.config.anchor / 2 * ((x0 - self.original_x) ** 2).sum(dim=(1, 2))
+                r = torch.nan_to_num(self._guided(x0, poses, held))
                 if held:  # the clearance's push once per level (its first move), held over the level's moves
                     g_clear = self._held_clearance(x0, poses, t)
                 # a reward of step functions only (coverage) has no gradient of its own
@@ -254,9 +255,15 @@ class Modulator:
                     (g,) = torch.autograd.grad(r.sum(), x0, retain_graph=energy)
                 if held:
                     g = g - g_clear
-                g = coordinated_gradient(self.category, torch.nan_to_num(g), self.scale, self.config.reward_frame)
+                raw = torch.nan_to_num(g)
+                g = coordinated_gradient(self.category, raw, self.scale, self.config.reward_frame)
                 g = precondition(g, self.config.reward_metric, self.config.metric_locality)
-                grad_r = tilt(g, ab, reward_weight(self.config.reward_guidance, 1 - ab, self.config.reward_schedule))
+                weight = reward_weight(self.config.reward_guidance, 1 - ab, self.config.reward_schedule)
+                if self.config.reward_step == "polyak" and self.supremum is not None and t == self.last_level:
+                    # the last advance moves the clean motion by (1 - ab) w P g, and nothing after it corrects it (the
+                    # level's Langevin moves, which move it less, get the advance's factor too)
+                    g = g * self._landing_factor(x0.detach(), raw, g, r.detach(), (1 - ab) * weight, self.supremum)
+                grad_r = tilt(g, ab, weight)
                 t1 = time.perf_counter()
                 self.clock.seconds["reward_grad"] += t1 - t0
                 self.clock.calls["reward_grad"] += 1
@@ -268,6 +275,41 @@ class Modulator:
                 self.clock.seconds["energy"] += time.perf_counter() - t0
                 self.clock.calls["energy"] += 1
         return grad_c, grad_r
+
+    def _guided(self, x0: torch.Tensor, poses: BimanualPoses, held: bool) -> torch.Tensor:
+        """``(B,)`` the value whose gradient the sampler follows: the search's score (the reward alone when
+        the clearance's push is ``held`` per level), less the anchor's term when there is one."""
+        r = self.reward(poses, self.original_poses, self.config.coverage_softness) if held else self.score(poses)
+        if self.config.anchor > 0:  # what the objective does not ask for stays as the task policy had it
+            r = r - self.config.anchor / 2 * ((x0 - self.original_x) ** 2).sum(dim=(1, 2))
+        return r
+
+    def _landing_factor(
+        self, x0: torch.Tensor, raw: torch.Tensor, push: torch.Tensor, r: torch.Tensor, reach: float, supremum: float
+    ) -> torch.Tensor:
+        """``(B, 1, 1)`` the factor on the last level's reward push ``push`` (the projected, preconditioned
+        ``raw`` gradient at ``x0``, whose advance moves the clean motion by ``reach * push``): Polyak's
+        (``guidance.polyak_factor``) in the rows where the clean motion it lands on (``x0 + reach f push``)
+        scores better than the one the whole push lands on, else 1 (a tie keeps the whole push). A cost met
+        at its hinge lands there (a bowl set down on its shelf, not pushed through it); one met anywhere
+        past its hinge keeps the whole push (a spatula well inside its height band, not on its edge). The
+        landings compared are the reward's alone: without the energy's push of the same advance and the
+        advance's clip of ``x0_hat`` (both small beside it where the factor acts), scored as the search
+        scores (with the clearance, held per level or not, and the anchor's term)."""
+        f = polyak_factor(raw, push, r, supremum, reach)
+        shorter = f < 1
+        if shorter.any():
+            with torch.no_grad():
+                rows = torch.nonzero(shorter).flatten()
+                step = reach * push[rows]
+                landed = torch.cat([x0[rows] + step, x0[rows] + f[rows, None, None] * step])
+                scores = torch.nan_to_num(self._guided(landed, self.decode(landed), held=False).float(),
+                                          INVALID, INVALID, INVALID)  # fmt: skip
+                scores = torch.where(valid_rotations(landed), scores, INVALID)  # as ``rewards`` scores them
+                whole, short = scores.split(len(rows))
+                f = f.clone()
+                f[rows] = torch.where(short > whole, f[rows], torch.ones_like(whole))
+        return f[:, None, None]
 
     def _held_clearance(self, x0: torch.Tensor, poses: BimanualPoses, t: int) -> torch.Tensor:
         """``clearance * grad c_scene(x0)``, measured at a level's first call and reused for the rest of

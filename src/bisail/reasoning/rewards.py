@@ -179,7 +179,8 @@ class ObjectiveReward:
     """An Objective's reward in one scene, as ``bisail.modulation.adapt`` takes it:
     ``reward(poses, original=None, softness=0.0) -> (B,)`` (see ``reward``; ``softness`` is the
     coverage's gradient-only softness), with what modulation needs of the Objective besides: its
-    ``coordination`` category and whether an offset term ``needs_original``. Building one checks the
+    ``coordination`` category, whether an offset term ``needs_original`` and the reward's
+    ``supremum``. Building one checks the
     Objective's names against the scene (``ObjectiveError`` naming the first unknown one)."""
 
     objective: Objective
@@ -195,6 +196,13 @@ class ObjectiveReward:
     @property
     def needs_original(self) -> bool:
         return any(isinstance(t, Offset) for t in self.objective.terms)
+
+    @property
+    def supremum(self) -> float:
+        """An upper bound of the reward, reached where every term is met: every term but coverage is a
+        weighted cost (at most 0, 0 where it is met), a coverage term its weight times a share (at most
+        its weight)."""
+        return float(sum(t.weight for t in self.objective.terms if isinstance(t, Coverage)))
 
     def __call__(
         self, poses: BimanualPoses, original: BimanualPoses | None = None, softness: float = 0.0
