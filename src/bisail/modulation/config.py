@@ -60,8 +60,9 @@ class ModulationConfig:
     reward_frame: RewardFrame = "category"  # projected on what the category lets the arms do, or "free"
     reward_metric: RewardMetric = "smooth"  # in the motion's acceleration metric (CHOMP), or "euclidean"
     metric_locality: float = 0.03  # the smooth metric's cost of the displacement itself
-    # "polyak": a push no longer than the one whose linear gain reaches the reward's supremum (guidance.polyak_factor;
-    # a cost's gradient keeps its size up to the hinge, so a fixed push overshoots it); "fixed": lambda's as it is
+    # "polyak": at the last level, the reward's push shortened to the one whose linear gain reaches the reward's
+    # supremum (guidance.polyak_factor; a cost's gradient keeps its size up to its hinge, so a whole push overshoots
+    # it), in the rows where that lands better (search.Modulator._landing_factor); "fixed": the whole push
     reward_step: RewardStep = "polyak"
     clearance: float = 1.0  # weight of the scene penetration (m) taken off the reward, in search and guidance
     # coverage terms are step functions; > 0: their gradient in the sampler is a soft share's, cells within about

@@ -100,8 +100,8 @@ class Reward(Protocol):
     differentiable; ``original`` (batch 1 or B) is the unadapted motion offset terms measure from;
     ``softness`` (m) may change the gradient only, never the value. ``coordination`` is one of the six
     categories (``bisail.core.coordination``); ``needs_original`` says an offset term needs the original.
-    A reward may also say its ``supremum`` (a float: the highest value any motion has), which caps the
-    reward's push in the sampler (``ModulationConfig.reward_step``); one without it is not capped."""
+    A reward may also say its ``supremum`` (a float: an upper bound of its value), which caps the last
+    level's reward push in the sampler (``ModulationConfig.reward_step``); one without it is not capped."""
 
     @property
     def coordination(self) -> str: ...
@@ -115,6 +115,13 @@ class Reward(Protocol):
 
 
 INVALID = -1e6  # the reward of a motion that cannot be executed (NaN, degenerate rotation channels)
+
+
+def executable(r: torch.Tensor, x: torch.Tensor) -> torch.Tensor:
+    """Scores ``r (B,)`` of normalised motions ``x (B, N, D)`` as the search ranks them: ``INVALID`` where
+    a score is not finite or a motion's rotation channels are degenerate."""
+    r = torch.nan_to_num(r.float(), nan=INVALID, posinf=INVALID, neginf=INVALID)
+    return torch.where(valid_rotations(x), r, INVALID)
 
 
 def stand_still(start: StartState) -> torch.Tensor:
@@ -303,9 +310,7 @@ class Modulator:
                 rows = torch.nonzero(shorter).flatten()
                 step = reach * push[rows]
                 landed = torch.cat([x0[rows] + step, x0[rows] + f[rows, None, None] * step])
-                scores = torch.nan_to_num(self._guided(landed, self.decode(landed), held=False).float(),
-                                          INVALID, INVALID, INVALID)  # fmt: skip
-                scores = torch.where(valid_rotations(landed), scores, INVALID)  # as ``rewards`` scores them
+                scores = executable(self._guided(landed, self.decode(landed), held=False), landed)
                 whole, short = scores.split(len(rows))
                 f = f.clone()
                 f[rows] = torch.where(short > whole, f[rows], torch.ones_like(whole))
@@ -363,12 +368,7 @@ class Modulator:
     def rewards(self, x: torch.Tensor) -> torch.Tensor:
         """``score`` of normalised clean motions ``(B,)`` (``INVALID`` for one that cannot be executed)."""
 
-        def run() -> torch.Tensor:
-            r = self.score(self.decode(x)).float()
-            r = torch.nan_to_num(r, nan=INVALID, posinf=INVALID, neginf=INVALID)
-            return torch.where(valid_rotations(x), r, INVALID)
-
-        return self.clock.run("reward", run)
+        return self.clock.run("reward", lambda: executable(self.score(self.decode(x)), x))
 
     def task_likelihood(self, x: torch.Tensor, expert: int | None = None) -> torch.Tensor:
         """``(B,)`` a denoising estimate of ``log p_theta(x)`` for clean normalised motions (the prior's

@@ -179,9 +179,9 @@ class ObjectiveReward:
     """An Objective's reward in one scene, as ``bisail.modulation.adapt`` takes it:
     ``reward(poses, original=None, softness=0.0) -> (B,)`` (see ``reward``; ``softness`` is the
     coverage's gradient-only softness), with what modulation needs of the Objective besides: its
-    ``coordination`` category, whether an offset term ``needs_original`` and the reward's
-    ``supremum``. Building one checks the
-    Objective's names against the scene (``ObjectiveError`` naming the first unknown one)."""
+    ``coordination`` category, whether an offset term ``needs_original`` and the reward's ``supremum``.
+    Building one checks the Objective's names against the scene (``ObjectiveError`` naming the first
+    unknown one)."""
 
     objective: Objective
     scene: Scene
