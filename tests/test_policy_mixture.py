@@ -3,6 +3,7 @@ within an expert's chains, the margin rule and the tie-break within the winning 
 checkpoint folder."""
 
 import json
+from types import SimpleNamespace
 
 import pytest
 import torch
@@ -60,6 +61,29 @@ def test_elites_are_drawn_within_each_experts_chains():
     grouped = elite_rows(r, 10.0, gen, ((0, 4), (4, 8)))
     assert (grouped[:4] < 4).all() and (grouped[4:] >= 4).all()
     assert grouped[4:].tolist().count(4) >= 3  # within its group, the best (-5) dominates at zeta 10
+    # the first round from prior samples (they belong to no expert yet): every group draws from all rows
+    shared = elite_rows(r, 10.0, gen, ((0, 4), (4, 8)), shared=True)
+    assert shared.shape == (8,) and (shared < 4).all()
+    assert shared[4:].tolist().count(0) >= 3  # the broad group's draws: the best row (10) dominates at zeta 10
+
+
+def test_only_the_first_round_from_prior_samples_pools_the_experts_elites():
+    from bisail.modulation.search import DiffusionMutation
+
+    class Recorder:  # the sampler's denoise sees the elites (noised at level 10 - mu, not at all here)
+        schedule = SimpleNamespace(noise_to_level=lambda x, start, gen, steps: x)
+
+        def denoise(self, x, start):
+            return x
+
+    x = torch.arange(8.0)[:, None, None].expand(8, 16, 20).clone()  # row i holds the value i
+    r = torch.tensor([10.0, 9.0, 8.0, 7.0, -5.0, -6.0, -7.0, -8.0])
+    rows = lambda cfg, k: DiffusionMutation(Recorder(), cfg, torch.Generator().manual_seed(0),  # noqa: E731
+                                            ((0, 4), (4, 8))).mutate(x, r, k)[:, 0, 0]  # fmt: skip
+    assert (rows(ModulationConfig(), 0)[4:] < 4).all()  # pooled: the broad rows take the better prior samples
+    assert (rows(ModulationConfig(), 1)[4:] >= 4).all()  # later rounds: each expert's own chains
+    assert (rows(ModulationConfig(shared_first=False), 0)[4:] >= 4).all()
+    assert (rows(ModulationConfig(first="composed"), 0)[4:] >= 4).all()  # composed chains have an expert
 
 
 def test_the_mixture_folder_round_trips_and_bad_specs_are_refused(parts, tmp_path):
@@ -86,8 +110,6 @@ def test_the_mixture_folder_round_trips_and_bad_specs_are_refused(parts, tmp_pat
 
 
 def test_the_broad_chains_motion_is_returned_only_when_it_beats_the_nominal_chains_by_the_margin():
-    from types import SimpleNamespace
-
     x = torch.arange(8.0)[:, None, None].expand(8, 16, 20)
     every = lambda x: torch.ones(len(x), dtype=torch.bool)  # noqa: E731 (all within the coordination tolerance)
     config = ModulationConfig(population=8).with_(reward_tie=0.0)  # the argmax of what takes part
@@ -104,8 +126,6 @@ def test_the_broad_chains_motion_is_returned_only_when_it_beats_the_nominal_chai
 
 
 def test_the_near_best_tie_break_stays_in_the_chosen_experts_chains_under_that_experts_likelihood():
-    from types import SimpleNamespace
-
     x = torch.arange(8.0)[:, None, None].expand(8, 16, 20)
     every = lambda x: torch.ones(len(x), dtype=torch.bool)  # noqa: E731
     asked = []

@@ -90,6 +90,9 @@ class ModulationConfig:
     # mu levels and denoised by the composition ("original"), or half of each of the last two ("mixed")
     first: First = "prior"
     first_moves: int = 1  # Langevin moves per level of that first, full chain (1: one guided DDIM step per level)
+    # A two-expert policy: the first round draws every expert's elites from the whole first population when it is
+    # the prior's (its samples belong to no expert yet), not each expert's from its own rows
+    shared_first: bool = True
     hold_other: bool = True  # uni_l / uni_r: keep the other arm on its original motion (ours; not the paper's)
     # uni_l / uni_r with hold_other: besides its energy, every population's other arm is set to the original's
     # channels (the reference's: see hold_still; a projection on that constraint; each arm decodes from its own
@@ -179,9 +182,9 @@ class ModulationConfig:
 # The paper's BMM: the reward only selects, the first population is the prior's, equal expert weights.
 PAPER = {"reward_guidance": 0.0, "clearance": 0.0, "reward_tie": 0.0, "choose_coordinated": False,
          "choose_clear": False, "prior_weight": 0.5, "policy_weight": 0.5, "mcmc_steps": 4,
-         "prior_min_t": 0, "hold_still": False}  # fmt: skip
-# (hold_other / hold_exact stay on in the paper row, as it was measured before; hold_still, session 39's,
-# is off so that the row stays what it was)
+         "prior_min_t": 0, "hold_still": False, "shared_first": False}  # fmt: skip
+# (hold_other / hold_exact stay on in the paper row, as it was measured before; hold_still, session 39's, and
+# shared_first, session 41's, are off so that the row stays what it was)
 # Paper Sec. V-D, Table III: each baseline is BMM with one piece swapped; then our levers, one removed at a time.
 METHODS: dict[str, dict[str, Any]] = {
     "posthoc": {"search": "posthoc"},  # rank prior samples (same network budget), no mutation, no composition
@@ -204,6 +207,7 @@ METHODS: dict[str, dict[str, Any]] = {
     "composed_first": {"first": "composed"},  # the first population from the composition (10 guided levels)
     "original_first": {"first": "original"},  # the first population: the original diffused and denoised (SDEdit)
     "mixed_first": {"first": "mixed"},  # half of it so, half prior samples
+    "own_first_elites": {"shared_first": False},  # two experts: the first round's elites each from its own rows
     "any_coordination": {"choose_coordinated": False},  # choose among all candidates, coordinated or not
     "any_clearance": {"choose_clear": False},  # choose among all candidates, clear of the scene or not
     "soft_coverage": {"coverage_softness": 0.01},  # coverage terms with a soft share's gradient
@@ -235,6 +239,7 @@ METHOD_TITLES = {
     "composed_first": "BMM (first population composed)",
     "original_first": "BMM (first population from the original)",
     "mixed_first": "BMM (first population half original, half prior)",
+    "own_first_elites": "BMM (two experts: first elites from their own rows)",
     "any_coordination": "BMM (choice not held to the category)",
     "any_clearance": "BMM (choice not held clear of the scene)",
     "soft_coverage": "BMM (soft coverage gradient)",

@@ -517,14 +517,20 @@ def level_sampler(mod: Modulator) -> LevelSampler:
 
 
 def elite_rows(
-    r: torch.Tensor, zeta: float, gen: torch.Generator, groups: tuple[tuple[int, int], ...] | None = None
+    r: torch.Tensor,
+    zeta: float,
+    gen: torch.Generator,
+    groups: tuple[tuple[int, int], ...] | None = None,
+    shared: bool = False,
 ) -> torch.Tensor:
     """``(M,)`` row indices of the resampled elites, drawn from ``softmax(zeta R)``; with ``groups`` (row
-    ranges ``[a, b)`` covering the population, a mixture's experts) each group's rows from its own."""
+    ranges ``[a, b)`` covering the population, a mixture's experts) each group's rows from its own, or
+    from the whole population where ``shared``."""
     picks = []
     for a, b in groups or ((0, len(r)),):
-        q = torch.softmax(zeta * _standardised(r[a:b]), dim=0)
-        picks.append(a + torch.multinomial(q, b - a, replacement=True, generator=gen))
+        lo, hi = (0, len(r)) if shared else (a, b)
+        q = torch.softmax(zeta * _standardised(r[lo:hi]), dim=0)
+        picks.append(lo + torch.multinomial(q, b - a, replacement=True, generator=gen))
     return torch.cat(picks)
 
 
@@ -538,7 +544,9 @@ class Mutation(Protocol):
 @dataclass
 class DiffusionMutation:
     """Alg. 1 lines 4-16: resample ``M`` elites from ``softmax(zeta R)`` (per expert's rows with
-    ``groups``), forward-diffuse them to level ``steps - mu_k``, denoise with ``sampler``."""
+    ``groups``; in round 0 after a first population of prior samples, which no expert has denoised, each
+    expert's from all rows, ``config.shared_first``), forward-diffuse them to level ``steps - mu_k``,
+    denoise with ``sampler``."""
 
     sampler: LevelSampler
     config: ModulationConfig
@@ -546,7 +554,8 @@ class DiffusionMutation:
     groups: tuple[tuple[int, int], ...] | None = None
 
     def mutate(self, x: torch.Tensor, r: torch.Tensor, k: int) -> torch.Tensor:
-        elites = x[elite_rows(r, self.config.zeta, self.gen, self.groups)]
+        shared = k == 0 and self.groups is not None and self.config.shared_first and self.config.first == "prior"
+        elites = x[elite_rows(r, self.config.zeta, self.gen, self.groups, shared)]
         start = self.config.sample_steps - self.config.mu_at(k)
         with torch.no_grad():
             noised = self.sampler.schedule.noise_to_level(elites, start, self.gen, self.config.sample_steps)
