@@ -259,4 +259,8 @@ def test_a_task_runs_its_own_modulation_defaults_under_the_users_changes_and_a_m
     with pytest.raises(ConfigError):
         task_config(cut, {"prior_min_t": -1})
     assert Session(cut, cut.scene(0), None, prior, None).config == own
+    # SteakFlip's flip, like the cut, is denoised by the policy alone at the last two levels; nothing else differs
+    flip = task_config(get_task("steak_flip"))
+    assert flip.prior_min_t == 20 and flip.with_(prior_min_t=0) == ModulationConfig()
+    assert task_config(get_task("steak_flip"), method="paper").prior_min_t == 0
     assert Session(task, scene, None, prior, None, config=CONFIG).config == CONFIG

@@ -49,6 +49,11 @@ class SteakFlip(KitchenTask):
     )  # fmt: skip
     observation_keypoints: ClassVar[tuple[str, ...]] = ("pan.center",)
     layout_offsets: ClassVar[dict[str, tuple[float, float]]] = {"dual_panda": (0.2, 0.0)}
+    # The flip is a flick of the spatula under the steak, finer than anything in the prior's data (free-space
+    # quintics): with the prior at the last levels the steak turned over in 69.5% of Table III's units, with the
+    # policy alone below t = 20 in 97.0%, for 61.5% all three against 49.0 (README, Session 41); VegetableCutting's
+    # cut has the same default for the same reason
+    modulation: ClassVar[dict[str, Any]] = {"prior_min_t": 20}
 
     def layout(self, rng: np.random.Generator, changes: dict[str, Any]) -> Layout:
         radius = changes.get("pan_radius", 0.11)
