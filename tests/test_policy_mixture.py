@@ -64,7 +64,8 @@ def test_elites_are_drawn_within_each_experts_chains():
     # the first round from prior samples (they belong to no expert yet): every group draws from all rows
     shared = elite_rows(r, 10.0, gen, ((0, 4), (4, 8)), shared=True)
     assert shared.shape == (8,) and (shared < 4).all()
-    assert shared[4:].tolist().count(0) >= 3  # the broad group's draws: the best row (10) dominates at zeta 10
+    # at zeta 100 the best row (10) takes the broad group's every draw (the next, 9, weighs e^-13 of it)
+    assert elite_rows(r, 100.0, gen, ((0, 4), (4, 8)), shared=True)[4:].tolist() == [0, 0, 0, 0]
 
 
 def test_only_the_first_round_from_prior_samples_pools_the_experts_elites():
@@ -84,6 +85,10 @@ def test_only_the_first_round_from_prior_samples_pools_the_experts_elites():
     assert (rows(ModulationConfig(), 1)[4:] >= 4).all()  # later rounds: each expert's own chains
     assert (rows(ModulationConfig(shared_first=False), 0)[4:] >= 4).all()
     assert (rows(ModulationConfig(first="composed"), 0)[4:] >= 4).all()  # composed chains have an expert
+    with pytest.raises(ConfigError, match="shared_first"):  # a --set shared_first=1 is refused, not truthy
+        ModulationConfig(shared_first=1).validate()  # type: ignore[arg-type]
+    with pytest.raises(ConfigError, match="hold_other"):
+        ModulationConfig(hold_other="False").validate()  # type: ignore[arg-type]
 
 
 def test_the_mixture_folder_round_trips_and_bad_specs_are_refused(parts, tmp_path):

@@ -163,7 +163,9 @@ class PolicyMixture:
     board). The mixture ``(1 - s) p_nominal + s p_broad`` keeps both: modulation composes a share ``s``
     (``broad_share``) of its chains with the broad expert and the rest with the nominal one, and the
     candidates compete on the reward (each expert's chains draw their elites from their own rows, so a
-    nominal chain is never handed a broad one's motion). The returned motion is the nominal chains'
+    nominal chain is never handed a broad one's motion; only the first round after a first population of
+    prior samples, which no expert has denoised yet, draws every expert's from all of them:
+    ``ModulationConfig.shared_first``). The returned motion is the nominal chains'
     unless the broad chains' best score beats theirs by more than ``nominal_margin`` (reward units): a
     task constraint the Objective does not state (the bowl set down, not floating over the board) lives
     only in the nominal expert, so the broad one wins only where the nominal one clearly cannot do what

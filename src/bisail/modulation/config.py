@@ -145,6 +145,8 @@ class ModulationConfig:
             (isinstance(self.choose_clear, bool), "choose_clear must be true or false"),
             (isinstance(self.hold_exact, bool), "hold_exact must be true or false"),
             (isinstance(self.hold_still, bool), "hold_still must be true or false"),
+            (isinstance(self.shared_first, bool), "shared_first must be true or false"),
+            (isinstance(self.hold_other, bool), "hold_other must be true or false"),
             (
                 min(self.coordination_pos_tol, self.coordination_rot_tol, self.coverage_softness) >= 0,
                 "coordination_pos_tol, coordination_rot_tol and coverage_softness must be >= 0",

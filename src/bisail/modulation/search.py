@@ -160,7 +160,8 @@ class Modulator:
                 raise ConfigError("adapt: a task policy needs the scene's observation")
             self.cond = policy.condition(observation).expand(m, -1)
         # A two-expert task policy (diffusion.PolicyMixture): the last broad_share of the chains compose with
-        # its broad expert, the others with the nominal one; rows keep their expert over the rounds.
+        # its broad expert, the others with the nominal one; rows keep their expert over the rounds (the first
+        # round's elites may come from any row of a prior first population: config.shared_first).
         self.experts: tuple[Any, ...] = tuple(getattr(policy, "experts", ()))
         if self.experts:
             assert policy is not None
