@@ -85,6 +85,9 @@ def test_only_the_first_round_from_prior_samples_pools_the_experts_elites():
     assert (rows(ModulationConfig(), 1)[4:] >= 4).all()  # later rounds: each expert's own chains
     assert (rows(ModulationConfig(shared_first=False), 0)[4:] >= 4).all()
     assert (rows(ModulationConfig(first="composed"), 0)[4:] >= 4).all()  # composed chains have an expert
+
+
+def test_shared_first_and_hold_other_must_be_true_or_false():  # --set passes "False" as a string
     with pytest.raises(ConfigError, match="shared_first"):  # a --set shared_first=1 is refused, not truthy
         ModulationConfig(shared_first=1).validate()  # type: ignore[arg-type]
     with pytest.raises(ConfigError, match="hold_other"):

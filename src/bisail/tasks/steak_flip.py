@@ -51,7 +51,7 @@ class SteakFlip(KitchenTask):
     layout_offsets: ClassVar[dict[str, tuple[float, float]]] = {"dual_panda": (0.2, 0.0)}
     # The flip is a flick of the spatula under the steak, finer than anything in the prior's data (free-space
     # quintics): with the prior at the last levels the steak turned over in 69.5% of Table III's units, with the
-    # policy alone below t = 20 in 97.0%, for 61.5% all three against 49.0 (README, Session 41); VegetableCutting's
+    # policy alone below t = 20 in 94.0%, for 61.5% all three against 49.0 (README, Session 41); VegetableCutting's
     # cut has the same default for the same reason
     modulation: ClassVar[dict[str, Any]] = {"prior_min_t": 20}
 
