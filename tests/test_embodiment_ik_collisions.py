@@ -88,3 +88,23 @@ def test_bad_joint_vectors_raise(robot):
     bad[0] = np.nan
     with pytest.raises(ShapeError, match="NaN"):
         robot.fk(bad)
+
+
+def test_the_iks_rotation_error_is_scipys_rotation_vector_over_all_angles():
+    """``rotation_vector`` (the IK's orientation error) against scipy's ``as_rotvec``, from 1e-12 rad to
+    pi, across the 120-degree switch to the quaternion path, and at pi itself about each axis."""
+    from scipy.spatial.transform import Rotation
+
+    from bisail.embodiment.ik import rotation_vector
+
+    rng = np.random.default_rng(5)
+    axes = rng.normal(size=(4000, 3))
+    axes /= np.linalg.norm(axes, axis=1, keepdims=True)
+    angles = np.concatenate([10.0 ** rng.uniform(-12, 0, 1000), rng.uniform(0, np.pi, 2000),
+                             2 * np.pi / 3 + rng.uniform(-1e-3, 1e-3, 999), [np.pi]])  # fmt: skip
+    rotvec = axes * angles[:, None]
+    rot = Rotation.from_rotvec(rotvec).as_matrix()
+    np.testing.assert_allclose(rotation_vector(rot), Rotation.from_matrix(rot).as_rotvec(), rtol=0, atol=2e-15)
+    np.testing.assert_allclose(rotation_vector(rot), rotvec, rtol=0, atol=5e-15)
+    half_turns = rotation_vector(Rotation.from_rotvec(np.pi * np.eye(3)).as_matrix())
+    np.testing.assert_allclose(np.abs(half_turns), np.pi * np.eye(3), atol=1e-15)

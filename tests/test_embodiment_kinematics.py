@@ -135,3 +135,33 @@ def test_manipulability_of_a_five_joint_arm_is_not_zero():
 
     jac = np.random.default_rng(8).normal(size=(4, 6, 5))  # 5 joints: J J^T is singular, J^T J is not
     np.testing.assert_allclose(manipulability(jac), np.linalg.svd(jac, compute_uv=False).prod(axis=1), rtol=1e-9)
+
+
+def test_chain_with_offset_hinges_and_a_slide_matches_mujoco():
+    """The chain's two less common joints, which neither built-in arm has: a hinge whose anchor is off
+    its body's origin (``pos`` on the joint) and a slide, against MuJoCo's ``mj_kinematics`` and
+    ``mj_jacSite`` on random states."""
+    import mujoco
+
+    from bisail.embodiment.chain import ArmChain
+
+    xml = """<mujoco><worldbody><body name="b0" pos="0.1 0 0.2" quat="0.9 0.1 0.3 0.2">
+      <joint name="j0" type="hinge" axis="0 0 1" pos="0.05 0.02 0"/><geom size="0.02"/>
+      <body name="b1" pos="0 0.3 0.1"><joint name="j1" type="slide" axis="1 1 0"/><geom size="0.02"/>
+        <body name="b2" pos="0.2 0 0" euler="0.3 0 0.5">
+          <joint name="j2" type="hinge" axis="0.6 0 0.8" pos="0 -0.1 0.04"/>
+          <geom size="0.02"/><site name="ee" pos="0.1 0.05 0"/></body></body></body></worldbody></mujoco>"""
+    model = mujoco.MjModel.from_xml_string(xml)
+    data = mujoco.MjData(model)
+    chain = ArmChain(model, [0, 1, 2], 0)
+    qs = np.random.default_rng(3).uniform(-1.5, 1.5, (20, 3))
+    pos, rot, jac = chain.fk_jacobian(qs)
+    for b, q in enumerate(qs):
+        data.qpos[:] = q
+        mujoco.mj_kinematics(model, data)
+        mujoco.mj_comPos(model, data)
+        jp, jr = np.zeros((3, 3)), np.zeros((3, 3))
+        mujoco.mj_jacSite(model, data, jp, jr, 0)
+        np.testing.assert_allclose(pos[b], data.site_xpos[0], atol=1e-12)
+        np.testing.assert_allclose(rot[b], data.site_xmat[0].reshape(3, 3), atol=1e-12)
+        np.testing.assert_allclose(jac[b], np.vstack([jp, jr]), atol=1e-12)

@@ -73,6 +73,9 @@ class ArmChain:
         self._links = tuple(links)
         # per joint, the axis' cross-product matrix K and K^2 (Rodrigues), computed once
         self._skew = {k: _skew(axis) for link in links for k, _, axis, _, _ in link.joints}
+        joint_of = {k: (jtype, anchor) for link in links for k, jtype, _, anchor, _ in link.joints}
+        self._hinge = np.array([joint_of[k][0] == mujoco.mjtJoint.mjJNT_HINGE for k in range(self.n)])
+        self._anchored = [bool(np.any(joint_of[k][1] != 0.0)) for k in range(self.n)]
         self._site_pos = model.site_pos[site_id].copy()
         self._site_rot = _quat_to_mat(model.site_quat[site_id])
 
@@ -80,35 +83,35 @@ class ArmChain:
         batch = len(q)
         pos = np.zeros((batch, 3))
         rot = np.broadcast_to(np.eye(3), (batch, 3, 3)).copy()
-        # every arm joint is on the chain (checked in __init__), so each entry is set below
-        axes: list[np.ndarray] = [np.zeros(3)] * self.n
-        anchors: list[np.ndarray] = [np.zeros(3)] * self.n
-        kinds = [0] * self.n
+        # every arm joint is on the chain (checked in __init__), so each row is set below
+        axes = np.empty((batch, self.n, 3))
+        anchors = np.empty((batch, self.n, 3))
         for link in self._links:
             pos = pos + rot @ link.pos
             rot = rot @ link.rot
             for k, jtype, axis, anchor, ref in link.joints:
                 angle = q[:, k] - ref
-                world_axis = rot @ axis  # (B, 3)
+                axes[:, k] = rot @ axis
                 if jtype == mujoco.mjtJoint.mjJNT_HINGE:
-                    world_anchor = pos + rot @ anchor
-                    rot = rot @ _axis_angle(self._skew[k], angle)
-                    pos = world_anchor - rot @ anchor
+                    if self._anchored[k]:  # a hinge off the body's origin turns the origin about it
+                        world_anchor = pos + rot @ anchor
+                        rot = rot @ _axis_angle(self._skew[k], angle)
+                        pos = world_anchor - rot @ anchor
+                    else:
+                        world_anchor = pos
+                        rot = rot @ _axis_angle(self._skew[k], angle)
                 else:
                     world_anchor = pos
-                    pos = pos + world_axis * angle[:, None]
-                axes[k], anchors[k], kinds[k] = world_axis, world_anchor, jtype
+                    pos = pos + axes[:, k] * angle[:, None]
+                anchors[:, k] = world_anchor
         site_pos = pos + rot @ self._site_pos
         site_rot = rot @ self._site_rot
         if not jacobian:
             return site_pos, site_rot, None
-        jac = np.zeros((batch, 6, self.n))
-        for k in range(self.n):
-            if kinds[k] == mujoco.mjtJoint.mjJNT_HINGE:
-                jac[:, :3, k] = _cross(axes[k], site_pos - anchors[k])
-                jac[:, 3:, k] = axes[k]
-            else:
-                jac[:, :3, k] = axes[k]
+        jac = np.empty((batch, 6, self.n))
+        # hinges: [axis x (site - anchor); axis]; slides: [axis; 0] (every joint's columns at once)
+        jac[:, :3] = np.where(self._hinge[:, None], _cross(axes, site_pos[:, None] - anchors), axes).swapaxes(1, 2)
+        jac[:, 3:] = (axes * self._hinge[:, None]).swapaxes(1, 2)
         return site_pos, site_rot, jac
 
     def fk(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -140,11 +143,12 @@ def _axis_angle(skew: tuple[np.ndarray, np.ndarray], angle: np.ndarray) -> np.nd
 
 
 def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Row-wise ``a x b`` of ``(B, 3)`` arrays, the products ``np.cross`` forms (without its axis handling)."""
-    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
-    out[:, 0] = a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1]
-    out[:, 1] = a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2]
-    out[:, 2] = a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]
+    """``a x b`` over the last axis of two arrays of one shape ``(..., 3)``: the products ``np.cross``
+    forms, without its axis handling."""
+    out = np.empty(a.shape)
+    out[..., 0] = a[..., 1] * b[..., 2] - a[..., 2] * b[..., 1]
+    out[..., 1] = a[..., 2] * b[..., 0] - a[..., 0] * b[..., 2]
+    out[..., 2] = a[..., 0] * b[..., 1] - a[..., 1] * b[..., 0]
     return out
 
 
