@@ -168,15 +168,29 @@ def _add_visual(child: mujoco.MjSpec, body: mujoco.MjsBody, visual: ET.Element, 
         body.add_geom(type=mujoco.mjtGeom.mjGEOM_SPHERE, size=[float(shape.get("radius", 0)), 0, 0], **common)
 
 
+# Parsed OBJ meshes by (file, size, mtime): a Franka scene model is built for every task scene, and
+# parsing its link meshes in Python took 80 ms a file, every time. The bound is checked on every call.
+_OBJ_CACHE: dict[tuple[str, int, int], tuple[np.ndarray, np.ndarray]] = {}
+
+
 def read_obj(path: Path) -> tuple[np.ndarray, np.ndarray]:
-    """Vertices ``(V, 3)`` and triangles ``(F, 3)`` of *every* object in a Wavefront OBJ file.
+    """Vertices ``(V, 3)`` and triangles ``(F, 3)`` of *every* object in a Wavefront OBJ file
+    (read-only arrays, parsed once per version of the file).
 
     MuJoCo's own OBJ reader keeps only the first object, and visual meshes exported from CAD often
     hold several (pybullet_data's Panda ``link5.obj`` has three); polygons are fanned into triangles.
     """
+    files.check_size(path, "mesh", files.MAX_MESH_BYTES, EmbodimentError)
+    stat = Path(path).stat()
+    key = (str(Path(path).resolve()), stat.st_size, stat.st_mtime_ns)
+    if key not in _OBJ_CACHE:
+        _OBJ_CACHE[key] = _parse_obj(path, files.read_bytes(path, "mesh", files.MAX_MESH_BYTES, EmbodimentError))
+    return _OBJ_CACHE[key]
+
+
+def _parse_obj(path: Path, data: bytes) -> tuple[np.ndarray, np.ndarray]:
     vertices: list[list[float]] = []
     faces: list[list[int]] = []
-    data = files.read_bytes(path, "mesh", files.MAX_MESH_BYTES, EmbodimentError)
     for line in data.decode(errors="replace").splitlines():
         parts = line.split()
         if not parts:
@@ -189,7 +203,10 @@ def read_obj(path: Path) -> tuple[np.ndarray, np.ndarray]:
             faces.extend([idx[0], idx[k], idx[k + 1]] for k in range(1, len(idx) - 1))
     if not vertices or not faces:
         raise EmbodimentError(f"{path}: expected an OBJ mesh with vertices and faces")
-    return np.asarray(vertices, dtype=np.float64), np.asarray(faces, dtype=np.int64)
+    out = np.asarray(vertices, dtype=np.float64), np.asarray(faces, dtype=np.int64)
+    for array in out:
+        array.flags.writeable = False
+    return out
 
 
 def _urdf_rgba(visual: ET.Element, root: ET.Element) -> list[float]:
