@@ -112,28 +112,34 @@ def simulate(
     pos = {n: np.empty((b, t, 3)) for n in ids}
     rot = {n: np.empty((b, t, 3, 3)) for n in ids}
     per_state = max(1, round(duration / max(t - 1, 1) / TIMESTEP))
+    # where the tool targets are at every physics step: the tracked states interpolated (positions
+    # linearly, orientations by slerp), all steps of a motion at once (one slerp call, not one a step)
+    steps = np.concatenate([[0.0], [k - 1 + (s + 1) / per_state for k in range(1, t) for s in range(per_state)]])
+    lo = np.minimum(steps.astype(int), t - 1)
+    hi, w = np.minimum(lo + 1, t - 1), (steps - lo)[:, None]
     for i in range(b):
         mujoco.mj_resetData(model, data)
-        slerps = {side: Slerp(np.arange(t), Rotation.from_matrix(execution.rot[i, :, arm])) for side, (_, arm) in
-                  targets.items()}  # fmt: skip
+        at = {side: ((1 - w) * execution.pos[i, lo, arm] + w * execution.pos[i, hi, arm],
+                     np.roll(Slerp(np.arange(t), Rotation.from_matrix(execution.rot[i, :, arm]))(
+                         np.minimum(steps, t - 1)).as_quat(), 1, axis=-1))
+              for side, (_, arm) in targets.items()}  # fmt: skip
 
-        def place(k: float, slerps=slerps, i=i) -> None:
-            lo = min(int(k), t - 1)
-            hi, w = min(lo + 1, t - 1), k - lo
-            for side, (mocap, arm) in targets.items():
-                data.mocap_pos[mocap] = (1 - w) * execution.pos[i, lo, arm] + w * execution.pos[i, hi, arm]
-                data.mocap_quat[mocap] = np.roll(slerps[side](min(k, t - 1)).as_quat(), 1)
+        def place(step: int, at=at) -> None:
+            for side, (mocap, _) in targets.items():
+                data.mocap_pos[mocap], data.mocap_quat[mocap] = at[side][0][step], at[side][1][step]
 
-        place(0.0)
+        place(0)
         for side, (mocap, _) in targets.items():  # the welded tools start at their targets
             adr = model.jnt_qposadr[model.body(f"{side}.held").jntadr[0]]
             data.qpos[adr : adr + 3], data.qpos[adr + 3 : adr + 7] = data.mocap_pos[mocap], data.mocap_quat[mocap]
         mujoco.mj_forward(model, data)
         for _ in range(int(0.2 / TIMESTEP)):  # the free objects come to rest
             mujoco.mj_step(model, data)
+        step = 0
         for k in range(t):
-            for s in range(per_state if k else 0):
-                place(k - 1 + (s + 1) / per_state)
+            for _ in range(per_state if k else 0):
+                step += 1
+                place(step)
                 mujoco.mj_step(model, data)
             if k == t - 1:
                 for _ in range(int(settle / TIMESTEP)):
