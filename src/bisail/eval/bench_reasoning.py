@@ -95,11 +95,32 @@ def amount_met(predicted: Objective, annotated: Objective, amount: float) -> boo
     return bool(offsets) and all(abs(abs(t.distance) - amount) <= AMOUNT_TOLERANCE * amount for t in offsets)
 
 
-def _executable(objective: Objective, scene: Any, task: Any) -> bool:
+class SceneCache:
+    """Each (task, variation)'s seed-0 scene and its scripted demo's poses, built once for every row
+    of a bench (the items of all rows share a few dozen scenes; building one compiles its MuJoCo model)."""
+
+    def __init__(self) -> None:
+        self._scenes: dict[tuple[str, str | None], Any] = {}
+        self._demos: dict[tuple[str, str | None], Any] = {}
+
+    def scene(self, task: Any, variation: str | None) -> Any:
+        key = (task.name, variation)
+        if key not in self._scenes:
+            self._scenes[key] = task.scene(0, variation)
+        return self._scenes[key]
+
+    def demo_poses(self, task: Any, variation: str | None) -> Any:
+        """The scripted demo (seed 0) in the scene, as absolute poses (what ``reward`` scores)."""
+        key = (task.name, variation)
+        if key not in self._demos:
+            scene = self.scene(task, variation)
+            self._demos[key] = decode_from_start(task.demo(scene, np.random.default_rng(0)), scene.start)
+        return self._demos[key]
+
+
+def _executable(objective: Objective, scene: Any, poses: Any) -> bool:
     try:
         objective.check(scene)
-        motion = task.demo(scene, np.random.default_rng(0))
-        poses = decode_from_start(motion, scene.start)
         return bool(torch.isfinite(reward(objective, poses, scene, poses)).all())
     except BisailError:
         return False
@@ -109,8 +130,10 @@ def evaluate(
     items: list[ReasoningItem],
     answer: Callable[[str, Any], Any],
     on_progress: Callable[[int, int], None] | None = None,
+    scenes: SceneCache | None = None,
 ) -> dict[str, float]:
-    """``answer(feedback, scene) -> Reasoning`` on every item -> {RA, ER, ROUGE_L, precision, n} (%),
+    """``answer(feedback, scene) -> Reasoning`` on every item (their scenes from ``scenes``, shared
+    between rows) -> {RA, ER, ROUGE_L, precision, n} (%),
     and ``RA <pattern>`` per pattern when the items have patterns. An item that expects a refusal
     (``refuse``) is right when the answer is a one-line error naming the language; it is left out of
     ER, precision and ROUGE-L, which are about objectives."""
@@ -127,13 +150,10 @@ def evaluate(
     rouge: list[float] = []
     precision: list[float] = []
     by_pattern: dict[str, list[float]] = {}
-    scenes: dict[tuple[str, str], Any] = {}
+    scenes = scenes or SceneCache()
     for k, item in enumerate(items, 1):
         task = get_task(item.task)
-        key = (item.task, item.variation)
-        if key not in scenes:
-            scenes[key] = task.scene(0, item.variation)
-        scene = scenes[key]
+        scene = scenes.scene(task, item.variation)
         start = time.perf_counter()
         try:
             result = answer(item.feedback, scene)
@@ -156,7 +176,7 @@ def evaluate(
                     correct = correct and amount_met(result.objective, gold, item.amount)
                 ra.append(float(correct))
                 precision.append(prec)
-                er.append(float(_executable(result.objective, scene, task)))
+                er.append(float(_executable(result.objective, scene, scenes.demo_poses(task, item.variation))))
                 chain = " ".join(item.chain.values())
                 rouge.append(scorer.score(chain, " ".join(result.steps.values()))["rougeL"].fmeasure)
         seconds.append(time.perf_counter() - start)
@@ -193,14 +213,16 @@ def bench_reasoning(
     _, test = split(reasoning_items())
     progress = (lambda row: lambda k, n: on_progress(row, k, n)) if on_progress else (lambda row: None)
     rows: dict[str, dict[str, float]] = {}
+    scenes = SceneCache()
     if offline:
         reasoner = OfflineReasoner()
-        rows["offline"] = evaluate(test, reasoner.reason, progress("offline"))
-        rows["offline (held-out paraphrases)"] = evaluate(heldout_items(), reasoner.reason, progress("held-out"))
-        rows["offline (held-out, people)"] = evaluate(people_items(), reasoner.reason, progress("held-out, people"))
+        sets = {"offline": (test, "offline"), "offline (held-out paraphrases)": (heldout_items(), "held-out"),
+                "offline (held-out, people)": (people_items(), "held-out, people")}  # fmt: skip
         for n in SCORED_ROUNDS:
             name = f"held-out, people, round {n}"
-            rows[f"offline ({name})"] = evaluate(people_items(people_round(n)), reasoner.reason, progress(name))
+            sets[f"offline ({name})"] = (people_items(people_round(n)), name)
+        for row, (items, label) in sets.items():
+            rows[row] = evaluate(items, reasoner.reason, progress(label), scenes)
     if variants and backend is None:
         raise ConfigError("bench reasoning: prompt variants need an LLM backend")
     for variant in variants:
@@ -208,5 +230,5 @@ def bench_reasoning(
         def answer(text, scene, v=variant):
             return reason(text, scene, backend, v, image_png=scene_png(scene), fallback=False)[0]
 
-        rows[f"{getattr(backend, 'name', 'llm')}: {variant}"] = evaluate(test, answer, progress(variant))
+        rows[f"{getattr(backend, 'name', 'llm')}: {variant}"] = evaluate(test, answer, progress(variant), scenes)
     return {"rows": rows, "test_items": len(test), "demonstrations": len(split(reasoning_items())[0])}
