@@ -47,18 +47,27 @@ def app():
 
 @pytest.fixture(scope="module")
 def browser():
+    """One browser context for every tab of the module: its pages share the HTTP cache and the compiled
+    viser bundle (a page of its own context each took 2 s more to show its scene here). Each page is
+    still its own client, with its own session on the server."""
     with sync_api.sync_playwright() as p:
         chromium = p.chromium.launch(executable_path=CHROMIUM, args=FLAGS, headless=True)
-        yield chromium
+        context = chromium.new_context(viewport={"width": 640, "height": 400}, accept_downloads=True)
+        yield context
+        context.close()
         chromium.close()
 
 
 def _open(browser, app):
     # a small page: headless Chromium renders the 3D scene in software on the CPU, every frame, and at 1280 x 800
     # three open pages took most of both cores (a round shown in 18 s against 5 s here; the screenshot enlarges it)
-    page = browser.new_page(viewport={"width": 640, "height": 400}, accept_downloads=True)
+    page = browser.new_page()
+    # every action waits as long as a round may take: a fill or click waits for the page to be idle, and a
+    # page still taking in its scene's meshes beside another tab's round took more than Playwright's 30 s
+    # default in a CI run on a loaded machine
+    page.set_default_timeout(WAIT_MS)
     page.goto(app.url)
-    page.get_by_text("status: ready").wait_for(timeout=WAIT_MS)
+    page.get_by_text("status: ready").wait_for()
     return page
 
 
@@ -74,9 +83,16 @@ def _pick(page, label: str, option: str) -> None:
 
 def _say(page, text: str) -> None:
     _field(page, "what should change?").fill(text)
-    # the click returns once the page is idle again: with another tab's round on the server, that can take longer
-    # than Playwright's 30 s default on a slow machine
-    page.get_by_role("button", name="Adapt", exact=True).click(timeout=WAIT_MS)
+    page.get_by_role("button", name="Adapt", exact=True).click()
+
+
+def _until(page, condition, ms: int = WAIT_MS) -> None:
+    """Poll a server-side ``condition`` while the page runs, up to ``ms``; fail when it never holds."""
+    for _ in range(ms // 100):
+        if condition():
+            return
+        page.wait_for_timeout(100)
+    assert condition()
 
 
 def _nodes(page) -> tuple[int, int]:
@@ -116,10 +132,10 @@ def _screenshot(page, path: str) -> None:
 def test_a_tab_adapts_plays_accepts_undoes_and_downloads(app, browser, tmp_path):
     page = _open(browser, app)
     _pick(page, "variation", "lamp_above")
-    page.get_by_text("status: ready: bowl_shelve / lamp_above").wait_for(timeout=WAIT_MS)
+    page.get_by_text("status: ready: bowl_shelve / lamp_above").wait_for()
     before = _nodes(page)
     _say(page, FEEDBACK)
-    page.get_by_text("round 1 done").wait_for(timeout=WAIT_MS)
+    page.get_by_text("round 1 done").wait_for()
     tab = _tab_of(app, FEEDBACK)
     r = tab.session.rounds[0]
     for step in STEPS:
@@ -141,16 +157,15 @@ def test_a_tab_adapts_plays_accepts_undoes_and_downloads(app, browser, tmp_path)
     slider = _field(page, "time step")
     slider.fill(str(len(pos) - 1))
     slider.press("Enter")
-    page.wait_for_timeout(500)
-    assert int(tab.state.value) == len(pos) - 1
+    _until(page, lambda: int(tab.state.value) == len(pos) - 1)
     node = tab.draw.nodes[f"/after/{g}"]
     assert np.allclose(node.position, pos[-1, g]) and np.linalg.norm(pos[-1, g] - pos[0, g]) > 0.05
 
     page.get_by_role("button", name="Accept", exact=True).click()
-    page.get_by_text("status: accepted round 1").wait_for(timeout=WAIT_MS)
+    page.get_by_text("status: accepted round 1").wait_for()
     assert tab.session.accepted == [r]
     page.get_by_role("button", name="Undo", exact=True).click()
-    page.get_by_text("status: undone: the next feedback adapts the unadapted skill").wait_for(timeout=WAIT_MS)
+    page.get_by_text("status: undone: the next feedback adapts the unadapted skill").wait_for()
     assert tab.session.accepted == [] and tab.session.current is tab.session.original
     assert page.get_by_text(STEPS[0]).count() == 0
     assert _nodes(page) == before
@@ -168,7 +183,7 @@ def test_two_tabs_run_their_own_sessions_at_once(app, browser):
     _say(first, "lift the bowl higher")
     _say(second, "move the bowl to the left")
     for page in (first, second):
-        page.get_by_text("round 1 done").wait_for(timeout=WAIT_MS)
+        page.get_by_text("round 1 done").wait_for()
     a, b = _tab_of(app, "lift the bowl higher"), _tab_of(app, "move the bowl to the left")
     assert a is not b and a.session is not b.session
     assert len(a.session.rounds) == len(b.session.rounds) == 1
@@ -183,7 +198,7 @@ def test_the_robot_picker_loads_the_franka_with_its_own_models_and_adapts_there(
     page = _open(browser, app)
     aloha = _nodes(page)
     _pick(page, "robot", "dual_panda")
-    page.get_by_text("status: ready: bowl_shelve / nominal on dual_panda").wait_for(timeout=WAIT_MS)
+    page.get_by_text("status: ready: bowl_shelve / nominal on dual_panda").wait_for()
     tab = next(t for t in app.tabs.values() if t.session and t.session.task.embodiment == "dual_panda")
     session = tab.session
     assert session.prior.embodiment == "dual_panda" and session.prior is app.prior("dual_panda")
@@ -195,7 +210,7 @@ def test_the_robot_picker_loads_the_franka_with_its_own_models_and_adapts_there(
     bowl = session.scene.objects["bowl"].pos
     assert bowl[0] - get_task("bowl_shelve").scene(0).objects["bowl"].pos[0] == pytest.approx(0.2)
     _say(page, "lift the bowl higher")
-    page.get_by_text("round 1 done").wait_for(timeout=WAIT_MS)
+    page.get_by_text("round 1 done").wait_for()
     r = session.rounds[0]
     assert r.execution is not None and r.execution.q.shape[-1] == 2 * 7  # two 7-joint Panda arms (ALOHA: 2 x 6)
     # the gate's verdict on the Franka's motion, as the page shows it (a pass, or the candidate executed instead)
@@ -207,16 +222,16 @@ def test_the_robot_picker_loads_the_franka_with_its_own_models_and_adapts_there(
 def test_hostile_input_is_one_line_and_the_tab_stays_usable(app, browser):
     page = _open(browser, app)
     _say(page, "   ")
-    page.get_by_text("bisail: error: feedback: expected what the person says").wait_for(timeout=WAIT_MS)
+    page.get_by_text("bisail: error: feedback: expected what the person says").wait_for()
     _say(page, "zxqv blorp <script>alert(1)</script> ###")
-    page.get_by_text("bisail: error: offline reasoning:").wait_for(timeout=WAIT_MS)
+    page.get_by_text("bisail: error: offline reasoning:").wait_for()
     page.get_by_role("button", name="Undo", exact=True).click()
-    page.get_by_text("bisail: error: undo: nothing to undo").wait_for(timeout=WAIT_MS)
+    page.get_by_text("bisail: error: undo: nothing to undo").wait_for()
     page.get_by_role("button", name="accepted motion (joint trajectory JSON)", exact=True).click()
-    page.get_by_text("bisail: error: download: nothing accepted yet").wait_for(timeout=WAIT_MS)
+    page.get_by_text("bisail: error: download: nothing accepted yet").wait_for()
     assert page.locator("script", has_text="alert(1)").count() == 0
     _say(page, "lift the bowl higher")  # the same tab still adapts
-    page.get_by_text("round 1 done").wait_for(timeout=WAIT_MS)
+    page.get_by_text("round 1 done").wait_for()
     assert page.get_by_text("bisail: error").count() == 0
     page.close()
 
