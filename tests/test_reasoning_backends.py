@@ -345,8 +345,12 @@ def test_the_openai_key_only_goes_to_openai(monkeypatch):
 
 
 def test_the_reason_command_against_a_failing_endpoint_falls_back_or_fails_as_asked(monkeypatch, capsys):
+    import bisail.reasoning.backends as backends
     from clitools import assert_one_line_error, run_main
 
+    waits = []
+    clock = types.SimpleNamespace(monotonic=time.monotonic, time=time.time, sleep=waits.append)
+    monkeypatch.setattr(backends, "time", clock)  # the backoff recorded, not slept
     with Replay([(500, {"error": {"message": "down"}}, 0.0)] * 20) as server:
         monkeypatch.setenv("BISAIL_LLM_BASE_URL", server.url)
         monkeypatch.setenv("BISAIL_LLM_MODEL", "replay")
@@ -356,6 +360,7 @@ def test_the_reason_command_against_a_failing_endpoint_falls_back_or_fails_as_as
         assert fell_back.returncode == 0, fell_back.stderr
         assert "falling back" in fell_back.stdout and "burner.right.space" in fell_back.stdout
         assert KEY not in fell_back.stdout + fell_back.stderr
+        assert waits == [0.5, 1.0, 2.0]  # four attempts, the default backoff doubling between them
         assert_one_line_error(run_main(capsys, *args, "--no-fallback"), "no usable objective")
 
 

@@ -125,10 +125,10 @@ def test_reflection_rules_fire_on_a_missed_margin_and_a_collision():
 
 
 def test_reason_and_bench_commands(tmp_path, capsys):
-    from clitools import assert_one_line_error, run_cli, run_main
+    from clitools import assert_one_line_error, run_main
 
     out = tmp_path / "r.json"
-    proc = run_cli("reason", "--task", "pot_place", "--feedback", "use the right burner", "--json", str(out))
+    proc = run_main(capsys, "reason", "--task", "pot_place", "--feedback", "use the right burner", "--json", str(out))
     assert proc.returncode == 0, proc.stderr
     assert "intent" in proc.stdout and "augmentation" in proc.stdout
     data = json.loads(out.read_text())
@@ -158,10 +158,10 @@ def test_reason_and_bench_commands(tmp_path, capsys):
     assert rows["offline"]["RA"] >= 90 and rows["offline"]["ER"] == 100
 
 
-def test_adapt_with_feedback_runs_the_loop(tmp_path):
-    from clitools import run_cli
+def test_adapt_with_feedback_runs_the_loop(tmp_path, capsys):
+    from clitools import run_main
 
-    proc = run_cli("adapt", "--task", "bowl_shelve", "--variation", "lamp_above", "--feedback",
+    proc = run_main(capsys, "adapt", "--task", "bowl_shelve", "--variation", "lamp_above", "--feedback",
                    "watch out for the lamp, keep the bowl low", "--no-video", "--out", str(tmp_path))  # fmt: skip
     assert proc.returncode == 0, proc.stderr
     assert "ESA-CoT (offline)" in proc.stdout and "reflection: delta" in proc.stdout
