@@ -34,8 +34,8 @@ def pytest_configure(config):
 # `make test` runs `--dist loadfile --no-loadscope-reorder`: a worker takes whole files in collection
 # order, so these go first and each worker ends on short files (xdist's default order, by test count,
 # handed out the six browser tests near the end and left the other worker idle for a minute).
-HEAVY = ("test_tasks", "test_hardening", "test_app", "test_modulation", "test_reasoning_backends",
-         "test_session_safety", "test_datagen", "test_reasoning_offline", "test_diffusion_prior",
+HEAVY = ("test_app", "test_hardening", "test_tasks", "test_modulation", "test_reasoning_backends",
+         "test_reasoning_offline", "test_session_safety", "test_datagen", "test_eval_e2e_lang", "test_diffusion_prior",
          "test_diffusion_policy")  # fmt: skip
 
 

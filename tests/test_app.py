@@ -178,12 +178,24 @@ def test_a_tab_adapts_plays_accepts_undoes_and_downloads(app, browser, tmp_path)
     page.close()
 
 
-def test_two_tabs_run_their_own_sessions_at_once(app, browser):
+def test_hostile_input_is_one_line_and_two_tabs_then_run_their_own_sessions_at_once(app, browser):
     first, second = _open(browser, app), _open(browser, app)
+    # hostile input in the first tab: one error line each, nothing run, no markup injected
+    _say(first, "   ")
+    first.get_by_text("bisail: error: feedback: expected what the person says").wait_for()
+    _say(first, "zxqv blorp <script>alert(1)</script> ###")
+    first.get_by_text("bisail: error: offline reasoning:").wait_for()
+    first.get_by_role("button", name="Undo", exact=True).click()
+    first.get_by_text("bisail: error: undo: nothing to undo").wait_for()
+    first.get_by_role("button", name="accepted motion (joint trajectory JSON)", exact=True).click()
+    first.get_by_text("bisail: error: download: nothing accepted yet").wait_for()
+    assert first.locator("script", has_text="alert(1)").count() == 0
+    # the same tab still adapts, beside a second tab's round at the same time
     _say(first, "lift the bowl higher")
     _say(second, "move the bowl to the left")
     for page in (first, second):
         page.get_by_text("round 1 done").wait_for()
+    assert first.get_by_text("bisail: error").count() == 0
     a, b = _tab_of(app, "lift the bowl higher"), _tab_of(app, "move the bowl to the left")
     assert a is not b and a.session is not b.session
     assert len(a.session.rounds) == len(b.session.rounds) == 1
@@ -216,23 +228,6 @@ def test_the_robot_picker_loads_the_franka_with_its_own_models_and_adapts_there(
     # the gate's verdict on the Franka's motion, as the page shows it (a pass, or the candidate executed instead)
     assert page.get_by_text(r.selection.line()).count() == 1
     assert _rows(page)["task"]  # the outcome table
-    page.close()
-
-
-def test_hostile_input_is_one_line_and_the_tab_stays_usable(app, browser):
-    page = _open(browser, app)
-    _say(page, "   ")
-    page.get_by_text("bisail: error: feedback: expected what the person says").wait_for()
-    _say(page, "zxqv blorp <script>alert(1)</script> ###")
-    page.get_by_text("bisail: error: offline reasoning:").wait_for()
-    page.get_by_role("button", name="Undo", exact=True).click()
-    page.get_by_text("bisail: error: undo: nothing to undo").wait_for()
-    page.get_by_role("button", name="accepted motion (joint trajectory JSON)", exact=True).click()
-    page.get_by_text("bisail: error: download: nothing accepted yet").wait_for()
-    assert page.locator("script", has_text="alert(1)").count() == 0
-    _say(page, "lift the bowl higher")  # the same tab still adapts
-    page.get_by_text("round 1 done").wait_for()
-    assert page.get_by_text("bisail: error").count() == 0
     page.close()
 
 

@@ -170,7 +170,8 @@ def test_the_bench_reports_id_and_ood_apart_and_reruns_only_for_another_checkpoi
                       policy.obs_mean, policy.obs_std, "bowl_shelve", "aloha",
                       {"split": language_split(bowl).to_dict()})  # fmt: skip
     said = tuple(bench_e2e.phrasings(bowl, ("left_side", "right_side"), 1))
-    setup = bench_e2e.E2ESetup(bowl, prior, policy, ("dp", "lang"), said, 1, ModulationConfig(), lang=lang)
+    small = ModulationConfig(population=8, iterations=2)  # the bookkeeping is under test, not the search
+    setup = bench_e2e.E2ESetup(bowl, prior, policy, ("dp", "lang"), said, 1, small, lang=lang)
     result = bench_e2e.run_bench(setup, tmp_path)
     row = result["rows"]["bowl_shelve/preference/lang"]
     assert row["units_id"] == 1 and row["units_ood"] == 1  # left_side trained on, right_side held out
@@ -184,7 +185,7 @@ def test_the_bench_reports_id_and_ood_apart_and_reruns_only_for_another_checkpoi
     # another checkpoint reruns the lang row only
     lang2 = LangPolicy(LangPolicyTransformer(config), config, lang.schedule, lang.normalizer, lang.obs_mean,
                        lang.obs_std, "bowl_shelve", "aloha", dict(lang.meta))  # fmt: skip
-    again = bench_e2e.E2ESetup(bowl, prior, policy, ("dp", "lang"), said, 1, ModulationConfig(), lang=lang2)
+    again = bench_e2e.E2ESetup(bowl, prior, policy, ("dp", "lang"), said, 1, small, lang=lang2)
     cached = [json.loads(p.read_text()) for p in sorted(tmp_path.rglob("*.json"))]
     assert all(again.missing(u) == ["lang"] for u in cached) and all(setup.missing(u) == [] for u in cached)
 

@@ -120,11 +120,16 @@ def _limited_step(
 ) -> np.ndarray:
     """Damped least-squares steps ``(b, n)`` for ``jac (b, 6, n)``, ``err (b, 6)``, leaving out joints
     that push against a limit (``lower``, ``upper`` ``(b, n)``) they sit on."""
-    free = np.ones(q.shape, dtype=bool)
     eye = np.eye(jac.shape[1])
-    dq = np.zeros(q.shape)
-    rows = np.arange(len(q))  # rows whose step is still being (re)computed
-    for _ in range(q.shape[1]):
+    # every joint free: the whole batch at once (most iterations end here)
+    y = np.linalg.solve(jac @ jac.swapaxes(1, 2) + lam2[:, None, None] * eye, err[:, :, None])
+    dq = (jac.swapaxes(1, 2) @ y)[..., 0]
+    blocked = ((q <= lower + 1e-9) & (dq < 0)) | ((q >= upper - 1e-9) & (dq > 0))
+    rows = np.flatnonzero(blocked.any(axis=1))  # rows whose step is recomputed without their blocked joints
+    free = ~blocked
+    for _ in range(q.shape[1] - 1):
+        if not len(rows):
+            break
         j = jac[rows] * free[rows, None, :]
         y = np.linalg.solve(j @ j.swapaxes(1, 2) + lam2[rows, None, None] * eye, err[rows, :, None])
         dq[rows] = (j.swapaxes(1, 2) @ y)[..., 0]
@@ -132,8 +137,6 @@ def _limited_step(
         lo, hi = lower[rows], upper[rows]
         blocked = free[rows] & (((qr <= lo + 1e-9) & (dr < 0)) | ((qr >= hi - 1e-9) & (dr > 0)))
         again = blocked.any(axis=1)
-        if not again.any():
-            break
         free[rows[again]] &= ~blocked[again]
         rows = rows[again]
     return dq
