@@ -29,7 +29,7 @@ demo: $(STAMP)
 	$(BIN)/bisail adapt --task bowl_shelve --variation lamp_above --feedback "watch out for the lamp, keep the bowl low" --out out/adapt
 
 # One worker per core, a test file's tests on one worker (its module fixtures built once), one torch
-# thread each (tests/conftest.py): under 5 minutes here on 2 cores against 25.6 in one process.
+# thread each (tests/conftest.py): about 3 minutes here on 2 cores (README, Development).
 test: $(STAMP)
 	$(BIN)/python -m pytest -q -n auto --dist loadfile --no-loadscope-reorder
 
