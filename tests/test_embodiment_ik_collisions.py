@@ -108,3 +108,19 @@ def test_the_iks_rotation_error_is_scipys_rotation_vector_over_all_angles():
     np.testing.assert_allclose(rotation_vector(rot), rotvec, rtol=0, atol=5e-15)
     half_turns = rotation_vector(Rotation.from_rotvec(np.pi * np.eye(3)).as_matrix())
     np.testing.assert_allclose(np.abs(half_turns), np.pi * np.eye(3), atol=1e-15)
+
+
+def test_ik_refuses_targets_that_are_not_finite(aloha):
+    """A NaN or infinite target is an error at once (no solve runs its restarts on it)."""
+    from bisail.core.errors import ShapeError
+
+    pos, rot = aloha.fk(aloha.home)
+    for bad in (np.nan, np.inf):
+        p, r = pos.copy(), rot.copy()
+        p[0, 1, 2] = bad
+        with pytest.raises(ShapeError, match="NaN or infinite"):
+            aloha.ik(p, rot)
+        r[0, 0, 1, 1] = bad
+        with pytest.raises(ShapeError, match="NaN or infinite"):
+            aloha.ik(pos, r)
+    assert aloha.ik(pos, rot).solved.all()

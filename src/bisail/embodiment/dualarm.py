@@ -261,6 +261,8 @@ class DualArm:
             raise ShapeError(
                 f"IK targets: expected (B, 2, 3) and (B, 2, 3, 3), got {target_pos.shape}, {target_rot.shape}"
             )
+        if not (np.isfinite(target_pos).all() and np.isfinite(target_rot).all()):
+            raise ShapeError("IK targets: contain NaN or infinite values")  # no IK iterates on them to its limits
         q0 = np.broadcast_to(self.home, (batch, self.nq)) if q0 is None else self._batch(q0)
         settings = settings or IKSettings()
         rng = np.random.default_rng(seed)

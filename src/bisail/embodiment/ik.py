@@ -79,7 +79,9 @@ def rotation_vector(rot: np.ndarray) -> np.ndarray:
     which cost as much as the rest of an iteration at tracking's batch sizes. The angle is
     ``atan2(sin, cos)`` of the skew part's norm and the trace, so it is exact near 0; past 120 degrees
     the skew part loses the axis, and those rows are read off the quaternion of the largest pivot
-    (Shepperd's method, as ``core.rotations.matrix_to_quaternion``).
+    (Shepperd's method, as ``core.rotations.matrix_to_quaternion``). Unlike scipy it does not
+    orthogonalise first: a matrix off SO(3) by ``e`` (float32 rounding, 1e-7) gives a vector off by about
+    ``e``, far below the IK's tolerances. Targets are checked finite by ``DualArm.ik``.
     """
     m = rot.reshape(-1, 9)
     v = 0.5 * np.stack([m[:, 7] - m[:, 5], m[:, 2] - m[:, 6], m[:, 3] - m[:, 1]], -1)  # sin(angle) * axis

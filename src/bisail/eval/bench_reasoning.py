@@ -118,10 +118,12 @@ class SceneCache:
         return self._demos[key]
 
 
-def _executable(objective: Objective, scene: Any, poses: Any) -> bool:
+def _executable(objective: Objective, scenes: SceneCache, task: Any, variation: str | None) -> bool:
+    scene = scenes.scene(task, variation)
     try:
         objective.check(scene)
-        return bool(torch.isfinite(reward(objective, poses, scene, poses)).all())
+        demo = scenes.demo_poses(task, variation)  # inside: a demo that cannot be built scores 0, as before
+        return bool(torch.isfinite(reward(objective, demo, scene, demo)).all())
     except BisailError:
         return False
 
@@ -176,7 +178,7 @@ def evaluate(
                     correct = correct and amount_met(result.objective, gold, item.amount)
                 ra.append(float(correct))
                 precision.append(prec)
-                er.append(float(_executable(result.objective, scene, scenes.demo_poses(task, item.variation))))
+                er.append(float(_executable(result.objective, scenes, task, item.variation)))
                 chain = " ".join(item.chain.values())
                 rouge.append(scorer.score(chain, " ".join(result.steps.values()))["rougeL"].fmeasure)
         seconds.append(time.perf_counter() - start)
