@@ -58,6 +58,16 @@ def browser():
         chromium.close()
 
 
+@pytest.fixture(autouse=True)
+def _close_pages(request):
+    """After each browser test, close the pages it left open (a failed test's too): their tabs end and free
+    the server for the next test instead of holding a round or a scene load beside it."""
+    yield
+    if "browser" in request.fixturenames:
+        for page in request.getfixturevalue("browser").pages:
+            page.close()
+
+
 def _open(browser, app):
     # a small page: headless Chromium renders the 3D scene in software on the CPU, every frame, and at 1280 x 800
     # three open pages took most of both cores (a round shown in 18 s against 5 s here; the screenshot enlarges it)
