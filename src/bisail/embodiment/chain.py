@@ -92,18 +92,13 @@ class ArmChain:
             for k, jtype, axis, anchor, ref in link.joints:
                 angle = q[:, k] - ref
                 axes[:, k] = rot @ axis
+                anchors[:, k] = pos + rot @ anchor if self._anchored[k] else pos
                 if jtype == mujoco.mjtJoint.mjJNT_HINGE:
+                    rot = rot @ _axis_angle(self._skew[k], angle)
                     if self._anchored[k]:  # a hinge off the body's origin turns the origin about it
-                        world_anchor = pos + rot @ anchor
-                        rot = rot @ _axis_angle(self._skew[k], angle)
-                        pos = world_anchor - rot @ anchor
-                    else:
-                        world_anchor = pos
-                        rot = rot @ _axis_angle(self._skew[k], angle)
+                        pos = anchors[:, k] - rot @ anchor
                 else:
-                    world_anchor = pos
                     pos = pos + axes[:, k] * angle[:, None]
-                anchors[:, k] = world_anchor
         site_pos = pos + rot @ self._site_pos
         site_rot = rot @ self._site_rot
         if not jacobian:

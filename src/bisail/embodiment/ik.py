@@ -78,10 +78,10 @@ def rotation_vector(rot: np.ndarray) -> np.ndarray:
     gives the same vectors (to rounding; tested) but checks and promotes its input on every call,
     which cost as much as the rest of an iteration at tracking's batch sizes. The angle is
     ``atan2(sin, cos)`` of the skew part's norm and the trace, so it is exact near 0; past 120 degrees
-    the skew part loses the axis, and those rows are read off the quaternion of the largest pivot
-    (Shepperd's method, as ``core.rotations.matrix_to_quaternion``). Unlike scipy it does not
-    orthogonalise first: a matrix off SO(3) by ``e`` (float32 rounding, 1e-7) gives a vector off by about
-    ``e``, far below the IK's tolerances. Targets are checked finite by ``DualArm.ik``.
+    the skew part loses the axis, and those rows (rare: far from the target) go through the project's
+    own log map, ``core.rotations.so3_log`` (Shepperd's quaternion; torch, imported only then). Unlike
+    scipy it does not orthogonalise first: a matrix off SO(3) by ``e`` (float32 rounding, 1e-7) gives a
+    vector off by about ``e``, far below the IK's tolerances. Targets are checked finite by ``DualArm.ik``.
     """
     m = rot.reshape(-1, 9)
     v = 0.5 * np.stack([m[:, 7] - m[:, 5], m[:, 2] - m[:, 6], m[:, 3] - m[:, 1]], -1)  # sin(angle) * axis
@@ -91,30 +91,12 @@ def rotation_vector(rot: np.ndarray) -> np.ndarray:
     out = np.where(small, 1.0 + sin * sin / 6.0, np.arctan2(sin, cos) / np.where(small, 1.0, sin))[:, None] * v
     wide = cos < -0.5
     if wide.any():
-        out[wide] = _rotation_vector_shepperd(m[wide])
+        import torch
+
+        from bisail.core.rotations import so3_log
+
+        out[wide] = so3_log(torch.as_tensor(m[wide].reshape(-1, 3, 3))).numpy()
     return out
-
-
-def _rotation_vector_shepperd(m: np.ndarray) -> np.ndarray:
-    """``rotation_vector`` of flattened matrices ``(b, 9)`` through their quaternion (w >= 0)."""
-    m00, m01, m02, m10, m11, m12, m20, m21, m22 = m.T
-    pivots = np.stack([1 + m00 + m11 + m22, 1 + m00 - m11 - m22, 1 - m00 + m11 - m22, 1 - m00 - m11 + m22], -1)
-    d21, d02, d10 = m21 - m12, m02 - m20, m10 - m01
-    s21, s02, s10 = m21 + m12, m02 + m20, m10 + m01
-    candidates = np.stack(
-        [  # row k: (w, x, y, z) read with component k as pivot, times 4 * |component k|
-            np.stack([pivots[:, 0], d21, d02, d10], -1),
-            np.stack([d21, pivots[:, 1], s10, s02], -1),
-            np.stack([d02, s10, pivots[:, 2], s21], -1),
-            np.stack([d10, s02, s21, pivots[:, 3]], -1),
-        ],
-        axis=1,
-    )
-    quat = candidates[np.arange(len(m)), pivots.argmax(axis=1)]
-    quat /= np.linalg.norm(quat, axis=1, keepdims=True)
-    quat *= np.where(quat[:, :1] < 0, -1.0, 1.0)
-    w, v = quat[:, 0], quat[:, 1:]
-    return (2 * np.arctan2(np.linalg.norm(v, axis=1), w) / np.linalg.norm(v, axis=1))[:, None] * v
 
 
 def _limited_step(
